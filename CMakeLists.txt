@@ -1,0 +1,77 @@
+cmake_minimum_required(VERSION 3.16)
+project(mvpc_testbed LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+find_package(catkin REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES mvpc_path mvpc_comm mvpc_scenario
+)
+
+# Warnings are errors on the project's own code only (not on gtest or ROS headers).
+function(mvpc_strict target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
+endfunction()
+
+# ---------------------------------------------------------------------------
+# ROS-free core: one library per module. None of them links a ROS library.
+add_library(mvpc_path src/path/cubic_spline.cpp src/path/spline_path.cpp)
+target_include_directories(mvpc_path PUBLIC include)
+target_link_libraries(mvpc_path PUBLIC Eigen3::Eigen)
+mvpc_strict(mvpc_path)
+
+add_library(mvpc_comm src/comm/radio_model.cpp)
+target_include_directories(mvpc_comm PUBLIC include)
+mvpc_strict(mvpc_comm)
+
+add_library(mvpc_scenario src/scenario/scenario.cpp src/scenario/scenario_loader.cpp
+  src/scenario/scenario_generator.cpp)
+target_include_directories(mvpc_scenario PUBLIC include)
+target_link_libraries(mvpc_scenario PUBLIC mvpc_path mvpc_comm PRIVATE yaml-cpp)
+mvpc_strict(mvpc_scenario)
+
+# ---------------------------------------------------------------------------
+# Command-line tools (no roscore needed).
+function(mvpc_tool name)
+  add_executable(${name} src/tools/${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARGN})
+  mvpc_strict(${name})
+  set_target_properties(${name} PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+  install(TARGETS ${name} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endfunction()
+
+mvpc_tool(describe_scenario mvpc_scenario)
+mvpc_tool(generate_scenario mvpc_scenario)
+
+install(TARGETS mvpc_path mvpc_comm mvpc_scenario
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(DIRECTORY include/mvpc_testbed/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+# ---------------------------------------------------------------------------
+# Tests: gtest units (no roscore) and rostest integration tests, all via run_tests.
+if(CATKIN_ENABLE_TESTING)
+  add_definitions(-DMVPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  function(mvpc_unit_test name)
+    catkin_add_gtest(${name} test/unit/${name}.cpp)
+    target_link_libraries(${name} ${GTEST_MAIN_LIBRARIES} ${ARGN})
+    mvpc_strict(${name})
+  endfunction()
+
+  mvpc_unit_test(test_cubic_spline mvpc_path)
+  mvpc_unit_test(test_spline_path mvpc_path)
+  mvpc_unit_test(test_radio_model mvpc_comm)
+  mvpc_unit_test(test_scenario mvpc_scenario)
+  mvpc_unit_test(test_generate_scenario mvpc_scenario)
+endif()

@@ -1,0 +1,27 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>mvpc_testbed</name>
+  <version>0.1.0</version>
+  <description>
+    Hardware-in-the-loop testbed for multi-robot path coordination under
+    communication-connectivity constraints: receding-horizon MINLP planner (Ipopt),
+    AprilTag overhead-camera localiser, PID trajectory followers, simulator and RMSE
+    post-processing.
+  </description>
+  <maintainer email="mvpc-testbed@example.org">mvpc_testbed maintainers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+
+  <!-- ROS-free core -->
+  <depend>eigen</depend>
+  <depend>yaml-cpp</depend>
+  <depend>coinor-libipopt-dev</depend>
+  <depend>coinor-libbonmin-dev</depend>
+  <depend>liblapack-dev</depend>
+  <depend>libblas-dev</depend>
+
+  <test_depend>rostest</test_depend>
+  <test_depend>rosunit</test_depend>
+  <test_depend>gtest</test_depend>
+</package>
