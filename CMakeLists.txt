@@ -11,10 +11,13 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 find_package(catkin REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
+find_package(PkgConfig REQUIRED)
+# Ipopt's flags (they carry -DHAVE_CSTDDEF, without which its headers do not compile).
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES mvpc_path mvpc_comm mvpc_scenario
+  LIBRARIES mvpc_path mvpc_comm mvpc_scenario mvpc_planner mvpc_eval
 )
 
 # Warnings are errors on the project's own code only (not on gtest or ROS headers).
@@ -39,6 +42,18 @@ target_include_directories(mvpc_scenario PUBLIC include)
 target_link_libraries(mvpc_scenario PUBLIC mvpc_path mvpc_comm PRIVATE yaml-cpp)
 mvpc_strict(mvpc_scenario)
 
+# Ipopt is linked here only: no other target sees it.
+add_library(mvpc_planner src/planner/robot_plan.cpp src/planner/turn_rate_cap.cpp
+  src/planner/speed_profile_nlp.cpp src/planner/planner.cpp src/planner/offline_run.cpp)
+target_include_directories(mvpc_planner PUBLIC include)
+target_link_libraries(mvpc_planner PUBLIC mvpc_scenario PRIVATE PkgConfig::IPOPT)
+mvpc_strict(mvpc_planner)
+
+add_library(mvpc_eval src/eval/audit.cpp)
+target_include_directories(mvpc_eval PUBLIC include)
+target_link_libraries(mvpc_eval PUBLIC mvpc_scenario)
+mvpc_strict(mvpc_eval)
+
 # ---------------------------------------------------------------------------
 # Command-line tools (no roscore needed).
 function(mvpc_tool name)
@@ -52,8 +67,9 @@ endfunction()
 
 mvpc_tool(describe_scenario mvpc_scenario)
 mvpc_tool(generate_scenario mvpc_scenario)
+mvpc_tool(plan_scenario mvpc_planner mvpc_eval)
 
-install(TARGETS mvpc_path mvpc_comm mvpc_scenario
+install(TARGETS mvpc_path mvpc_comm mvpc_scenario mvpc_planner mvpc_eval
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/mvpc_testbed/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})

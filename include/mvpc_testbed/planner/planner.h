@@ -1,0 +1,110 @@
+// The receding-horizon planner (seed 4.2.7, DESIGN.md): each robot in the decision
+// order solves its MINLP against the others' plans — new plans of robots before it,
+// shifted previous plans of robots after it — or keeps its shifted previous plan (4.18).
+#pragma once
+
+#include <map>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "mvpc_testbed/planner/robot_plan.h"
+#include "mvpc_testbed/planner/turn_rate_cap.h"
+#include "mvpc_testbed/scenario/scenario.h"
+
+namespace mvpc::planner {
+
+// Solver settings (not part of the scenario: how hard to try, not what to solve).
+struct PlannerOptions {
+  double max_cpu_time = 0.1;       // s, Ipopt budget per NLP
+  double robot_time_budget = 0.25; // s, all NLPs of one robot in one round
+  int max_iterations = 150;        // Ipopt iterations per NLP
+  double tolerance = 1e-6;         // Ipopt tol
+  double feasibility_tolerance = 1e-7;  // own check of the returned plan
+  int safety_subsamples = 1;       // d_safe enforced at this many instants per step
+  int max_bb_nodes = 40;           // branch-and-bound nodes per robot solve
+  bool end_at_rest = true;         // s(t+H) = 0 (DESIGN.md; keep on)
+  bool reorder_on_fallback = true; // retry a round with fallen-back robots moved first
+  double arrival_tolerance = 1e-3; // m and m/s: at the goal and at rest
+};
+
+struct RobotState {
+  double u = 0.0;  // m along the path (unwrapped for loops)
+  double s = 0.0;  // m/s
+};
+
+// What one robot in the order sees of another.
+struct Neighbour {
+  const scenario::Robot* robot = nullptr;
+  const RobotPlan* plan = nullptr;  // starting at the same instant as the plan being made
+  // counts_on_me[k-1]: the neighbour's new plan relies on this robot at step k.
+  std::vector<char> counts_on_me;
+};
+
+struct PlanRequest {
+  const scenario::Robot* robot = nullptr;
+  const TurnRateCap* cap = nullptr;
+  const scenario::PlannerSettings* settings = nullptr;
+  long step = 0;
+  RobotState start;
+  const RobotPlan* previous = nullptr;  // own previous plan shifted to this step, if any
+  std::vector<Neighbour> others;
+};
+
+// Solves one robot's problem. Owns its Ipopt application and buffers (reused across
+// solves); not thread-safe — one per planning thread.
+class RobotSolver {
+ public:
+  explicit RobotSolver(const PlannerOptions& options);
+  ~RobotSolver();
+  RobotSolver(const RobotSolver&) = delete;
+  RobotSolver& operator=(const RobotSolver&) = delete;
+
+  // A fresh plan, or the request's previous plan shifted (fallback) when no solve
+  // succeeds in time. Never returns a plan that violates the robot's own limits.
+  RobotPlan solve(const PlanRequest& request);
+
+  // For the derivative-checker test: Ipopt's own derivative test on the fast-path NLP.
+  // Returns Ipopt's printed output.
+  std::string checkDerivatives(const PlanRequest& request);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+struct RoundReport {
+  long step = 0;
+  std::vector<int> order;     // decision order used (robot ids)
+  int fallbacks = 0;
+  bool retried = false;       // the round was re-ordered and solved again
+  bool retry_helped = false;  // ... and the retry had fewer fallbacks (and was kept)
+  double wall_ms = 0.0;
+};
+
+class SequentialPlanner {
+ public:
+  SequentialPlanner(const scenario::Scenario& scenario, const PlannerOptions& options);
+
+  // One RH step: plans for every robot taking effect at `step`, from their start states
+  // (predicted for that instant). Plans from the previous round are shifted internally.
+  RoundReport plan(long step, const std::map<int, RobotState>& start);
+
+  const std::map<int, RobotPlan>& plans() const { return plans_; }
+  const RobotPlan& plan(int robot_id) const { return plans_.at(robot_id); }
+  bool atGoal(int robot_id, const RobotState& state) const;
+  // Order to use at `step` (the scenario's, or a seeded random permutation).
+  std::vector<int> decisionOrder(long step) const;
+
+ private:
+  std::map<int, RobotPlan> solveRound(long step, const std::map<int, RobotState>& start,
+                                      const std::vector<int>& order, int* fallbacks);
+
+  const scenario::Scenario& scenario_;
+  PlannerOptions options_;
+  std::map<int, TurnRateCap> caps_;
+  std::map<int, RobotPlan> plans_;
+  RobotSolver solver_;
+};
+
+}  // namespace mvpc::planner

@@ -1,0 +1,31 @@
+// The turn-rate bound omega = s kappa(u) (seed 4.3) as a smooth speed cap along a path
+// (DESIGN.md): v_turn(u) = omega_max / max |kappa| over [u, u + s_max dt], precomputed
+// once per path and interpolated by a C2 spline so the planner's constraint
+// s(k) <= v_turn(u(k-1)) stays twice differentiable. Values far above s_max are clipped
+// at 2 s_max, where the cap can never bind (s <= s_max is a bound of its own).
+#pragma once
+
+#include "mvpc_testbed/path/cubic_spline.h"
+#include "mvpc_testbed/path/spline_path.h"
+#include "mvpc_testbed/scenario/scenario.h"
+
+namespace mvpc::planner {
+
+class TurnRateCap {
+ public:
+  TurnRateCap() = default;
+  TurnRateCap(const path::SplinePath& path, const scenario::Limits& limits, double dt);
+
+  // False when the cap is above s_max everywhere: the constraint can be left out.
+  bool binds() const { return binds_; }
+  // Cap, first and second derivative at arc length u (wrapped on a closed path).
+  void evaluate(double u, double* value, double* first, double* second) const;
+  double value(double u) const;
+
+ private:
+  const path::SplinePath* path_ = nullptr;
+  path::CubicSpline cap_;
+  bool binds_ = false;
+};
+
+}  // namespace mvpc::planner

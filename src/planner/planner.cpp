@@ -1,0 +1,646 @@
+#include "mvpc_testbed/planner/planner.h"
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <algorithm>
+#include <cassert>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <cmath>
+#include <numeric>
+#include <set>
+#include <sstream>
+#include <unistd.h>
+
+#include "speed_profile_nlp.h"
+
+namespace mvpc::planner {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// d_safe enforced at `subsamples` instants per step so that it also holds between them
+// (DESIGN.md 4.13*): two robots moving (s_i + s_j) dt / subsamples relative to each other
+// between checked instants pass no closer than sqrt(D^2 - (that / 2)^2).
+double effectiveSafeDistance(double d_safe, double s_max_a, double s_max_b, double dt,
+                             int subsamples) {
+  const double half_chord = 0.5 * (s_max_a + s_max_b) * dt / subsamples;
+  return std::sqrt(d_safe * d_safe + half_chord * half_chord);
+}
+
+// Per-step connectivity choices: ids of the robots counted on at step k (index k-1).
+using Links = std::vector<std::vector<int>>;
+
+}  // namespace
+
+struct RobotSolver::Impl {
+  explicit Impl(const PlannerOptions& o) : options(o), app(IpoptApplicationFactory()) {
+    Ipopt::OptionsList& opt = *app->Options();
+    opt.SetIntegerValue("print_level", 0);
+    opt.SetStringValue("sb", "yes");  // no banner
+    opt.SetNumericValue("tol", options.tolerance);
+    opt.SetNumericValue("acceptable_tol", 1e-4);
+    opt.SetIntegerValue("max_iter", options.max_iterations);
+    opt.SetStringValue("mu_strategy", "adaptive");
+    opt.SetStringValue("hessian_approximation", "exact");
+    opt.SetStringValue("fixed_variable_treatment", "make_parameter");
+    // Warm starts come from the previous plan, which is feasible or nearly so: keep the
+    // start close to it instead of pushing it deep into the interior.
+    opt.SetNumericValue("bound_push", 1e-4);
+    opt.SetNumericValue("bound_frac", 1e-4);
+    opt.SetNumericValue("mu_init", 1e-2);
+    opt.SetStringValue("honor_original_bounds", "yes");
+    const Ipopt::ApplicationReturnStatus status = app->Initialize();
+    assert(status == Ipopt::Solve_Succeeded);
+    (void)status;
+  }
+
+  // ---- problem construction -------------------------------------------------------
+
+  struct Geometry {
+    // Arc-length reach: largest possible u(k) - u(0) (accelerating flat out).
+    std::vector<double> reach;
+    // Neighbour positions at every sample (neighbour-major: [n * samples + sample]).
+    std::vector<Eigen::Vector2d> targets;
+    Eigen::Vector2d here;
+    int samples_per_step = 1;
+  };
+
+  void buildGeometry(const PlanRequest& rq) {
+    const int h = rq.settings->horizon, m = options.safety_subsamples;
+    const double dt = rq.settings->dt;
+    geo.samples_per_step = m;
+    geo.reach.resize(h);
+    double s = rq.start.s, u = 0.0;
+    for (int k = 0; k < h; ++k) {
+      const double next = std::min(rq.robot->limits.s_max, s + rq.robot->limits.a_max * dt);
+      u += 0.5 * (s + next) * dt;
+      s = next;
+      geo.reach[k] = u;
+    }
+    geo.here = rq.robot->path.position(rq.start.u);
+    geo.targets.resize(rq.others.size() * h * m);
+    for (std::size_t n = 0; n < rq.others.size(); ++n) {
+      const Neighbour& nb = rq.others[n];
+      for (int k = 1; k <= h; ++k) {
+        for (int j = 1; j <= m; ++j) {
+          double u_j = 0.0, s_j = 0.0;
+          nb.plan->stateAt((k - 1 + static_cast<double>(j) / m) * dt, &u_j, &s_j);
+          geo.targets[(n * h + (k - 1)) * m + (j - 1)] = nb.robot->path.position(u_j);
+        }
+      }
+    }
+  }
+
+  const Eigen::Vector2d& target(std::size_t n, int k, int j) const {
+    const int h = static_cast<int>(geo.reach.size());
+    return geo.targets[(n * h + (k - 1)) * geo.samples_per_step + (j - 1)];
+  }
+  const Eigen::Vector2d& instantTarget(std::size_t n, int k) const {
+    return target(n, k, geo.samples_per_step);
+  }
+  // Can neighbour n possibly be within `range` of this robot at step k?
+  bool withinReach(std::size_t n, int k, double range) const {
+    return (instantTarget(n, k) - geo.here).norm() <= range + geo.reach[k - 1] + 1e-9;
+  }
+
+  // The parts of the spec that do not depend on the connectivity choices.
+  void buildBase(const PlanRequest& rq) {
+    const scenario::Robot& r = *rq.robot;
+    const int h = rq.settings->horizon, m = options.safety_subsamples;
+    const double dt = rq.settings->dt;
+    spec = NlpSpec();
+    spec.path = &r.path;
+    spec.cap = rq.cap != nullptr && rq.cap->binds() ? rq.cap : nullptr;
+    spec.horizon = h;
+    spec.dt = dt;
+    spec.start_u = rq.start.u;
+    spec.start_s = rq.start.s;
+    spec.s_max = r.limits.s_max;
+    spec.a_min = r.limits.a_min;
+    spec.a_max = r.limits.a_max;
+    spec.u_max = r.loop ? kInfinity : r.path.length();
+    spec.end_at_rest = options.end_at_rest;
+    // u(k) = u(k-1) + dt (s(k-1) + s(k)) / 2; sub-instant f of step k:
+    // u = u(k-1) + dt (s(k-1) (f - f^2 / 2) + s(k) f^2 / 2).
+    AffineArc previous{rq.start.u, {}};
+    for (int k = 1; k <= h; ++k) {
+      for (int j = 1; j <= m; ++j) {
+        const double f = static_cast<double>(j) / m;
+        AffineArc a = previous;
+        a.w.resize(k, 0.0);
+        const double w_prev = dt * (f - 0.5 * f * f), w_here = dt * 0.5 * f * f;
+        if (k == 1) {
+          a.c0 += w_prev * rq.start.s;
+        } else {
+          a.w[k - 2] += w_prev;
+        }
+        a.w[k - 1] += w_here;
+        spec.samples.push_back(a);
+        if (j == m) {
+          spec.step_arcs.push_back(a);
+          previous = a;
+        }
+      }
+    }
+    // Safety against every neighbour that can come close.
+    distance_index.assign(rq.others.size() * h, -1);
+    for (std::size_t n = 0; n < rq.others.size(); ++n) {
+      const double d_eff = effectiveSafeDistance(rq.settings->d_safe, r.limits.s_max,
+                                                 rq.others[n].robot->limits.s_max, dt, m);
+      for (int k = 1; k <= h; ++k) {
+        if (!withinReach(n, k, d_eff)) continue;
+        for (int j = 1; j <= m; ++j) {
+          DistanceConstraint c;
+          c.sample = (k - 1) * m + (j - 1);
+          c.target = target(n, k, j);
+          c.lo = d_eff * d_eff;
+          if (j == m) distance_index[n * h + (k - 1)] = static_cast<int>(spec.distances.size());
+          spec.distances.push_back(c);
+        }
+      }
+    }
+    base_distances = spec.distances.size();
+    // Warm start: own previous plan shifted (always feasible for the robot's own limits).
+    spec.start.assign(h, 0.0);
+    if (rq.previous != nullptr && rq.previous->horizon() == h) {
+      for (int k = 0; k < h; ++k) spec.start[k] = std::clamp(rq.previous->speeds[k], 0.0, spec.s_max);
+    }
+  }
+
+  // Adds |p(k) - q_n(k)| <= eta for every chosen link (merged with the safety row).
+  void addLinks(const PlanRequest& rq, const Links& links) {
+    const int h = rq.settings->horizon, m = options.safety_subsamples;
+    const double eta2 = rq.settings->eta_d * rq.settings->eta_d;
+    for (int k = 1; k <= h; ++k) {
+      for (int id : links[k - 1]) {
+        const std::size_t n = neighbourIndex(rq, id);
+        const int existing = distance_index[n * h + (k - 1)];
+        if (existing >= 0) {
+          spec.distances[existing].hi = eta2;
+        } else {
+          DistanceConstraint c;
+          c.sample = (k - 1) * m + (m - 1);
+          c.target = instantTarget(n, k);
+          c.hi = eta2;
+          spec.distances.push_back(c);
+        }
+      }
+    }
+  }
+
+  // Restores the spec to its state after buildBase.
+  void clearLinks() {
+    spec.distances.resize(base_distances);
+    for (DistanceConstraint& c : spec.distances) c.hi = kInfinity;
+    spec.cardinalities.clear();
+    spec.c_lo.clear();
+    spec.c_hi.clear();
+    spec.start.resize(spec.horizon);
+  }
+
+  static std::size_t neighbourIndex(const PlanRequest& rq, int id) {
+    for (std::size_t n = 0; n < rq.others.size(); ++n) {
+      if (rq.others[n].robot->id == id) return n;
+    }
+    assert(false && "link to a robot that is not a neighbour");
+    return 0;
+  }
+
+  // ---- connectivity choices -------------------------------------------------------
+
+  // Links the earlier robots' new plans rely on (they must be kept, and they count).
+  Links mustLinks(const PlanRequest& rq) const {
+    const int h = rq.settings->horizon;
+    Links must(h);
+    for (const Neighbour& nb : rq.others) {
+      for (int k = 0; k < h && k < static_cast<int>(nb.counts_on_me.size()); ++k) {
+        if (nb.counts_on_me[k]) must[k].push_back(nb.robot->id);
+      }
+    }
+    return must;
+  }
+
+  // Tops each step's must-links up to n_conn: first with `preferred` (previous choices)
+  // that can be in range, then with the nearest candidates to the warm start's position.
+  Links chooseLinks(const PlanRequest& rq, const Links& must, const Links* preferred) const {
+    const int h = rq.settings->horizon, need = rq.settings->n_conn;
+    const double eta = rq.settings->eta_d;
+    Links links = must;
+    RobotPlan guess;
+    guess.dt = rq.settings->dt;
+    guess.start_u = rq.start.u;
+    guess.start_s = rq.start.s;
+    guess.speeds = spec.start;
+    guess.speeds.resize(h);
+    integrate(rq.robot->path, &guess);
+    for (int k = 1; k <= h; ++k) {
+      std::vector<int>& chosen = links[k - 1];
+      const auto has = [&chosen](int id) {
+        return std::find(chosen.begin(), chosen.end(), id) != chosen.end();
+      };
+      if (preferred != nullptr && k - 1 < static_cast<int>(preferred->size())) {
+        for (int id : (*preferred)[k - 1]) {
+          if (static_cast<int>(chosen.size()) >= need) break;
+          bool known = false;
+          for (std::size_t n = 0; n < rq.others.size(); ++n) {
+            if (rq.others[n].robot->id == id) known = withinReach(n, k, eta);
+          }
+          if (known && !has(id)) chosen.push_back(id);
+        }
+      }
+      std::vector<std::pair<double, int>> by_distance;
+      for (std::size_t n = 0; n < rq.others.size(); ++n) {
+        const int id = rq.others[n].robot->id;
+        if (has(id) || !withinReach(n, k, eta)) continue;
+        by_distance.emplace_back((instantTarget(n, k) - guess.points[k - 1]).norm(), id);
+      }
+      std::sort(by_distance.begin(), by_distance.end());
+      for (const auto& [d, id] : by_distance) {
+        if (static_cast<int>(chosen.size()) >= need) break;
+        chosen.push_back(id);
+      }
+    }
+    return links;
+  }
+
+  // ---- solving --------------------------------------------------------------------
+
+  bool runNlp(Clock::time_point deadline, SolveStats* stats, NlpResult* out) {
+    const double left = std::chrono::duration<double>(deadline - Clock::now()).count();
+    if (left <= 1e-3) {
+      stats->failure = "robot time budget used up";
+      return false;
+    }
+    app->Options()->SetNumericValue("max_cpu_time", std::min(options.max_cpu_time, left));
+    Ipopt::SmartPtr<SpeedProfileNlp> nlp = new SpeedProfileNlp(spec);
+    const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(GetRawPtr(nlp));
+    ++stats->nlp_solves;
+    Ipopt::SmartPtr<Ipopt::SolveStatistics> solve_stats = app->Statistics();
+    const int iterations = IsValid(solve_stats) ? solve_stats->IterationCount() : 0;
+    stats->ipopt_iterations += iterations;
+    *out = nlp->result();
+    out->iterations = iterations;
+    if (status != Ipopt::Solve_Succeeded && status != Ipopt::Solved_To_Acceptable_Level) {
+      stats->failure = out->status.empty() ? "ipopt failed" : out->status;
+      return false;
+    }
+    // Own check: never trust a returned point without re-evaluating the constraints.
+    const double violation = nlp->maxViolation(out->x);
+    if (violation > options.feasibility_tolerance) {
+      std::ostringstream why;
+      why << "returned point violates a constraint by " << violation;
+      stats->failure = why.str();
+      return false;
+    }
+    return true;
+  }
+
+  bool solveWithLinks(const PlanRequest& rq, const Links& links, Clock::time_point deadline,
+                      SolveStats* stats, NlpResult* out) {
+    clearLinks();
+    addLinks(rq, links);
+    return runNlp(deadline, stats, out);
+  }
+
+  // NLP-based branch-and-bound over relaxed C_j(k) (4.14-4.16) for the steps whose
+  // must-links do not already reach n_conn. Depth-first, C = 1 branch first, pruned by
+  // the incumbent's objective. Returns the best integral choice found.
+  bool branchAndBound(const PlanRequest& rq, const Links& must, Clock::time_point deadline,
+                      SolveStats* stats, Links* best_links, NlpResult* best) {
+    const int h = rq.settings->horizon, m = options.safety_subsamples;
+    const double eta = rq.settings->eta_d;
+    struct Binary {
+      int k;
+      std::size_t n;
+    };
+    std::vector<Binary> binaries;
+    std::vector<CardinalityConstraint> rows;
+    for (int k = 1; k <= h; ++k) {
+      const int need = rq.settings->n_conn - static_cast<int>(must[k - 1].size());
+      if (need <= 0) continue;
+      CardinalityConstraint row;
+      row.rhs = need;
+      for (std::size_t n = 0; n < rq.others.size(); ++n) {
+        const int id = rq.others[n].robot->id;
+        if (std::find(must[k - 1].begin(), must[k - 1].end(), id) != must[k - 1].end()) continue;
+        if (!withinReach(n, k, eta)) continue;
+        row.indices.push_back(static_cast<int>(binaries.size()));
+        binaries.push_back({k, n});
+      }
+      if (static_cast<int>(row.indices.size()) < need) {
+        stats->failure = "fewer robots within reach than n_conn at step " + std::to_string(k);
+        return false;
+      }
+      rows.push_back(row);
+    }
+    if (binaries.empty()) return false;
+
+    std::vector<std::vector<signed char>> stack = {std::vector<signed char>(binaries.size(), -1)};
+    bool found = false;
+    while (!stack.empty() && stats->bb_nodes < options.max_bb_nodes && Clock::now() < deadline) {
+      const std::vector<signed char> node = stack.back();
+      stack.pop_back();
+      ++stats->bb_nodes;
+      clearLinks();
+      addLinks(rq, must);
+      spec.cardinalities = rows;
+      spec.c_lo.assign(binaries.size(), 0.0);
+      spec.c_hi.assign(binaries.size(), 1.0);
+      for (std::size_t b = 0; b < binaries.size(); ++b) {
+        if (node[b] >= 0) spec.c_lo[b] = spec.c_hi[b] = node[b];
+        const Binary& bin = binaries[b];
+        DistanceConstraint c;
+        c.sample = (bin.k - 1) * m + (m - 1);
+        c.target = instantTarget(bin.n, bin.k);
+        c.relaxed = static_cast<int>(b);
+        c.eta = eta;
+        c.big_m = (c.target - geo.here).norm() + geo.reach[bin.k - 1];  // |p - q| <= this
+        spec.distances.push_back(c);
+        spec.start.push_back(node[b] >= 0 ? node[b] : 0.5);
+      }
+      NlpResult relaxed;
+      if (!runNlp(deadline, stats, &relaxed)) continue;             // infeasible: prune
+      if (found && relaxed.objective >= best->objective - 1e-9) continue;  // bound: prune
+      int branch = -1;
+      double most = 1e-6;
+      for (std::size_t b = 0; b < binaries.size(); ++b) {
+        const double c = relaxed.x[h + b];
+        const double frac = std::min(c, 1.0 - c);
+        if (frac > most) {
+          most = frac;
+          branch = static_cast<int>(b);
+        }
+      }
+      if (branch < 0) {
+        // Integral: polish with the choices fixed, so the plan is exactly feasible.
+        Links links = must;
+        for (std::size_t b = 0; b < binaries.size(); ++b) {
+          if (relaxed.x[h + b] > 0.5) links[binaries[b].k - 1].push_back(rq.others[binaries[b].n].robot->id);
+        }
+        NlpResult polished;
+        const std::vector<double> warm(relaxed.x.begin(), relaxed.x.begin() + h);
+        spec.start = warm;
+        spec.c_lo.clear();
+        spec.c_hi.clear();
+        spec.cardinalities.clear();
+        spec.distances.resize(base_distances);
+        for (DistanceConstraint& c : spec.distances) c.hi = kInfinity;
+        addLinks(rq, links);
+        if (runNlp(deadline, stats, &polished) && (!found || polished.objective < best->objective)) {
+          *best = polished;
+          *best_links = links;
+          found = true;
+        }
+        continue;
+      }
+      std::vector<signed char> zero = node, one = node;
+      zero[branch] = 0;
+      one[branch] = 1;
+      stack.push_back(zero);
+      stack.push_back(one);  // explored first
+    }
+    return found;
+  }
+
+  RobotPlan makePlan(const PlanRequest& rq, const NlpResult& result, const Links& links,
+                     const SolveStats& stats) const {
+    RobotPlan plan;
+    plan.robot_id = rq.robot->id;
+    plan.step = rq.step;
+    plan.dt = rq.settings->dt;
+    plan.start_u = rq.start.u;
+    plan.start_s = rq.start.s;
+    plan.speeds.assign(result.x.begin(), result.x.begin() + rq.settings->horizon);
+    for (double& s : plan.speeds) s = std::clamp(s, 0.0, rq.robot->limits.s_max);
+    if (options.end_at_rest) plan.speeds.back() = 0.0;
+    plan.links = links;
+    for (auto& l : plan.links) std::sort(l.begin(), l.end());
+    plan.fallback = false;
+    plan.stats = stats;
+    integrate(rq.robot->path, &plan);
+    if (!rq.robot->loop) {
+      // Ipopt stops within its tolerance of u <= U; never report a point past the goal.
+      for (double& u : plan.arc_lengths) u = std::min(u, rq.robot->path.length());
+    }
+    return plan;
+  }
+
+  RobotPlan solve(const PlanRequest& rq) {
+    const Clock::time_point t0 = Clock::now();
+    const Clock::time_point deadline =
+        t0 + std::chrono::microseconds(static_cast<long>(options.robot_time_budget * 1e6));
+    SolveStats stats;
+    buildGeometry(rq);
+    buildBase(rq);
+    const Links must = mustLinks(rq);
+    NlpResult result;
+    Links links;
+    bool ok = false;
+    if (rq.settings->n_conn == 0) {
+      links = must;
+      ok = solveWithLinks(rq, links, deadline, &stats, &result);
+      stats.path = SolvePath::kFixedLinks;
+    } else {
+      links = chooseLinks(rq, must, rq.previous != nullptr ? &rq.previous->links : nullptr);
+      ok = solveWithLinks(rq, links, deadline, &stats, &result);
+      stats.path = SolvePath::kFixedLinks;
+      if (!ok) {
+        const Links nearest = chooseLinks(rq, must, nullptr);
+        if (nearest != links) {
+          links = nearest;
+          ok = solveWithLinks(rq, links, deadline, &stats, &result);
+          stats.path = SolvePath::kNearestLinks;
+        }
+      }
+      if (!ok) {
+        ok = branchAndBound(rq, must, deadline, &stats, &links, &result);
+        stats.path = SolvePath::kBranchAndBound;
+      }
+    }
+    if (ok) {
+      stats.wall_ms = msSince(t0);
+      return makePlan(rq, result, links, stats);
+    }
+    RobotPlan fallback =
+        rq.previous != nullptr
+            ? *rq.previous
+            : restingPlan(rq.robot->path, rq.robot->id, rq.step, rq.settings->dt,
+                          rq.settings->horizon, rq.start.u, rq.start.s, rq.robot->limits.a_min);
+    fallback.fallback = true;
+    stats.path = SolvePath::kFallback;
+    stats.wall_ms = msSince(t0);
+    fallback.stats = stats;
+    return fallback;
+  }
+
+  PlannerOptions options;
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+  Geometry geo;
+  NlpSpec spec;
+  std::size_t base_distances = 0;
+  std::vector<int> distance_index;  // [n * H + k - 1] -> safety row at instant k, or -1
+};
+
+RobotSolver::RobotSolver(const PlannerOptions& options) : impl_(new Impl(options)) {}
+RobotSolver::~RobotSolver() = default;
+
+RobotPlan RobotSolver::solve(const PlanRequest& request) { return impl_->solve(request); }
+
+std::string RobotSolver::checkDerivatives(const PlanRequest& rq) {
+  Impl& im = *impl_;
+  im.buildGeometry(rq);
+  im.buildBase(rq);
+  const Links links = im.chooseLinks(rq, im.mustLinks(rq), nullptr);
+  im.clearLinks();
+  im.addLinks(rq, links);
+  // A fresh application so the checker's options do not leak into real solves.
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  const std::string log = "/tmp/mvpc_derivative_check_" + std::to_string(::getpid()) + ".txt";
+  app->Options()->SetStringValue("derivative_test", "second-order");
+  app->Options()->SetNumericValue("derivative_test_tol", 1e-5);
+  app->Options()->SetNumericValue("derivative_test_perturbation", 1e-7);
+  app->Options()->SetIntegerValue("max_iter", 0);
+  app->Options()->SetIntegerValue("print_level", 0);
+  app->Options()->SetStringValue("output_file", log);
+  app->Options()->SetIntegerValue("file_print_level", 4);
+  app->Options()->SetStringValue("sb", "yes");
+  app->Initialize();
+  Ipopt::SmartPtr<SpeedProfileNlp> nlp = new SpeedProfileNlp(im.spec);
+  app->OptimizeTNLP(GetRawPtr(nlp));
+  app = nullptr;  // closes the output file
+  std::ifstream in(log);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::remove(log.c_str());
+  return text.str();
+}
+
+// ---- the sequential round ---------------------------------------------------------
+
+SequentialPlanner::SequentialPlanner(const scenario::Scenario& scenario,
+                                     const PlannerOptions& options)
+    : scenario_(scenario), options_(options), solver_(options) {
+  for (const scenario::Robot& r : scenario_.robots) {
+    caps_.emplace(r.id, TurnRateCap(r.path, r.limits, scenario_.planner.dt));
+  }
+}
+
+bool SequentialPlanner::atGoal(int robot_id, const RobotState& state) const {
+  const scenario::Robot& r = scenario_.robot(robot_id);
+  return !r.loop && state.u >= r.path.length() - options_.arrival_tolerance &&
+         state.s <= options_.arrival_tolerance;
+}
+
+std::vector<int> SequentialPlanner::decisionOrder(long step) const {
+  const scenario::DecisionOrder& order = scenario_.planner.order;
+  if (!order.random) return order.ids;
+  std::vector<int> ids = scenario_.robotIds();
+  std::mt19937 rng(order.seed * 1000003u + static_cast<unsigned>(step));
+  std::shuffle(ids.begin(), ids.end(), rng);
+  return ids;
+}
+
+std::map<int, RobotPlan> SequentialPlanner::solveRound(long step,
+                                                       const std::map<int, RobotState>& start,
+                                                       const std::vector<int>& order,
+                                                       int* fallbacks) {
+  const scenario::PlannerSettings& settings = scenario_.planner;
+  const int h = settings.horizon;
+  // Every robot's previous plan shifted to this step (or at rest where there is none).
+  std::map<int, RobotPlan> previous;
+  for (const scenario::Robot& r : scenario_.robots) {
+    const RobotState& s = start.at(r.id);
+    const auto it = plans_.find(r.id);
+    if (it != plans_.end() && it->second.step == step - 1) {
+      previous.emplace(r.id, shifted(r.path, it->second));
+    } else {
+      previous.emplace(r.id, restingPlan(r.path, r.id, step, settings.dt, h, s.u, s.s,
+                                         r.limits.a_min));
+    }
+  }
+  std::map<int, RobotPlan> fresh;
+  *fallbacks = 0;
+  for (int id : order) {
+    const scenario::Robot& r = scenario_.robot(id);
+    const RobotState& s = start.at(id);
+    if (atGoal(id, s)) {
+      RobotPlan hold = restingPlan(r.path, id, step, settings.dt, h, r.path.length(), 0.0,
+                                   r.limits.a_min);
+      hold.fallback = false;
+      fresh.emplace(id, hold);
+      continue;
+    }
+    PlanRequest rq;
+    rq.robot = &r;
+    rq.cap = &caps_.at(id);
+    rq.settings = &settings;
+    rq.step = step;
+    rq.start = s;
+    const auto prev = plans_.find(id);
+    rq.previous = prev != plans_.end() && prev->second.step == step - 1 ? &previous.at(id) : nullptr;
+    for (const scenario::Robot& other : scenario_.robots) {
+      if (other.id == id) continue;
+      Neighbour nb;
+      nb.robot = &other;
+      const auto done = fresh.find(other.id);
+      if (done != fresh.end()) {
+        nb.plan = &done->second;
+        nb.counts_on_me.assign(h, 0);
+        for (int k = 0; k < h; ++k) {
+          const auto& l = done->second.links[k];
+          nb.counts_on_me[k] = std::find(l.begin(), l.end(), id) != l.end();
+        }
+      } else {
+        nb.plan = &previous.at(other.id);
+      }
+      rq.others.push_back(std::move(nb));
+    }
+    RobotPlan plan = solver_.solve(rq);
+    if (plan.fallback) ++*fallbacks;
+    plan.step = step;
+    fresh.emplace(id, std::move(plan));
+  }
+  return fresh;
+}
+
+RoundReport SequentialPlanner::plan(long step, const std::map<int, RobotState>& start) {
+  const Clock::time_point t0 = Clock::now();
+  RoundReport report;
+  report.step = step;
+  report.order = decisionOrder(step);
+  int fallbacks = 0;
+  std::map<int, RobotPlan> round = solveRound(step, start, report.order, &fallbacks);
+  // The decision order can make a later robot's problem infeasible (seed): retry once
+  // with the robots that fell back moved to the front.
+  if (fallbacks > 0 && options_.reorder_on_fallback) {
+    std::vector<int> reordered;
+    for (int id : report.order) {
+      if (round.at(id).fallback && round.at(id).stats.path == SolvePath::kFallback) reordered.push_back(id);
+    }
+    for (int id : report.order) {
+      if (std::find(reordered.begin(), reordered.end(), id) == reordered.end()) reordered.push_back(id);
+    }
+    if (reordered != report.order) {
+      report.retried = true;
+      int retry_fallbacks = 0;
+      std::map<int, RobotPlan> retry = solveRound(step, start, reordered, &retry_fallbacks);
+      if (retry_fallbacks < fallbacks) {
+        report.retry_helped = true;
+        report.order = reordered;
+        round = std::move(retry);
+        fallbacks = retry_fallbacks;
+      }
+    }
+  }
+  report.fallbacks = fallbacks;
+  plans_ = std::move(round);
+  report.wall_ms = msSince(t0);
+  return report;
+}
+
+}  // namespace mvpc::planner

@@ -1,0 +1,236 @@
+// plan_scenario SCENARIO.yaml [--n-conn K] [--order 3,1,2,...] [--csv FILE] [--json FILE]
+//               [--max-steps N] [--quiet]
+// Runs the whole scenario offline (every robot executes its first planned step exactly)
+// until every robot is at its goal or the step limit; prints a line per RH step and a
+// summary audited from the executed motion (>= 10 sub-samples per step).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "mvpc_testbed/eval/audit.h"
+#include "mvpc_testbed/planner/offline_run.h"
+#include "mvpc_testbed/scenario/scenario_loader.h"
+
+using namespace mvpc;
+
+namespace {
+
+void usage(std::ostream& out) {
+  out << "usage: plan_scenario SCENARIO.yaml [--n-conn K] [--order ID,ID,...] [--csv FILE]\n"
+         "                     [--json FILE] [--max-steps N] [--quiet]\n"
+         "Solves the scenario offline with the receding-horizon planner and audits the run.\n";
+}
+
+bool parseLong(const std::string& text, long* value) {
+  char* end = nullptr;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0') return false;
+  *value = v;
+  return true;
+}
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double pos = p * (v.size() - 1);
+  const std::size_t lo = static_cast<std::size_t>(std::floor(pos));
+  const std::size_t hi = std::min(v.size() - 1, lo + 1);
+  return v[lo] + (pos - lo) * (v[hi] - v[lo]);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string scenario_path, csv_path, json_path, order_text;
+  long n_conn = -1, max_steps = 1000;
+  bool quiet = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--help" || arg == "-h") {
+      usage(std::cout);
+      return 0;
+    }
+    if (arg == "--quiet") {
+      quiet = true;
+      continue;
+    }
+    if (arg.rfind("--", 0) == 0) {
+      if (i + 1 >= argc) {
+        std::cerr << "error: " << arg << " needs a value\n";
+        return 2;
+      }
+      const std::string value = argv[++i];
+      if (arg == "--n-conn" || arg == "--max-steps") {
+        long v = 0;
+        if (!parseLong(value, &v) || v < 0) {
+          std::cerr << "error: " << arg << " expects a non-negative integer, got '" << value << "'\n";
+          return 2;
+        }
+        (arg == "--n-conn" ? n_conn : max_steps) = v;
+      } else if (arg == "--order") {
+        order_text = value;
+      } else if (arg == "--csv") {
+        csv_path = value;
+      } else if (arg == "--json") {
+        json_path = value;
+      } else {
+        std::cerr << "error: unknown option " << arg << "\n";
+        usage(std::cerr);
+        return 2;
+      }
+      continue;
+    }
+    if (!scenario_path.empty()) {
+      std::cerr << "error: more than one scenario given ('" << arg << "')\n";
+      return 2;
+    }
+    scenario_path = arg;
+  }
+  if (scenario_path.empty()) {
+    usage(std::cerr);
+    return 2;
+  }
+
+  scenario::Scenario sc;
+  try {
+    sc = scenario::loadScenario(scenario_path);
+  } catch (const scenario::ScenarioError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+  for (const std::string& w : sc.warnings) std::cerr << "warning: " << w << "\n";
+  if (n_conn >= 0) {
+    if (n_conn > static_cast<long>(sc.robots.size()) - 1) {
+      std::cerr << "error: --n-conn " << n_conn << " exceeds the number of other robots ("
+                << sc.robots.size() - 1 << ")\n";
+      return 2;
+    }
+    sc.planner.n_conn = static_cast<int>(n_conn);
+  }
+  if (!order_text.empty()) {
+    std::vector<int> ids;
+    std::stringstream in(order_text);
+    std::string item;
+    while (std::getline(in, item, ',')) {
+      long id = 0;
+      if (!parseLong(item, &id) || !sc.hasRobot(static_cast<int>(id))) {
+        std::cerr << "error: --order: '" << item << "' is not a robot id of the scenario\n";
+        return 2;
+      }
+      ids.push_back(static_cast<int>(id));
+    }
+    const std::set<int> unique(ids.begin(), ids.end());
+    if (unique.size() != ids.size() || ids.size() != sc.robots.size()) {
+      std::cerr << "error: --order must list every robot id exactly once\n";
+      return 2;
+    }
+    sc.planner.order.random = false;
+    sc.planner.order.ids = ids;
+  }
+
+  planner::PlannerOptions options;
+  if (!quiet) {
+    std::printf("%-5s %7s %9s %5s  %s\n", "step", "time_s", "round_ms", "fb", "robots (id:u/s path)");
+  }
+  const planner::OfflineRun run = planner::runOffline(
+      sc, options, max_steps,
+      [&](const planner::RoundReport& r, const planner::SequentialPlanner& p) {
+        if (quiet) return;
+        std::printf("%-5ld %7.1f %9.2f %5d ", r.step, r.step * sc.planner.dt, r.wall_ms, r.fallbacks);
+        for (const auto& robot : sc.robots) {
+          const planner::RobotPlan& plan = p.plan(robot.id);
+          std::printf(" %d:%.2f/%.2f%s", robot.id, plan.start_u, plan.start_s,
+                      plan.fallback ? "F" : plan.stats.path == planner::SolvePath::kBranchAndBound ? "B" : "");
+        }
+        std::printf("%s\n", r.retried ? (r.retry_helped ? "  (re-ordered: helped)" : "  (re-ordered: no help)") : "");
+      });
+
+  std::vector<eval::ExecutedTrajectory> executed;
+  for (std::size_t i = 0; i < run.robot_ids.size(); ++i) {
+    executed.push_back({run.robot_ids[i], run.u[i], run.s[i]});
+  }
+  const eval::AuditResult a = eval::audit(sc, executed);
+  std::vector<double> solve_ms;
+  int fallbacks = 0, bb = 0;
+  for (const planner::OfflineStep& row : run.rows) {
+    if (row.stats.path == planner::SolvePath::kAtGoal) continue;
+    solve_ms.push_back(row.stats.wall_ms);
+    fallbacks += row.fallback ? 1 : 0;
+    bb += row.stats.path == planner::SolvePath::kBranchAndBound ? 1 : 0;
+  }
+  int retries = 0, helped = 0;
+  for (const auto& r : run.rounds) {
+    retries += r.retried;
+    helped += r.retry_helped;
+  }
+
+  std::printf("\nscenario %s: %zu robots, n_conn %d, d_safe %.3g m, eta_d %.3f m, dt %.3g s, H %d\n",
+              sc.name.c_str(), sc.robots.size(), sc.planner.n_conn, sc.planner.d_safe,
+              sc.planner.eta_d, sc.planner.dt, sc.planner.horizon);
+  if (a.completion_time >= 0.0) {
+    std::printf("completion time %.1f s (%ld steps)\n", a.completion_time, run.steps);
+  } else {
+    std::printf("NOT COMPLETE after %ld steps\n", run.steps);
+  }
+  std::printf("arrival:");
+  for (const auto& r : sc.robots) {
+    const auto it = a.arrival_time.find(r.id);
+    if (it != a.arrival_time.end()) {
+      std::printf(" %d:%.0fs", r.id, it->second);
+    } else {
+      std::printf(" %d:-", r.id);
+    }
+  }
+  std::printf("\nmin pair distance %.4f m (robots %d-%d at %.1f s; d_safe %.3g)\n", a.min_pair_distance,
+              a.closest_a, a.closest_b, a.closest_time, sc.planner.d_safe);
+  std::printf("safety violations %d, connectivity violations %d (robot-steps)\n", a.safety_violations,
+              a.connectivity_violations);
+  std::printf("fallbacks %d, branch-and-bound solves %d, re-ordered rounds %d (helped %d)\n",
+              fallbacks, bb, retries, helped);
+  std::printf("solve ms: median %.2f  p99 %.2f  max %.2f  (%zu robot solves)\n",
+              percentile(solve_ms, 0.5), percentile(solve_ms, 0.99),
+              solve_ms.empty() ? 0.0 : *std::max_element(solve_ms.begin(), solve_ms.end()),
+              solve_ms.size());
+
+  if (!csv_path.empty()) {
+    std::ofstream csv(csv_path);
+    csv << "step,time,robot,u,x,y,speed,fallback,solve_ms\n";
+    for (const planner::OfflineStep& row : run.rows) {
+      csv << row.step << ',' << row.time << ',' << row.robot << ',' << row.u << ','
+          << row.position.x() << ',' << row.position.y() << ',' << row.s << ','
+          << (row.fallback ? 1 : 0) << ',' << row.stats.wall_ms << '\n';
+    }
+    if (!csv) {
+      std::cerr << "error: cannot write " << csv_path << "\n";
+      return 1;
+    }
+  }
+  if (!json_path.empty()) {
+    std::ofstream js(json_path);
+    js << "{\n  \"scenario\": \"" << sc.name << "\",\n  \"n_conn\": " << sc.planner.n_conn
+       << ",\n  \"completion_time\": ";
+    if (a.completion_time >= 0.0) js << a.completion_time; else js << "null";
+    js << ",\n  \"arrival_times\": {";
+    bool first = true;
+    for (const auto& [id, t] : a.arrival_time) {
+      js << (first ? "" : ", ") << '"' << id << "\": " << t;
+      first = false;
+    }
+    js << "},\n  \"min_pair_distance\": " << a.min_pair_distance
+       << ",\n  \"connectivity_violations\": " << a.connectivity_violations
+       << ",\n  \"safety_violations\": " << a.safety_violations << ",\n  \"fallbacks\": " << fallbacks
+       << ",\n  \"solve_ms\": {\"median\": " << percentile(solve_ms, 0.5)
+       << ", \"p99\": " << percentile(solve_ms, 0.99) << ", \"max\": "
+       << (solve_ms.empty() ? 0.0 : *std::max_element(solve_ms.begin(), solve_ms.end())) << "}\n}\n";
+    if (!js) {
+      std::cerr << "error: cannot write " << json_path << "\n";
+      return 1;
+    }
+  }
+  return a.completion_time >= 0.0 ? 0 : 3;
+}
