@@ -2,8 +2,8 @@
 # experiments. The reference for the scenario format: every field is shown, with units.
 #
 # Start and goal rows are 0.75 m apart so each robot begins and ends with >= 2 others
-# within the ~2.07 m radio range (n_conn up to 2 is feasible); paths cross near the
-# centre, so d_safe binds; robot 3 is faster and would run ahead, so connectivity binds.
+# within the ~2.07 m radio range (n_conn up to 2 is feasible); paths cross in the middle
+# band, so d_safe binds; robot 3 is faster and would run ahead, so connectivity binds.
 name: five_robots
 
 arena:
@@ -40,20 +40,22 @@ planner:
     outage_threshold: 0.05
 
 robots:
+  # Each path leaves its start and enters its goal straight (0.7 m along y), so a robot
+  # resting at a start or goal never blocks another's path; they cross in between.
   - id: 1
     tag: {id: 0, size: 0.12, height: 0.15, x: 0.0, y: 0.0, yaw: 0.0}  # m, m, m, m, rad
-    waypoints: [[0.75, 0.5], [1.2, 2.0], [3.0, 3.0], [3.75, 4.0]]    # m, arena frame
+    waypoints: [[0.75, 0.5], [0.75, 1.2], [1.875, 2.25], [3.0, 3.3], [3.0, 4.0]]  # m, arena
     start_speed: 0.0   # m/s
   - id: 2
     tag: {id: 1, size: 0.12, height: 0.15}
-    waypoints: [[1.5, 0.5], [2.6, 1.6], [2.4, 3.2], [3.0, 4.0]]
+    waypoints: [[1.5, 0.5], [1.5, 1.2], [1.125, 2.25], [0.75, 3.3], [0.75, 4.0]]
   - id: 3
     tag: {id: 2, size: 0.12, height: 0.15}
     limits: {s_max: 0.25}   # a faster robot
-    waypoints: [[2.25, 0.5], [1.6, 1.8], [2.9, 2.6], [2.25, 4.0]]
+    waypoints: [[2.25, 0.5], [2.25, 1.2], [2.7, 2.25], [2.25, 3.3], [2.25, 4.0]]
   - id: 4
     tag: {id: 3, size: 0.12, height: 0.15}
-    waypoints: [[3.0, 0.5], [2.0, 1.5], [1.9, 3.0], [1.5, 4.0]]
+    waypoints: [[3.0, 0.5], [3.0, 1.2], [3.375, 2.25], [3.75, 3.3], [3.75, 4.0]]
   - id: 5
     tag: {id: 4, size: 0.12, height: 0.15}
-    waypoints: [[3.75, 0.5], [3.3, 2.0], [1.5, 3.0], [0.75, 4.0]]
+    waypoints: [[3.75, 0.5], [3.75, 1.2], [2.625, 2.25], [1.5, 3.3], [1.5, 4.0]]
