@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <fstream>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <set>
 #include <sstream>
@@ -36,6 +37,61 @@ double effectiveSafeDistance(double d_safe, double s_max_a, double s_max_b, doub
 using Links = std::vector<std::vector<int>>;
 
 }  // namespace
+
+std::vector<ConflictZone> conflictZones(const scenario::Robot& robot,
+                                        const scenario::Robot& other, double distance) {
+  std::vector<ConflictZone> zones;
+  // Cheap reject: bounding boxes of the waypoints' spline cannot be trusted exactly
+  // (splines overshoot), so sample both paths.
+  const double step = 0.02;
+  const auto samples = [step](const path::SplinePath& p) {
+    std::vector<Eigen::Vector2d> pts;
+    const int n = std::max(1, static_cast<int>(std::ceil(p.length() / step)));
+    for (int k = 0; k <= n; ++k) pts.push_back(p.position(p.length() * k / n));
+    return pts;
+  };
+  const std::vector<Eigen::Vector2d> mine = samples(robot.path), theirs = samples(other.path);
+  const auto nearest = [](const Eigen::Vector2d& q, const std::vector<Eigen::Vector2d>& pts,
+                          double* best) {
+    int arg = 0;
+    *best = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+      const double d = (pts[k] - q).squaredNorm();
+      if (d < *best) {
+        *best = d;
+        arg = static_cast<int>(k);
+      }
+    }
+    *best = std::sqrt(*best);
+    return arg;
+  };
+  // The other's path stretch near this one: where it ends, the other has passed.
+  double other_until = -1.0;
+  for (std::size_t k = 0; k < theirs.size(); ++k) {
+    double d = 0.0;
+    nearest(theirs[k], mine, &d);
+    if (d < distance) other_until = other.path.length() * k / (theirs.size() - 1);
+  }
+  if (other_until < 0.0) return zones;
+  const double mine_step = robot.path.length() / (mine.size() - 1);
+  for (std::size_t k = 0; k < mine.size(); ++k) {
+    double d = 0.0;
+    nearest(mine[k], theirs, &d);
+    if (d >= distance) continue;
+    const double u = mine_step * k;
+    if (!zones.empty() && u - zones.back().to <= 1.5 * mine_step) {
+      zones.back().to = u;
+    } else {
+      zones.push_back({other.id, u, u, other_until + step});
+    }
+  }
+  // Widen by a sample each side: the true boundary lies between samples.
+  for (ConflictZone& z : zones) {
+    z.from = std::max(0.0, z.from - mine_step);
+    z.to = std::min(robot.path.length(), z.to + mine_step);
+  }
+  return zones;
+}
 
 struct RobotSolver::Impl {
   explicit Impl(const PlannerOptions& o) : options(o), app(IpoptApplicationFactory()) {
@@ -195,6 +251,8 @@ struct RobotSolver::Impl {
 
   // Restores the spec to its state after buildBase.
   void clearLinks() {
+    spec.terminal_lo = -kInfinity;
+    spec.terminal_hi = kInfinity;
     spec.distances.resize(base_distances);
     for (DistanceConstraint& c : spec.distances) c.hi = kInfinity;
     spec.cardinalities.clear();
@@ -300,11 +358,50 @@ struct RobotSolver::Impl {
     return true;
   }
 
+  // Intervals of u where the plan may come to rest, best (farthest) first: the gaps
+  // between the active conflict zones ahead, within reach; last, no restriction (so a
+  // robot already caught inside a zone still gets a plan rather than none).
+  std::vector<std::pair<double, double>> restingGaps(const PlanRequest& rq) const {
+    std::vector<std::pair<double, double>> gaps;
+    if (rq.zones == nullptr || rq.robot->loop) {
+      gaps.emplace_back(-kInfinity, kInfinity);
+      return gaps;
+    }
+    std::vector<std::pair<double, double>> blocked;
+    for (const ConflictZone& z : *rq.zones) {
+      for (const Neighbour& nb : rq.others) {
+        if (nb.robot->id == z.other && nb.plan->start_u < z.other_until) blocked.emplace_back(z.from, z.to);
+      }
+    }
+    std::sort(blocked.begin(), blocked.end());
+    const double lo = rq.start.u, hi = rq.start.u + geo.reach.back();
+    double free_from = -kInfinity;
+    std::vector<std::pair<double, double>> ahead;
+    for (const auto& [from, to] : blocked) {
+      if (from > free_from) ahead.emplace_back(free_from, from);
+      free_from = std::max(free_from, to);
+    }
+    ahead.emplace_back(free_from, kInfinity);
+    for (auto it = ahead.rbegin(); it != ahead.rend(); ++it) {
+      if (it->second < lo || it->first > hi) continue;  // out of reach
+      gaps.push_back(*it);
+    }
+    gaps.emplace_back(-kInfinity, kInfinity);
+    return gaps;
+  }
+
   bool solveWithLinks(const PlanRequest& rq, const Links& links, Clock::time_point deadline,
                       SolveStats* stats, NlpResult* out) {
     clearLinks();
     addLinks(rq, links);
-    return runNlp(deadline, stats, out);
+    const std::vector<double> warm = spec.start;
+    for (const auto& [from, to] : restingGaps(rq)) {
+      spec.terminal_lo = from;
+      spec.terminal_hi = to;
+      spec.start = warm;
+      if (runNlp(deadline, stats, out)) return true;
+    }
+    return false;
   }
 
   // NLP-based branch-and-bound over relaxed C_j(k) (4.14-4.16) for the steps whose
@@ -527,6 +624,14 @@ SequentialPlanner::SequentialPlanner(const scenario::Scenario& scenario,
     : scenario_(scenario), options_(options), solver_(options) {
   for (const scenario::Robot& r : scenario_.robots) {
     caps_.emplace(r.id, TurnRateCap(r.path, r.limits, scenario_.planner.dt));
+    std::vector<ConflictZone>& zones = zones_[r.id];
+    for (const scenario::Robot& other : scenario_.robots) {
+      if (other.id == r.id) continue;
+      const double d = effectiveSafeDistance(scenario_.planner.d_safe, r.limits.s_max,
+                                             other.limits.s_max, scenario_.planner.dt,
+                                             options_.safety_subsamples);
+      for (const ConflictZone& z : conflictZones(r, other, d + 0.02)) zones.push_back(z);
+    }
   }
 }
 
@@ -581,6 +686,7 @@ std::map<int, RobotPlan> SequentialPlanner::solveRound(long step,
     rq.settings = &settings;
     rq.step = step;
     rq.start = s;
+    rq.zones = &zones_.at(id);
     const auto prev = plans_.find(id);
     rq.previous = prev != plans_.end() && prev->second.step == step - 1 ? &previous.at(id) : nullptr;
     for (const scenario::Robot& other : scenario_.robots) {

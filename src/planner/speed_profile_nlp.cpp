@@ -88,6 +88,12 @@ bool SpeedProfileNlp::get_bounds_info(Index, Number* x_l, Number* x_u, Index, Nu
     g_l[progressRow(k)] = -kInfinity;
     g_u[progressRow(k)] = spec_.u_max - spec_.step_arcs[k].c0;
   }
+  if (progress_rows_ > 0) {
+    const int last = progress_rows_ - 1;
+    const double c0 = spec_.step_arcs[last].c0;
+    if (spec_.terminal_lo > -kInfinity) g_l[progressRow(last)] = spec_.terminal_lo - c0;
+    g_u[progressRow(last)] = std::min(spec_.u_max, spec_.terminal_hi) - c0;
+  }
   for (int i = 1; i <= cap_rows_; ++i) {
     g_l[capRow(i)] = -kInfinity;
     g_u[capRow(i)] = 0.0;

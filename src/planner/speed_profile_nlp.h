@@ -51,6 +51,8 @@ struct NlpSpec {
   double s_max = 0.0;
   double a_min = 0.0, a_max = 0.0;
   double u_max = kInfinity;          // path length for an open path
+  // Where the plan may come to rest: terminal_lo <= u(H) <= terminal_hi (open paths).
+  double terminal_lo = -kInfinity, terminal_hi = kInfinity;
   bool end_at_rest = true;
   std::vector<AffineArc> step_arcs;  // u(k), k = 1..H (objective, progress, turn cap)
   std::vector<AffineArc> samples;    // positions the distance constraints use

@@ -33,6 +33,20 @@ struct RobotState {
   double s = 0.0;  // m/s
 };
 
+// A stretch [from, to] of a robot's path within the (effective) safety distance of
+// another robot's path. A robot resting there would block the other for good, so plans
+// come to rest outside the zones of robots that still have to pass (DESIGN.md: "a plan
+// must always leave the robot a safe state"; this also keeps the round free of deadlock).
+struct ConflictZone {
+  int other = -1;
+  double from = 0.0, to = 0.0;  // m along this robot's path
+  double other_until = 0.0;     // m along the other's path: past this, it has passed
+};
+
+// Zones of `robot`'s path against `other`'s (sampled every 2 cm).
+std::vector<ConflictZone> conflictZones(const scenario::Robot& robot,
+                                        const scenario::Robot& other, double distance);
+
 // What one robot in the order sees of another.
 struct Neighbour {
   const scenario::Robot* robot = nullptr;
@@ -49,6 +63,7 @@ struct PlanRequest {
   RobotState start;
   const RobotPlan* previous = nullptr;  // own previous plan shifted to this step, if any
   std::vector<Neighbour> others;
+  const std::vector<ConflictZone>* zones = nullptr;  // of this robot's path; may be null
 };
 
 // Solves one robot's problem. Owns its Ipopt application and buffers (reused across
@@ -103,6 +118,7 @@ class SequentialPlanner {
   const scenario::Scenario& scenario_;
   PlannerOptions options_;
   std::map<int, TurnRateCap> caps_;
+  std::map<int, std::vector<ConflictZone>> zones_;
   std::map<int, RobotPlan> plans_;
   RobotSolver solver_;
 };
