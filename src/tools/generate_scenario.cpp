@@ -6,6 +6,7 @@
 #include <iostream>
 #include <string>
 
+#include "cli.h"
 #include "mvpc_testbed/scenario/scenario_generator.h"
 #include "mvpc_testbed/scenario/scenario_loader.h"
 
@@ -18,13 +19,6 @@ void usage(std::ostream& out) {
          "Writes a valid N-robot scenario (1 <= N <= 100) to FILE or standard output.\n";
 }
 
-bool parseInt(const std::string& text, int* value) {
-  char* end = nullptr;
-  const long v = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0') return false;
-  *value = static_cast<int>(v);
-  return true;
-}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -47,18 +41,19 @@ int main(int argc, char** argv) {
       return 2;
     }
     const std::string value = argv[++i];
-    int number = 0;
+    long number = 0;
     if (arg == "--out") {
       out = value;
     } else if (arg == "--robots" || arg == "--seed" || arg == "--horizon" || arg == "--n-conn") {
-      if (!parseInt(value, &number)) {
+      if (!mvpc::tools::parseLong(value, &number)) {
         std::cerr << "error: " << arg << " expects an integer, got '" << value << "'\n";
         return 2;
       }
-      if (arg == "--robots") g.robots = number, have_robots = true;
-      if (arg == "--seed") g.seed = static_cast<unsigned>(number);
-      if (arg == "--horizon") g.horizon = number;
-      if (arg == "--n-conn") g.n_conn = number;
+      const int v = static_cast<int>(number);
+      if (arg == "--robots") g.robots = v, have_robots = true;
+      if (arg == "--seed") g.seed = static_cast<unsigned>(v);
+      if (arg == "--horizon") g.horizon = v;
+      if (arg == "--n-conn") g.n_conn = v;
     } else {
       std::cerr << "error: unknown option " << arg << "\n";
       usage(std::cerr);

@@ -12,11 +12,13 @@
 #include <sstream>
 #include <string>
 
+#include "cli.h"
 #include "mvpc_testbed/eval/audit.h"
 #include "mvpc_testbed/planner/offline_run.h"
 #include "mvpc_testbed/scenario/scenario_loader.h"
 
 using namespace mvpc;
+using mvpc::tools::parseLong;
 
 namespace {
 
@@ -24,14 +26,6 @@ void usage(std::ostream& out) {
   out << "usage: plan_scenario SCENARIO.yaml [--n-conn K] [--order ID,ID,...] [--csv FILE]\n"
          "                     [--json FILE] [--max-steps N] [--quiet]\n"
          "Solves the scenario offline with the receding-horizon planner and audits the run.\n";
-}
-
-bool parseLong(const std::string& text, long* value) {
-  char* end = nullptr;
-  const long v = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0') return false;
-  *value = v;
-  return true;
 }
 
 double percentile(std::vector<double> v, double p) {
