@@ -118,7 +118,10 @@ bool SpeedProfileNlp::get_starting_point(Index n, bool, Number* x, bool, Number*
   return true;
 }
 
-bool SpeedProfileNlp::eval_f(Index, const Number* x, bool, Number& obj_value) {
+// Ipopt's new_x == false means "same x as the last call to any eval": every eval keeps
+// the sample cache current, or a later eval_g(new_x = false) would read a stale one.
+bool SpeedProfileNlp::eval_f(Index, const Number* x, bool new_x, Number& obj_value) {
+  if (new_x) updateSamples(x);
   // sum_k (U - u(k)); the constant U H does not change the minimiser but keeps the
   // reported value the seed's "distance to goal".
   double f = 0.0;
@@ -128,7 +131,8 @@ bool SpeedProfileNlp::eval_f(Index, const Number* x, bool, Number& obj_value) {
   return true;
 }
 
-bool SpeedProfileNlp::eval_grad_f(Index, const Number*, bool, Number* grad_f) {
+bool SpeedProfileNlp::eval_grad_f(Index, const Number* x, bool new_x, Number* grad_f) {
+  if (new_x) updateSamples(x);
   for (int i = 0; i < n_; ++i) grad_f[i] = i < spec_.horizon ? objective_gradient_[i] : 0.0;
   return true;
 }
