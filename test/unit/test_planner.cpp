@@ -166,31 +166,22 @@ TEST(RobotPlan, StateAtMidStep) {
   plan.dt = 1.0;
   plan.speeds = {0.1, 0.2, 0.2, 0.0};
   planner::integrate(line, &plan);
-  double u = -1, s = -1;
-  // tau = 1.5: u0 = .05, s0 = .1, s1 = .2 -> .05 + .1 * .5 + (.1 / 2) .25 = .1125, s = .15
-  plan.stateAt(1.5, &u, &s);
-  EXPECT_NEAR(u, 0.1125, 1e-12);
-  EXPECT_NEAR(s, 0.15, 1e-12);
-  // tau = 3.25: u0 = .4, s0 = .2, s1 = 0 -> .4 + .05 - (.2 / 2) .0625 = .44375, s = .15
-  plan.stateAt(3.25, &u, &s);
-  EXPECT_NEAR(u, 0.44375, 1e-12);
-  EXPECT_NEAR(s, 0.15, 1e-12);
-  // tau = 0.4 in the first step from the start state (0, 0): .1 / 2 * .16 = .008
-  plan.stateAt(0.4, &u, &s);
-  EXPECT_NEAR(u, 0.008, 1e-12);
-  EXPECT_NEAR(s, 0.04, 1e-12);
-  // Step instants give the integrated arc lengths; beyond H dt the plan rests at its end.
-  plan.stateAt(2.0, &u, &s);
-  EXPECT_NEAR(u, 0.20, 1e-12);
-  EXPECT_NEAR(s, 0.20, 1e-12);
-  plan.stateAt(0.0, &u, &s);
-  EXPECT_NEAR(u, 0.0, 1e-12);
-  EXPECT_NEAR(s, 0.0, 1e-12);
-  plan.stateAt(7.0, &u, &s);
-  EXPECT_NEAR(u, 0.50, 1e-12);
-  EXPECT_NEAR(s, 0.0, 1e-12);
+  // {tau, u, s}, each worked out by hand:
+  //   tau = 1.5: u0 = .05, s0 = .1, s1 = .2 -> .05 + .1 * .5 + (.1 / 2) .25 = .1125, s = .15
+  //   tau = 3.25: u0 = .4, s0 = .2, s1 = 0 -> .4 + .05 - (.2 / 2) .0625 = .44375, s = .15
+  //   tau = 0.4 in the first step from the start state (0, 0): .1 / 2 * .16 = .008
+  //   step instants give the integrated arc lengths; beyond H dt the plan rests at its end.
+  const double cases[][3] = {{1.5, 0.1125, 0.15}, {3.25, 0.44375, 0.15}, {0.4, 0.008, 0.04},
+                             {2.0, 0.20, 0.20},   {0.0, 0.0, 0.0},       {7.0, 0.50, 0.0}};
+  for (const auto& c : cases) {
+    double u = -1, s = -1;
+    plan.stateAt(c[0], &u, &s);
+    EXPECT_NEAR(u, c[1], 1e-12) << "tau = " << c[0];
+    EXPECT_NEAR(s, c[2], 1e-12) << "tau = " << c[0];
+  }
 
   // A plan with a start state and dt = 0.5: u0 + s0 tau + (s1 - s0) / (2 dt) tau^2.
+  double u = -1, s = -1;
   RobotPlan p2;
   p2.dt = 0.5;
   p2.start_u = 0.3;
