@@ -69,6 +69,11 @@ mvpc_tool(describe_scenario mvpc_scenario)
 mvpc_tool(generate_scenario mvpc_scenario)
 mvpc_tool(plan_scenario mvpc_planner mvpc_eval)
 
+# Benchmarks: built with the project, never run as tests.
+add_executable(bench_planner bench/planner.cpp)
+target_link_libraries(bench_planner PRIVATE mvpc_planner mvpc_eval)
+mvpc_strict(bench_planner)
+
 install(TARGETS mvpc_path mvpc_comm mvpc_scenario mvpc_planner mvpc_eval
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})

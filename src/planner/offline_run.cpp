@@ -17,14 +17,13 @@ OfflineRun runOffline(const scenario::Scenario& sc, const PlannerOptions& option
   }
   run.u.resize(sc.robots.size());
   run.s.resize(sc.robots.size());
-  const auto record = [&](long step) {
+  const auto record = [&]() {
     for (std::size_t i = 0; i < sc.robots.size(); ++i) {
       run.u[i].push_back(state[sc.robots[i].id].u);
       run.s[i].push_back(state[sc.robots[i].id].s);
     }
-    (void)step;
   };
-  record(0);
+  record();
   for (long step = 0; step < max_steps; ++step) {
     const bool all_home = std::all_of(sc.robots.begin(), sc.robots.end(), [&](const auto& r) {
       return planner.atGoal(r.id, state[r.id]);
@@ -52,7 +51,7 @@ OfflineRun runOffline(const scenario::Scenario& sc, const PlannerOptions& option
       if (planner.atGoal(r.id, next)) next = {r.path.length(), 0.0};
       state[r.id] = next;
     }
-    record(step + 1);
+    record();
     run.steps = step + 1;
     if (on_round) on_round(report, planner);
   }

@@ -1,5 +1,6 @@
 #include "mvpc_testbed/planner/planner.h"
 
+#include <Eigen/Geometry>
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 #include <algorithm>
@@ -41,8 +42,6 @@ using Links = std::vector<std::vector<int>>;
 std::vector<ConflictZone> conflictZones(const scenario::Robot& robot,
                                         const scenario::Robot& other, double distance) {
   std::vector<ConflictZone> zones;
-  // Cheap reject: bounding boxes of the waypoints' spline cannot be trusted exactly
-  // (splines overshoot), so sample both paths.
   const double step = 0.02;
   const auto samples = [step](const path::SplinePath& p) {
     std::vector<Eigen::Vector2d> pts;
@@ -51,6 +50,13 @@ std::vector<ConflictZone> conflictZones(const scenario::Robot& robot,
     return pts;
   };
   const std::vector<Eigen::Vector2d> mine = samples(robot.path), theirs = samples(other.path);
+  // Paths whose sampled bounding boxes stay `distance` apart have no zone.
+  const auto box = [](const std::vector<Eigen::Vector2d>& pts) {
+    Eigen::AlignedBox2d b;
+    for (const Eigen::Vector2d& p : pts) b.extend(p);
+    return b;
+  };
+  if (box(mine).exteriorDistance(box(theirs)) >= distance) return zones;
   const auto nearest = [](const Eigen::Vector2d& q, const std::vector<Eigen::Vector2d>& pts,
                           double* best) {
     int arg = 0;
@@ -479,16 +485,11 @@ struct RobotSolver::Impl {
         for (std::size_t b = 0; b < binaries.size(); ++b) {
           if (relaxed.x[h + b] > 0.5) links[binaries[b].k - 1].push_back(rq.others[binaries[b].n].robot->id);
         }
+        // (and with the resting rule of solveWithLinks), from the relaxation's speeds.
+        spec.start.assign(relaxed.x.begin(), relaxed.x.begin() + h);
         NlpResult polished;
-        const std::vector<double> warm(relaxed.x.begin(), relaxed.x.begin() + h);
-        spec.start = warm;
-        spec.c_lo.clear();
-        spec.c_hi.clear();
-        spec.cardinalities.clear();
-        spec.distances.resize(base_distances);
-        for (DistanceConstraint& c : spec.distances) c.hi = kInfinity;
-        addLinks(rq, links);
-        if (runNlp(deadline, stats, &polished) && (!found || polished.objective < best->objective)) {
+        if (solveWithLinks(rq, links, deadline, stats, &polished) &&
+            (!found || polished.objective < best->objective)) {
           *best = polished;
           *best_links = links;
           found = true;
