@@ -12,6 +12,7 @@
 #include <limits>
 #include <numeric>
 #include <set>
+#include <tuple>
 #include <sstream>
 #include <unistd.h>
 
@@ -365,8 +366,10 @@ struct RobotSolver::Impl {
   }
 
   // Intervals of u where the plan may come to rest, best (farthest) first: the gaps
-  // between the active conflict zones ahead, within reach; last, no restriction (so a
-  // robot already caught inside a zone still gets a plan rather than none).
+  // between the active conflict zones ahead, within reach. Unrestricted only when the
+  // robot's own shifted previous plan does not rest in a gap either (no previous plan, or
+  // one caught inside a zone): otherwise failing every gap means keeping that plan (4.18),
+  // which never parks the robot where it blocks another.
   std::vector<std::pair<double, double>> restingGaps(const PlanRequest& rq) const {
     std::vector<std::pair<double, double>> gaps;
     if (rq.zones == nullptr || rq.robot->loop) {
@@ -388,11 +391,20 @@ struct RobotSolver::Impl {
       free_from = std::max(free_from, to);
     }
     ahead.emplace_back(free_from, kInfinity);
+    // Ipopt meets the terminal bounds only to within its tolerance: allow for that.
+    constexpr double kSlack = 1e-5;
     for (auto it = ahead.rbegin(); it != ahead.rend(); ++it) {
-      if (it->second < lo || it->first > hi) continue;  // out of reach
+      if (it->second < lo - kSlack || it->first > hi) continue;  // out of reach
       gaps.push_back(*it);
     }
-    gaps.emplace_back(-kInfinity, kInfinity);
+    const auto legal = [&ahead](double u) {
+      return std::any_of(ahead.begin(), ahead.end(), [u](const auto& g) {
+        return u >= g.first - kSlack && u <= g.second + kSlack;
+      });
+    };
+    if (rq.previous == nullptr || !legal(rq.previous->arc_lengths.back())) {
+      gaps.emplace_back(-kInfinity, kInfinity);
+    }
     return gaps;
   }
 
@@ -642,6 +654,35 @@ bool SequentialPlanner::atGoal(int robot_id, const RobotState& state) const {
          state.s <= options_.arrival_tolerance;
 }
 
+RobotPlan SequentialPlanner::holdAtGoal(const scenario::Robot& robot, long step,
+                                        const std::vector<Neighbour>& others) const {
+  const scenario::PlannerSettings& settings = scenario_.planner;
+  const int h = settings.horizon;
+  RobotPlan hold = restingPlan(robot.path, robot.id, step, settings.dt, h, robot.path.length(),
+                               0.0, robot.limits.a_min);
+  hold.fallback = false;
+  // An arrived robot still needs n_conn neighbours. It counts on those that already count
+  // on it, then on robots at rest at their goals, then on the nearest others whose plans
+  // stay in range; the robots it counts on must then keep those links.
+  const Eigen::Vector2d here = robot.path.position(robot.path.length());
+  for (int k = 0; k < h; ++k) {
+    std::vector<std::tuple<int, double, int>> ranked;  // (preference, distance, id)
+    for (const Neighbour& nb : others) {
+      const double d = (nb.plan->points[k] - here).norm();
+      if (d > settings.eta_d) continue;
+      const bool resting = nb.plan->stats.path == SolvePath::kAtGoal;
+      ranked.emplace_back(nb.counts_on_me[k] ? 0 : resting ? 1 : 2, d, nb.robot->id);
+    }
+    std::sort(ranked.begin(), ranked.end());
+    for (const auto& [preference, d, id] : ranked) {
+      if (static_cast<int>(hold.links[k].size()) >= settings.n_conn && preference > 0) break;
+      hold.links[k].push_back(id);
+    }
+    std::sort(hold.links[k].begin(), hold.links[k].end());
+  }
+  return hold;
+}
+
 std::vector<int> SequentialPlanner::decisionOrder(long step) const {
   const scenario::DecisionOrder& order = scenario_.planner.order;
   if (!order.random) return order.ids;
@@ -674,11 +715,25 @@ std::map<int, RobotPlan> SequentialPlanner::solveRound(long step,
   for (int id : order) {
     const scenario::Robot& r = scenario_.robot(id);
     const RobotState& s = start.at(id);
+    // Others as this robot sees them: new plans of robots before it, shifted previous
+    // plans of robots after it. The links the new plans count on must be kept (DESIGN.md);
+    // those of shifted plans are not binding — their robots choose again after this one.
+    std::vector<Neighbour> others;
+    for (const scenario::Robot& other : scenario_.robots) {
+      if (other.id == id) continue;
+      Neighbour nb;
+      nb.robot = &other;
+      const auto done = fresh.find(other.id);
+      nb.plan = done != fresh.end() ? &done->second : &previous.at(other.id);
+      nb.counts_on_me.assign(h, 0);
+      for (int k = 0; done != fresh.end() && k < h && k < nb.plan->horizon(); ++k) {
+        const auto& l = nb.plan->links[k];
+        nb.counts_on_me[k] = std::find(l.begin(), l.end(), id) != l.end();
+      }
+      others.push_back(std::move(nb));
+    }
     if (atGoal(id, s)) {
-      RobotPlan hold = restingPlan(r.path, id, step, settings.dt, h, r.path.length(), 0.0,
-                                   r.limits.a_min);
-      hold.fallback = false;
-      fresh.emplace(id, hold);
+      fresh.emplace(id, holdAtGoal(r, step, others));
       continue;
     }
     PlanRequest rq;
@@ -688,25 +743,9 @@ std::map<int, RobotPlan> SequentialPlanner::solveRound(long step,
     rq.step = step;
     rq.start = s;
     rq.zones = &zones_.at(id);
+    rq.others = std::move(others);
     const auto prev = plans_.find(id);
     rq.previous = prev != plans_.end() && prev->second.step == step - 1 ? &previous.at(id) : nullptr;
-    for (const scenario::Robot& other : scenario_.robots) {
-      if (other.id == id) continue;
-      Neighbour nb;
-      nb.robot = &other;
-      const auto done = fresh.find(other.id);
-      if (done != fresh.end()) {
-        nb.plan = &done->second;
-        nb.counts_on_me.assign(h, 0);
-        for (int k = 0; k < h; ++k) {
-          const auto& l = done->second.links[k];
-          nb.counts_on_me[k] = std::find(l.begin(), l.end(), id) != l.end();
-        }
-      } else {
-        nb.plan = &previous.at(other.id);
-      }
-      rq.others.push_back(std::move(nb));
-    }
     RobotPlan plan = solver_.solve(rq);
     if (plan.fallback) ++*fallbacks;
     plan.step = step;

@@ -51,7 +51,7 @@ std::vector<ConflictZone> conflictZones(const scenario::Robot& robot,
 struct Neighbour {
   const scenario::Robot* robot = nullptr;
   const RobotPlan* plan = nullptr;  // starting at the same instant as the plan being made
-  // counts_on_me[k-1]: the neighbour's new plan relies on this robot at step k.
+  // counts_on_me[k-1]: the neighbour's plan relies on this robot at step k.
   std::vector<char> counts_on_me;
 };
 
@@ -112,6 +112,8 @@ class SequentialPlanner {
   std::vector<int> decisionOrder(long step) const;
 
  private:
+  RobotPlan holdAtGoal(const scenario::Robot& robot, long step,
+                       const std::vector<Neighbour>& others) const;
   std::map<int, RobotPlan> solveRound(long step, const std::map<int, RobotState>& start,
                                       const std::vector<int>& order, int* fallbacks);
 
