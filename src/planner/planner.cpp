@@ -726,7 +726,8 @@ std::map<int, RobotPlan> SequentialPlanner::solveRound(long step,
       const auto done = fresh.find(other.id);
       nb.plan = done != fresh.end() ? &done->second : &previous.at(other.id);
       nb.counts_on_me.assign(h, 0);
-      for (int k = 0; done != fresh.end() && k < h && k < nb.plan->horizon(); ++k) {
+      const bool binding = done != fresh.end() && options_.keep_relied_links;
+      for (int k = 0; binding && k < h && k < nb.plan->horizon(); ++k) {
         const auto& l = nb.plan->links[k];
         nb.counts_on_me[k] = std::find(l.begin(), l.end(), id) != l.end();
       }

@@ -740,3 +740,91 @@ TEST(Audit, LinearSpeedWithinStepsAndArrival) {
   EXPECT_NEAR(eval::arcLengthWithinStep(0.1, 0.2, 0.2, 0.5, 0.25), 0.15, 1e-12);
   EXPECT_NEAR(eval::arcLengthWithinStep(0.2, 0.2, 0.1, 0.5, 0.25), 0.2 + 0.05 - 0.1 * 0.0625, 1e-12);
 }
+
+// ---- connectivity ----------------------------------------------------------------------
+
+namespace {
+
+// Robots on parallel straight lanes y = 1, 2, 3, ... from x = 0.5 to x = 5.5 (5 m each).
+std::string lanesScenario(const std::vector<double>& s_max, int n_conn) {
+  std::ostringstream y;
+  y << "name: lanes\narena: {width: 6.0, height: " << s_max.size() + 1.0 << "}\n"
+    << "limits: {s_min: 0.0, s_max: 0.3, a_min: -0.1, a_max: 0.1, omega_max: 1.0}\n"
+    << "planner: {dt: 1.0, horizon: 10, d_safe: 0.3, eta_d: 1.5, n_conn: " << n_conn << "}\n"
+    << "robots:\n";
+  for (std::size_t i = 0; i < s_max.size(); ++i) {
+    y << "  - id: " << i + 1 << "\n    tag: {id: " << i << "}\n    limits: {s_max: " << s_max[i]
+      << "}\n    waypoints: [[0.5, " << i + 1 << ".0], [5.5, " << i + 1 << ".0]]\n";
+  }
+  return y.str();
+}
+
+struct Outcome {
+  eval::AuditResult audit;
+  int fallbacks = 0;
+  std::vector<double> fast_speeds;  // executed speeds of robot `fast`
+};
+
+Outcome runLanes(const scenario::Scenario& sc, const planner::PlannerOptions& options, int fast) {
+  const planner::OfflineRun run = planner::runOffline(sc, options, 200);
+  Outcome out;
+  out.audit = eval::audit(sc, executed(run));
+  for (const planner::OfflineStep& row : run.rows) out.fallbacks += row.fallback ? 1 : 0;
+  for (std::size_t i = 0; i < run.robot_ids.size(); ++i) {
+    if (run.robot_ids[i] == fast) out.fast_speeds = run.s[i];
+  }
+  return out;
+}
+
+}  // namespace
+
+// Robot 1 (0.3 m/s) shares the arena with robot 2 (0.1 m/s) one lane over, eta_d 1.5 m.
+// Alone, robot 1 finishes its 5 m in about 19 s while robot 2 needs over 50 s, so they
+// drift out of range (> 1.5 m apart once the gap along x exceeds sqrt(1.5^2 - 1) = 1.12 m).
+// With n_conn = 1 the fast robot slows down: zero violations, a different speed profile,
+// and the completion time (set by the slow robot) changes by at most a couple of steps.
+TEST(Connectivity, FastRobotSlowsDownToKeepItsNeighbour) {
+  const planner::PlannerOptions options;
+  const scenario::Scenario free_run = scenario::parseScenario(lanesScenario({0.3, 0.1}, 0), "n0");
+  const scenario::Scenario linked = scenario::parseScenario(lanesScenario({0.3, 0.1}, 1), "n1");
+  const Outcome a = runLanes(free_run, options, 1);
+  const Outcome b = runLanes(linked, options, 1);
+  ASSERT_GE(a.audit.completion_time, 0.0);
+  ASSERT_GE(b.audit.completion_time, 0.0);
+  // Without the constraint the robots do drift apart: audited against eta_d anyway.
+  scenario::Scenario audit_n1 = free_run;
+  audit_n1.planner.n_conn = 1;
+  const planner::OfflineRun unlinked = planner::runOffline(free_run, options, 200);
+  EXPECT_GT(eval::audit(audit_n1, executed(unlinked)).connectivity_violations, 0);
+  // With it: none, and the fast robot arrives much later than its solo time.
+  EXPECT_EQ(b.audit.connectivity_violations, 0);
+  EXPECT_EQ(b.audit.safety_violations, 0);
+  EXPECT_LE(a.audit.arrival_time.at(1), 20.0);
+  EXPECT_GE(b.audit.arrival_time.at(1), 40.0);
+  double largest_difference = 0.0;
+  for (std::size_t k = 0; k < std::min(a.fast_speeds.size(), b.fast_speeds.size()); ++k) {
+    largest_difference = std::max(largest_difference, std::abs(a.fast_speeds[k] - b.fast_speeds[k]));
+  }
+  EXPECT_GT(largest_difference, 0.1);  // m/s: the profiles really differ
+  EXPECT_LE(std::abs(b.audit.completion_time - a.audit.completion_time), 2.0);
+}
+
+// Robot 1 (slow, first in the order) can only ever count on robot 2 (robot 3 is 2 m
+// away, beyond eta_d). Robots 2 and 3 are fast and could keep each other as their one
+// neighbour and run ahead. Robot 2 is later in the order than robot 1, so only the rule
+// that later robots keep the links earlier new plans count on holds it back: with the
+// rule, no violation for anyone; without it robot 1 is stranded, falls back (4.18) and
+// the audit counts violations — yet never a safety violation.
+TEST(Connectivity, LaterRobotKeepsTheLinkAnEarlierPlanCountsOn) {
+  const scenario::Scenario sc = scenario::parseScenario(lanesScenario({0.1, 0.3, 0.3}, 1), "lanes");
+  planner::PlannerOptions options;
+  const Outcome kept = runLanes(sc, options, 2);
+  ASSERT_GE(kept.audit.completion_time, 0.0);
+  EXPECT_EQ(kept.audit.connectivity_violations, 0);
+  EXPECT_EQ(kept.audit.safety_violations, 0);
+  options.keep_relied_links = false;
+  const Outcome dropped = runLanes(sc, options, 2);
+  EXPECT_GT(dropped.audit.connectivity_violations, 0);
+  EXPECT_GT(dropped.fallbacks, 0);
+  EXPECT_EQ(dropped.audit.safety_violations, 0);
+}

@@ -25,6 +25,8 @@ struct PlannerOptions {
   int max_bb_nodes = 40;           // branch-and-bound nodes per robot solve
   bool end_at_rest = true;         // s(t+H) = 0 (DESIGN.md; keep on)
   bool reorder_on_fallback = true; // retry a round with fallen-back robots moved first
+  bool keep_relied_links = true;   // later robots keep links earlier new plans count on
+                                   // (DESIGN.md; off only to show what it prevents)
   double arrival_tolerance = 1e-3; // m and m/s: at the goal and at rest
 };
 
