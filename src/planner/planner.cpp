@@ -109,6 +109,8 @@ struct RobotSolver::Impl {
     opt.SetNumericValue("acceptable_tol", 1e-4);
     opt.SetIntegerValue("max_iter", options.max_iterations);
     opt.SetStringValue("mu_strategy", "adaptive");
+    // Skip the least-squares multiplier estimate (one more factorisation per solve).
+    opt.SetNumericValue("constr_mult_init_max", 0.0);
     opt.SetStringValue("hessian_approximation", "exact");
     opt.SetStringValue("fixed_variable_treatment", "make_parameter");
     // Warm starts come from the previous plan, which is feasible or nearly so: keep the
