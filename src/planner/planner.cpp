@@ -337,13 +337,17 @@ struct RobotSolver::Impl {
 
   // ---- solving --------------------------------------------------------------------
 
-  bool runNlp(Clock::time_point deadline, SolveStats* stats, NlpResult* out) {
+  // max_iterations < 0: the options' limit.
+  bool runNlp(Clock::time_point deadline, SolveStats* stats, NlpResult* out,
+              int max_iterations = -1) {
     const double left = std::chrono::duration<double>(deadline - Clock::now()).count();
     if (left <= 1e-3) {
       stats->failure = "robot time budget used up";
       return false;
     }
     app->Options()->SetNumericValue("max_cpu_time", std::min(options.max_cpu_time, left));
+    app->Options()->SetIntegerValue("max_iter",
+                                    max_iterations < 0 ? options.max_iterations : max_iterations);
     Ipopt::SmartPtr<SpeedProfileNlp> nlp = new SpeedProfileNlp(spec);
     const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(GetRawPtr(nlp));
     ++stats->nlp_solves;
@@ -415,11 +419,15 @@ struct RobotSolver::Impl {
     clearLinks();
     addLinks(rq, links);
     const std::vector<double> warm = spec.start;
-    for (const auto& [from, to] : restingGaps(rq)) {
-      spec.terminal_lo = from;
-      spec.terminal_hi = to;
+    const std::vector<std::pair<double, double>> gaps = restingGaps(rq);
+    for (std::size_t g = 0; g < gaps.size(); ++g) {
+      spec.terminal_lo = gaps[g].first;
+      spec.terminal_hi = gaps[g].second;
       spec.start = warm;
-      if (runNlp(deadline, stats, out)) return true;
+      // A farther gap that is reachable converges in a handful of iterations from the
+      // warm start; proving one unreachable can take a hundred. Cap the exploratory ones.
+      const bool last = g + 1 == gaps.size();
+      if (runNlp(deadline, stats, out, last ? -1 : options.exploratory_iterations)) return true;
     }
     return false;
   }

@@ -19,6 +19,7 @@ struct PlannerOptions {
   double max_cpu_time = 0.1;       // s, Ipopt budget per NLP
   double robot_time_budget = 0.25; // s, all NLPs of one robot in one round
   int max_iterations = 150;        // Ipopt iterations per NLP
+  int exploratory_iterations = 40; // ... per NLP that tries a farther resting gap first
   double tolerance = 1e-6;         // Ipopt tol
   double feasibility_tolerance = 1e-7;  // own check of the returned plan
   int safety_subsamples = 1;       // d_safe enforced at this many instants per step
