@@ -294,37 +294,33 @@ struct RobotSolver::Impl {
 
   // Tops each step's must-links up to n_conn: first with `preferred` (previous choices)
   // that can be in range, then with the nearest candidates to the warm start's position.
-  Links chooseLinks(const PlanRequest& rq, const Links& must, const Links* preferred) const {
+  Links chooseLinks(const PlanRequest& rq, const Links& must, const Links* preferred,
+                    const RobotPlan& guess) const {
     const int h = rq.settings->horizon, need = rq.settings->n_conn;
     const double eta = rq.settings->eta_d;
     Links links = must;
-    RobotPlan guess;
-    guess.dt = rq.settings->dt;
-    guess.start_u = rq.start.u;
-    guess.start_s = rq.start.s;
-    guess.speeds = spec.start;
-    guess.speeds.resize(h);
-    integrate(rq.robot->path, &guess);
     for (int k = 1; k <= h; ++k) {
       std::vector<int>& chosen = links[k - 1];
       const auto has = [&chosen](int id) {
         return std::find(chosen.begin(), chosen.end(), id) != chosen.end();
       };
+      const auto near_guess = [&](std::size_t n) {
+        return (instantTarget(n, k) - guess.points[k - 1]).norm();
+      };
       if (preferred != nullptr && k - 1 < static_cast<int>(preferred->size())) {
+        // Keep a previous choice only where it does not hold the robot back.
         for (int id : (*preferred)[k - 1]) {
           if (static_cast<int>(chosen.size()) >= need) break;
-          bool known = false;
           for (std::size_t n = 0; n < rq.others.size(); ++n) {
-            if (rq.others[n].robot->id == id) known = withinReach(n, k, eta);
+            if (rq.others[n].robot->id == id && !has(id) && near_guess(n) <= eta) chosen.push_back(id);
           }
-          if (known && !has(id)) chosen.push_back(id);
         }
       }
       std::vector<std::pair<double, int>> by_distance;
       for (std::size_t n = 0; n < rq.others.size(); ++n) {
         const int id = rq.others[n].robot->id;
         if (has(id) || !withinReach(n, k, eta)) continue;
-        by_distance.emplace_back((instantTarget(n, k) - guess.points[k - 1]).norm(), id);
+        by_distance.emplace_back(near_guess(n), id);
       }
       std::sort(by_distance.begin(), by_distance.end());
       for (const auto& [d, id] : by_distance) {
@@ -333,6 +329,44 @@ struct RobotSolver::Impl {
       }
     }
     return links;
+  }
+
+  // The motion the robot would make with nobody else around: flat out, at rest at the end
+  // of the horizon and at its goal. Links chosen near it let the robot make progress.
+  RobotPlan freeMotion(const PlanRequest& rq) const {
+    const scenario::Limits& l = rq.robot->limits;
+    const int h = rq.settings->horizon;
+    const double dt = rq.settings->dt;
+    RobotPlan free;
+    free.dt = dt;
+    free.start_u = rq.start.u;
+    free.start_s = rq.start.s;
+    free.speeds.resize(h);
+    double s = rq.start.s;
+    for (int k = 0; k < h; ++k) free.speeds[k] = s = std::min(l.s_max, s + l.a_max * dt);
+    if (options.end_at_rest) {
+      double next = 0.0;
+      for (int k = h - 1; k >= 0; --k) {
+        free.speeds[k] = next = std::min(free.speeds[k], k == h - 1 ? 0.0 : next - l.a_min * dt);
+      }
+    }
+    integrate(rq.robot->path, &free);
+    if (!rq.robot->loop) {
+      for (int k = 0; k < h; ++k) {
+        free.points[k] = rq.robot->path.position(std::min(free.arc_lengths[k], rq.robot->path.length()));
+      }
+    }
+    return free;
+  }
+
+  RobotPlan warmStartMotion(const PlanRequest& rq) const {
+    RobotPlan guess;
+    guess.dt = rq.settings->dt;
+    guess.start_u = rq.start.u;
+    guess.start_s = rq.start.s;
+    guess.speeds.assign(spec.start.begin(), spec.start.begin() + rq.settings->horizon);
+    integrate(rq.robot->path, &guess);
+    return guess;
   }
 
   // ---- solving --------------------------------------------------------------------
@@ -566,11 +600,12 @@ struct RobotSolver::Impl {
       ok = solveWithLinks(rq, links, deadline, &stats, &result);
       stats.path = SolvePath::kFixedLinks;
     } else {
-      links = chooseLinks(rq, must, rq.previous != nullptr ? &rq.previous->links : nullptr);
+      links = chooseLinks(rq, must, rq.previous != nullptr ? &rq.previous->links : nullptr,
+                          freeMotion(rq));
       ok = solveWithLinks(rq, links, deadline, &stats, &result);
       stats.path = SolvePath::kFixedLinks;
       if (!ok) {
-        const Links nearest = chooseLinks(rq, must, nullptr);
+        const Links nearest = chooseLinks(rq, must, nullptr, warmStartMotion(rq));
         if (nearest != links) {
           links = nearest;
           ok = solveWithLinks(rq, links, deadline, &stats, &result);
@@ -615,7 +650,7 @@ std::string RobotSolver::checkDerivatives(const PlanRequest& rq) {
   Impl& im = *impl_;
   im.buildGeometry(rq);
   im.buildBase(rq);
-  const Links links = im.chooseLinks(rq, im.mustLinks(rq), nullptr);
+  const Links links = im.chooseLinks(rq, im.mustLinks(rq), nullptr, im.warmStartMotion(rq));
   im.clearLinks();
   im.addLinks(rq, links);
   // A fresh application so the checker's options do not leak into real solves.
@@ -645,11 +680,20 @@ std::string RobotSolver::checkDerivatives(const PlanRequest& rq) {
 SequentialPlanner::SequentialPlanner(const scenario::Scenario& scenario,
                                      const PlannerOptions& options)
     : scenario_(scenario), options_(options), solver_(options) {
+  // Right of way at crossings: a robot never rests in a zone of a robot ahead of it in
+  // this fixed priority (the given decision order; robot ids when the order is random).
+  // The first robot is then never blocked by a resting one, so it progresses; once it is
+  // done the next one is first, and so on: no cycle of robots waiting for each other.
+  const std::vector<int> priority =
+      scenario_.planner.order.random ? scenario_.robotIds() : scenario_.planner.order.ids;
+  const auto rank = [&priority](int id) {
+    return std::find(priority.begin(), priority.end(), id) - priority.begin();
+  };
   for (const scenario::Robot& r : scenario_.robots) {
     caps_.emplace(r.id, TurnRateCap(r.path, r.limits, scenario_.planner.dt));
     std::vector<ConflictZone>& zones = zones_[r.id];
     for (const scenario::Robot& other : scenario_.robots) {
-      if (other.id == r.id) continue;
+      if (rank(other.id) >= rank(r.id)) continue;
       const double d = effectiveSafeDistance(scenario_.planner.d_safe, r.limits.s_max,
                                              other.limits.s_max, scenario_.planner.dt,
                                              options_.safety_subsamples);

@@ -1,7 +1,6 @@
 #include "mvpc_testbed/scenario/scenario_generator.h"
 
 #include <algorithm>
-#include <Eigen/Core>
 #include <cmath>
 #include <random>
 #include <sstream>
@@ -9,36 +8,55 @@
 
 namespace mvpc::scenario {
 namespace {
-constexpr double kLoopHalfWidth = 0.35;  // m; loop ends then turn with radius ~0.1 m
+
+constexpr int kGroupSize = 5;          // robots per group (the five-robot experiment)
+constexpr double kLeadIn = 0.7;        // m straight out of the start and into the goal
+constexpr double kTravel = 3.5;        // m from start row to goal row
+constexpr double kGroupGap = 1.2;      // m between groups: no pair across groups interacts
+constexpr double kLoopHalfWidth = 0.25; // m, half the width of a loop path
+// Goal slot of each start slot in a group, as robots 1..5 of five_robots.yaml.
+constexpr int kFiveRobotGoals[kGroupSize] = {3, 0, 2, 4, 1};
+
 }  // namespace
 
 std::string generateScenarioYaml(const GeneratorSettings& g) {
   if (g.robots < 1 || g.robots > 100) throw std::invalid_argument("robots: must be in [1, 100]");
-  if (!(g.spacing > g.d_safe)) throw std::invalid_argument("spacing: must exceed d_safe");
   if (!(g.d_safe > 0.0)) throw std::invalid_argument("d_safe: must be > 0");
-  if (!(g.eta_d >= g.spacing * std::sqrt(2.0))) {
-    throw std::invalid_argument("eta_d: must be >= spacing * sqrt(2) so grid neighbours count");
+  if (!(g.spacing > g.d_safe)) throw std::invalid_argument("spacing: must exceed d_safe");
+  if (!(g.eta_d >= 2.0 * g.spacing)) {
+    throw std::invalid_argument("eta_d: must be >= 2 spacing so each robot has two neighbours");
   }
   if (g.horizon < 1) throw std::invalid_argument("horizon: must be >= 1");
   if (!(g.dt > 0.0)) throw std::invalid_argument("dt: must be > 0");
   if (!(g.s_max > 0.0)) throw std::invalid_argument("s_max: must be > 0");
 
+  // Robots come in groups of five, each like the five-robot experiment: starts on a row,
+  // goals on a row kTravel above, paths leaving and entering straight and crossing their
+  // neighbours' in between. Loops need wider lanes.
+  // Loops side by side need lanes wide enough that neighbouring loops keep d_safe plus
+  // the between-steps margin (~5 cm at these speeds), and narrow enough that the two
+  // nearest lanes stay within eta_d.
+  const double lane =
+      g.loop ? std::min(0.49 * g.eta_d, std::max(g.spacing, 2.0 * kLoopHalfWidth + g.d_safe + 0.08))
+             : g.spacing;
   const int n = g.robots;
-  const int rows = std::max(1, static_cast<int>(std::ceil(std::sqrt(n / 2.0))));
-  const int cols = (n + rows - 1) / rows;
-  // Square arena, at least the grids plus margins, and at least 4.5 m * sqrt(N / 5).
+  const int groups = (n + kGroupSize - 1) / kGroupSize;
+  const int group_cols = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(groups))));
+  const int group_rows = (groups + group_cols - 1) / group_cols;
+  const double group_w = (std::min(n, kGroupSize) - 1) * lane + kGroupGap;
+  const double group_h = kTravel + kGroupGap;
   const double margin = 0.5;
-  const double grid_w = (cols - 1) * g.spacing;
-  const double grid_h = (rows - 1) * g.spacing;
-  const double travel = std::max(2.0, grid_h + 1.5);  // rise from start grid to goal grid
-  // Rounded up to the centimetre so the written text is never smaller than the rule.
-  const double side = std::ceil(100.0 * std::max({4.5 * std::sqrt(n / 5.0), grid_w + 2.0 * margin,
-                                                  grid_h + travel + 2.0 * margin})) / 100.0;
-  const double x0 = 0.5 * (side - grid_w);
-  const double y0 = 0.5 * (side - grid_h - travel);
+  const double needed_w = group_cols * group_w - kGroupGap + 2.0 * margin;
+  const double needed_h = group_rows * group_h - kGroupGap + 2.0 * margin;
+  // Square, at least 4.5 m * sqrt(N / 5) (the five-robot arena's area per robot), rounded
+  // up to the centimetre so the written text is never smaller than the rule.
+  const double side =
+      std::ceil(100.0 * std::max({4.5 * std::sqrt(n / 5.0), needed_w, needed_h})) / 100.0;
+  const double x0 = 0.5 * (side - needed_w) + margin;
+  const double y0 = 0.5 * (side - needed_h) + margin;
 
   std::mt19937 rng(g.seed);
-  std::uniform_real_distribution<double> bend(-0.25 * g.spacing, 0.25 * g.spacing);
+  std::uniform_real_distribution<double> bend(-0.05, 0.05);
   const int n_conn = std::min(g.n_conn, n - 1);
 
   std::ostringstream y;
@@ -53,26 +71,30 @@ std::string generateScenarioYaml(const GeneratorSettings& g) {
     << "\n  eta_d: " << g.eta_d << "\n  n_conn: " << n_conn << "\n";
   y << "robots:\n";
   for (int k = 0; k < n; ++k) {
-    const int row = k / cols, col = k % cols;
-    // Mirror columns within blocks of three: neighbours' paths cross.
-    const int block = col / 3 * 3;
-    const int block_size = std::min(3, cols - block);
-    const int goal_col = block + (block_size - 1) - (col - block);
-    const double sx = x0 + col * g.spacing, sy = y0 + row * g.spacing;
-    const double gx = x0 + goal_col * g.spacing, gy = sy + travel;
-    const double mx = 0.5 * (sx + gx) + bend(rng), my = 0.5 * (sy + gy) + bend(rng);
+    const int group = k / kGroupSize, member = k % kGroupSize;
+    const int size = std::min(kGroupSize, n - group * kGroupSize);
+    const double gx = x0 + (group % group_cols) * group_w;
+    const double gy = y0 + (group / group_cols) * group_h;
+    // A full group crosses as in five_robots.yaml (each crossing between two robots at a
+    // steep enough angle to be driven through within a horizon); a smaller last group
+    // drives straight.
+    const bool crossing = size == kGroupSize && !g.loop;
+    const int goal_member = crossing ? kFiveRobotGoals[member] : member;
+    const double sx = gx + member * lane, sy = gy;
+    const double ex = gx + goal_member * lane, ey = gy + kTravel;
     y << "  - id: " << k + 1 << "\n    tag: {id: " << k << ", size: 0.12, height: 0.15}\n";
     if (g.loop) {
-      // An ellipse through start and goal: out on one side of the line, back on the other.
-      const Eigen::Vector2d s(sx, sy), e(gx, gy), mid = 0.5 * (s + e);
-      const Eigen::Vector2d side = Eigen::Vector2d(-(e - s).y(), (e - s).x()).normalized();
-      const Eigen::Vector2d out = mid + kLoopHalfWidth * side, back = mid - kLoopHalfWidth * side;
-      y << "    waypoints: [[" << sx << ", " << sy << "], [" << out.x() << ", " << out.y()
-        << "], [" << gx << ", " << gy << "], [" << back.x() << ", " << back.y() << "], [" << sx
-        << ", " << sy << "]]\n    loop: true\n";
+      // Up one side of the lane and down the other.
+      const double my = 0.5 * (sy + ey);
+      y << "    waypoints: [[" << sx << ", " << sy << "], [" << sx + kLoopHalfWidth << ", " << my
+        << "], [" << ex << ", " << ey << "], [" << sx - kLoopHalfWidth << ", " << my << "], ["
+        << sx << ", " << sy << "]]\n    loop: true\n";
     } else {
-      y << "    waypoints: [[" << sx << ", " << sy << "], [" << mx << ", " << my << "], [" << gx
-        << ", " << gy << "]]\n";
+      const double s_bend = crossing && member == 2 ? 0.45 : 0.0;  // the S-curve of robot 3
+      const double mx = 0.5 * (sx + ex) + s_bend + bend(rng), my = 0.5 * (sy + ey) + bend(rng);
+      y << "    waypoints: [[" << sx << ", " << sy << "], [" << sx << ", " << sy + kLeadIn
+        << "], [" << mx << ", " << my << "], [" << ex << ", " << ey - kLeadIn << "], [" << ex
+        << ", " << ey << "]]\n";
     }
   }
   return y.str();

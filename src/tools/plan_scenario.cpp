@@ -14,11 +14,13 @@
 
 #include "cli.h"
 #include "mvpc_testbed/eval/audit.h"
+#include "mvpc_testbed/eval/statistics.h"
 #include "mvpc_testbed/planner/offline_run.h"
 #include "mvpc_testbed/scenario/scenario_loader.h"
 
 using namespace mvpc;
 using mvpc::tools::parseLong;
+using mvpc::eval::percentile;
 
 namespace {
 
@@ -28,14 +30,6 @@ void usage(std::ostream& out) {
          "Solves the scenario offline with the receding-horizon planner and audits the run.\n";
 }
 
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double pos = p * (v.size() - 1);
-  const std::size_t lo = static_cast<std::size_t>(std::floor(pos));
-  const std::size_t hi = std::min(v.size() - 1, lo + 1);
-  return v[lo] + (pos - lo) * (v[hi] - v[lo]);
-}
 
 }  // namespace
 

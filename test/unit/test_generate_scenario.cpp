@@ -19,9 +19,9 @@ TEST_P(GeneratedScenario, ValidAndScaled) {
   // Area per robot no smaller than the five-robot arena's 4.5^2 / 5 m^2.
   EXPECT_GE(s.arena.width * s.arena.height, 4.5 * 4.5 / 5.0 * g.robots * (1.0 - 1e-9));
   EXPECT_EQ(s.planner.n_conn, std::min(2, g.robots - 1));
-  // Robots in a block of columns swap sides: neighbours' paths cross (a pair on one row
-  // whose left-right order flips between start and goal).
-  if (g.robots >= 2) {
+  // In every full group of five, paths cross (a pair on one row whose left-right order
+  // flips between start and goal).
+  if (g.robots >= 5) {
     bool crossing = false;
     for (const Robot& a : s.robots) {
       for (const Robot& b : s.robots) {

@@ -37,9 +37,9 @@ struct RobotState {
 };
 
 // A stretch [from, to] of a robot's path within the (effective) safety distance of
-// another robot's path. A robot resting there would block the other for good, so plans
-// come to rest outside the zones of robots that still have to pass (DESIGN.md: "a plan
-// must always leave the robot a safe state"; this also keeps the round free of deadlock).
+// another robot's path. A robot resting there would block the other, so plans come to
+// rest outside the zones of higher-priority robots that still have to pass: the round
+// is then free of deadlock (robots stopped in each other's way for good).
 struct ConflictZone {
   int other = -1;
   double from = 0.0, to = 0.0;  // m along this robot's path
