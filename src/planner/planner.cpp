@@ -466,19 +466,16 @@ struct RobotSolver::Impl {
     return false;
   }
 
-  // NLP-based branch-and-bound over relaxed C_j(k) (4.14-4.16) for the steps whose
-  // must-links do not already reach n_conn. Depth-first, C = 1 branch first, pruned by
-  // the incumbent's objective. Returns the best integral choice found.
-  bool branchAndBound(const PlanRequest& rq, const Links& must, Clock::time_point deadline,
-                      SolveStats* stats, Links* best_links, NlpResult* best) {
-    const int h = rq.settings->horizon, m = options.safety_subsamples;
+  // The binaries C_j(k) of the steps whose must-links do not reach n_conn, one per
+  // robot that can be in range then, with the cardinality rows (4.15) over them.
+  struct Binary {
+    int k;
+    std::size_t n;
+  };
+  bool relaxedBinaries(const PlanRequest& rq, const Links& must, std::vector<Binary>* binaries,
+                       std::vector<CardinalityConstraint>* rows, SolveStats* stats) const {
+    const int h = rq.settings->horizon;
     const double eta = rq.settings->eta_d;
-    struct Binary {
-      int k;
-      std::size_t n;
-    };
-    std::vector<Binary> binaries;
-    std::vector<CardinalityConstraint> rows;
     for (int k = 1; k <= h; ++k) {
       const int need = rq.settings->n_conn - static_cast<int>(must[k - 1].size());
       if (need <= 0) continue;
@@ -488,40 +485,69 @@ struct RobotSolver::Impl {
         const int id = rq.others[n].robot->id;
         if (std::find(must[k - 1].begin(), must[k - 1].end(), id) != must[k - 1].end()) continue;
         if (!withinReach(n, k, eta)) continue;
-        row.indices.push_back(static_cast<int>(binaries.size()));
-        binaries.push_back({k, n});
+        row.indices.push_back(static_cast<int>(binaries->size()));
+        binaries->push_back({k, n});
       }
       if (static_cast<int>(row.indices.size()) < need) {
         stats->failure = "fewer robots within reach than n_conn at step " + std::to_string(k);
         return false;
       }
-      rows.push_back(row);
+      rows->push_back(row);
     }
-    if (binaries.empty()) return false;
+    return true;
+  }
 
+  // The relaxation at a node: node[b] = 0 or 1 fixes binary b, -1 leaves it in [0, 1]
+  // (starting at the heuristic choice, so from a point the fixed-link NLP would accept).
+  void setRelaxedNode(const PlanRequest& rq, const Links& must,
+                      const std::vector<Binary>& binaries,
+                      const std::vector<CardinalityConstraint>& rows,
+                      const std::vector<signed char>& node, const Links& heuristic) {
+    const int m = options.safety_subsamples;
+    clearLinks();
+    addLinks(rq, must);
+    spec.cardinalities = rows;
+    spec.c_lo.assign(binaries.size(), 0.0);
+    spec.c_hi.assign(binaries.size(), 1.0);
+    for (std::size_t b = 0; b < binaries.size(); ++b) {
+      if (node[b] >= 0) spec.c_lo[b] = spec.c_hi[b] = node[b];
+      const Binary& bin = binaries[b];
+      DistanceConstraint c;
+      c.sample = (bin.k - 1) * m + (m - 1);
+      c.target = instantTarget(bin.n, bin.k);
+      c.relaxed = static_cast<int>(b);
+      c.eta = rq.settings->eta_d;
+      c.big_m = (c.target - geo.here).norm() + geo.reach[bin.k - 1];  // |p - q| <= this
+      spec.distances.push_back(c);
+      const auto& pick = heuristic[bin.k - 1];
+      const bool picked =
+          std::find(pick.begin(), pick.end(), rq.others[bin.n].robot->id) != pick.end();
+      spec.start.push_back(node[b] >= 0 ? node[b] : picked ? 1.0 : 0.0);
+    }
+  }
+
+  // NLP-based branch-and-bound over relaxed C_j(k) (4.14-4.16) for the steps whose
+  // must-links do not already reach n_conn. Depth-first, C = 1 branch first, pruned by
+  // the incumbent's objective. Returns the best integral choice found.
+  bool branchAndBound(const PlanRequest& rq, const Links& must, Clock::time_point deadline,
+                      SolveStats* stats, Links* best_links, NlpResult* best) {
+    const int h = rq.settings->horizon;
+    std::vector<Binary> binaries;
+    std::vector<CardinalityConstraint> rows;
+    if (!relaxedBinaries(rq, must, &binaries, &rows, stats)) return false;
+    if (binaries.empty()) {  // the must-links already give n_conn everywhere
+      *best_links = must;
+      return solveWithLinks(rq, must, deadline, stats, best);
+    }
+
+    const Links heuristic = chooseLinks(rq, must, nullptr, freeMotion(rq));
     std::vector<std::vector<signed char>> stack = {std::vector<signed char>(binaries.size(), -1)};
     bool found = false;
     while (!stack.empty() && stats->bb_nodes < options.max_bb_nodes && Clock::now() < deadline) {
       const std::vector<signed char> node = stack.back();
       stack.pop_back();
       ++stats->bb_nodes;
-      clearLinks();
-      addLinks(rq, must);
-      spec.cardinalities = rows;
-      spec.c_lo.assign(binaries.size(), 0.0);
-      spec.c_hi.assign(binaries.size(), 1.0);
-      for (std::size_t b = 0; b < binaries.size(); ++b) {
-        if (node[b] >= 0) spec.c_lo[b] = spec.c_hi[b] = node[b];
-        const Binary& bin = binaries[b];
-        DistanceConstraint c;
-        c.sample = (bin.k - 1) * m + (m - 1);
-        c.target = instantTarget(bin.n, bin.k);
-        c.relaxed = static_cast<int>(b);
-        c.eta = eta;
-        c.big_m = (c.target - geo.here).norm() + geo.reach[bin.k - 1];  // |p - q| <= this
-        spec.distances.push_back(c);
-        spec.start.push_back(node[b] >= 0 ? node[b] : 0.5);
-      }
+      setRelaxedNode(rq, must, binaries, rows, node, heuristic);
       NlpResult relaxed;
       if (!runNlp(deadline, stats, &relaxed)) continue;             // infeasible: prune
       if (found && relaxed.objective >= best->objective - 1e-9) continue;  // bound: prune
@@ -535,23 +561,31 @@ struct RobotSolver::Impl {
           branch = static_cast<int>(b);
         }
       }
-      if (branch < 0) {
-        // Integral: polish with the choices fixed, so the plan is exactly feasible.
-        Links links = must;
-        for (std::size_t b = 0; b < binaries.size(); ++b) {
-          if (relaxed.x[h + b] > 0.5) links[binaries[b].k - 1].push_back(rq.others[binaries[b].n].robot->id);
+      // Round (per step, the largest C up to the cardinality; exact when integral) and
+      // polish with those choices fixed, so every incumbent is exactly feasible. An
+      // interior-point relaxation leaves binaries the objective does not care about near
+      // the middle of [0, 1]; rounding at every node finds incumbents early and lets the
+      // bound prune the rest.
+      Links links = must;
+      for (const CardinalityConstraint& row : rows) {
+        std::vector<std::pair<double, int>> by_value;
+        for (int b : row.indices) by_value.emplace_back(-relaxed.x[h + b], b);
+        std::sort(by_value.begin(), by_value.end());
+        for (std::size_t i = 0; i < by_value.size(); ++i) {
+          const int b = by_value[i].second;
+          if (static_cast<double>(i) >= row.rhs && relaxed.x[h + b] < 0.5) break;
+          links[binaries[b].k - 1].push_back(rq.others[binaries[b].n].robot->id);
         }
-        // (and with the resting rule of solveWithLinks), from the relaxation's speeds.
-        spec.start.assign(relaxed.x.begin(), relaxed.x.begin() + h);
-        NlpResult polished;
-        if (solveWithLinks(rq, links, deadline, stats, &polished) &&
-            (!found || polished.objective < best->objective)) {
-          *best = polished;
-          *best_links = links;
-          found = true;
-        }
-        continue;
       }
+      spec.start.assign(relaxed.x.begin(), relaxed.x.begin() + h);
+      NlpResult polished;
+      if (solveWithLinks(rq, links, deadline, stats, &polished) &&
+          (!found || polished.objective < best->objective)) {
+        *best = polished;
+        *best_links = links;
+        found = true;
+      }
+      if (branch < 0 || (found && relaxed.objective >= best->objective - options.bb_gap)) continue;
       std::vector<signed char> zero = node, one = node;
       zero[branch] = 0;
       one[branch] = 1;
@@ -599,7 +633,7 @@ struct RobotSolver::Impl {
       links = must;
       ok = solveWithLinks(rq, links, deadline, &stats, &result);
       stats.path = SolvePath::kFixedLinks;
-    } else {
+    } else if (options.fast_path) {
       links = chooseLinks(rq, must, rq.previous != nullptr ? &rq.previous->links : nullptr,
                           freeMotion(rq));
       ok = solveWithLinks(rq, links, deadline, &stats, &result);
@@ -612,10 +646,10 @@ struct RobotSolver::Impl {
           stats.path = SolvePath::kNearestLinks;
         }
       }
-      if (!ok) {
-        ok = branchAndBound(rq, must, deadline, &stats, &links, &result);
-        stats.path = SolvePath::kBranchAndBound;
-      }
+    }
+    if (!ok && rq.settings->n_conn > 0) {
+      ok = branchAndBound(rq, must, deadline, &stats, &links, &result);
+      stats.path = SolvePath::kBranchAndBound;
     }
     if (ok) {
       stats.wall_ms = msSince(t0);
@@ -646,13 +680,24 @@ RobotSolver::~RobotSolver() = default;
 
 RobotPlan RobotSolver::solve(const PlanRequest& request) { return impl_->solve(request); }
 
-std::string RobotSolver::checkDerivatives(const PlanRequest& rq) {
+std::string RobotSolver::checkDerivatives(const PlanRequest& rq, bool relaxed) {
   Impl& im = *impl_;
   im.buildGeometry(rq);
   im.buildBase(rq);
-  const Links links = im.chooseLinks(rq, im.mustLinks(rq), nullptr, im.warmStartMotion(rq));
+  const Links must = im.mustLinks(rq);
+  const Links links = im.chooseLinks(rq, must, nullptr, im.warmStartMotion(rq));
   im.clearLinks();
   im.addLinks(rq, links);
+  if (relaxed) {  // the branch-and-bound root: every binary free
+    std::vector<Impl::Binary> binaries;
+    std::vector<CardinalityConstraint> rows;
+    SolveStats unused;
+    if (im.relaxedBinaries(rq, must, &binaries, &rows, &unused)) {
+      im.setRelaxedNode(rq, must, binaries, rows, std::vector<signed char>(binaries.size(), -1),
+                        links);
+      for (std::size_t b = 0; b < binaries.size(); ++b) im.spec.start[rq.settings->horizon + b] = 0.6;
+    }
+  }
   // A fresh application so the checker's options do not leak into real solves.
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   const std::string log = "/tmp/mvpc_derivative_check_" + std::to_string(::getpid()) + ".txt";

@@ -552,6 +552,13 @@ TEST(Derivatives, IpoptCheckerFindsNoErrors) {
   EXPECT_EQ(out.find("Derivative checker detected"), std::string::npos);
   EXPECT_EQ(countOf(out, "\n* "), 0);
 
+  // The branch-and-bound root of the same request: relaxed C_j(k) in (0, 1) at the steps
+  // the must-links do not cover, with big-M link rows and cardinality rows.
+  const std::string root = solver.checkDerivatives(rq, true);
+  EXPECT_NE(root.find("No errors detected by derivative checker"), std::string::npos)
+      << "branch-and-bound root:\n" << root;
+  EXPECT_GT(ipoptCount(root, "Total number of variables"), h) << root;
+
   // The same request without the neighbour and with a turn cap that never binds has
   // fewer inequality rows: the safety / link rows and the cap rows were really there.
   scenario::Robot relaxed = me;
@@ -827,4 +834,26 @@ TEST(Connectivity, LaterRobotKeepsTheLinkAnEarlierPlanCountsOn) {
   EXPECT_GT(dropped.audit.connectivity_violations, 0);
   EXPECT_GT(dropped.fallbacks, 0);
   EXPECT_EQ(dropped.audit.safety_violations, 0);
+}
+
+// Branch-and-bound from the root (fast path off) on three lanes where the fast robot 1
+// can count on robot 2 (1 m away) but not robot 3 (2 m), and robot 2 on either: the
+// choices it returns are integral and honoured — no violation — and the run completes.
+TEST(Connectivity, BranchAndBoundFromTheRootKeepsConnectivity) {
+  const scenario::Scenario sc = scenario::parseScenario(lanesScenario({0.3, 0.1, 0.1}, 1), "lanes");
+  planner::PlannerOptions options;
+  options.fast_path = false;
+  const planner::OfflineRun run = planner::runOffline(sc, options, 200);
+  const eval::AuditResult a = eval::audit(sc, executed(run));
+  ASSERT_GE(a.completion_time, 0.0);
+  EXPECT_EQ(a.connectivity_violations, 0);
+  EXPECT_EQ(a.safety_violations, 0);
+  int bb_plans = 0, nodes = 0;
+  for (const planner::OfflineStep& row : run.rows) {
+    if (row.stats.path != planner::SolvePath::kBranchAndBound) continue;
+    ++bb_plans;
+    nodes += row.stats.bb_nodes;
+  }
+  EXPECT_GT(bb_plans, 10);
+  EXPECT_GE(nodes, bb_plans);
 }

@@ -24,6 +24,9 @@ struct PlannerOptions {
   double feasibility_tolerance = 1e-7;  // own check of the returned plan
   int safety_subsamples = 1;       // d_safe enforced at this many instants per step
   int max_bb_nodes = 40;           // branch-and-bound nodes per robot solve
+  double bb_gap = 1e-3;            // m of summed distance-to-goal: closer is optimal enough
+  bool fast_path = true;           // fixed-link NLPs before branch-and-bound (off: B&B
+                                   // from the root, to test it and measure the saving)
   bool end_at_rest = true;         // s(t+H) = 0 (DESIGN.md; keep on)
   bool reorder_on_fallback = true; // retry a round with fallen-back robots moved first
   bool keep_relied_links = true;   // later robots keep links earlier new plans count on
@@ -82,9 +85,10 @@ class RobotSolver {
   // succeeds in time. Never returns a plan that violates the robot's own limits.
   RobotPlan solve(const PlanRequest& request);
 
-  // For the derivative-checker test: Ipopt's own derivative test on the fast-path NLP.
-  // Returns Ipopt's printed output.
-  std::string checkDerivatives(const PlanRequest& request);
+  // For the derivative-checker test: Ipopt's own derivative test on the fast-path NLP,
+  // or (relaxed) on the branch-and-bound root with every C_j(k) free. Returns Ipopt's
+  // printed output.
+  std::string checkDerivatives(const PlanRequest& request, bool relaxed = false);
 
  private:
   struct Impl;
