@@ -187,11 +187,15 @@ int main(int argc, char** argv) {
 
   if (!csv_path.empty()) {
     std::ofstream csv(csv_path);
-    csv << "step,time,robot,u,x,y,speed,fallback,solve_ms\n";
+    // The columns first; then how each solve went.
+    csv << "step,time,robot,u,x,y,speed,fallback,solve_ms,solve_path,nlp_solves,bb_nodes,"
+           "ipopt_iterations\n";
     for (const planner::OfflineStep& row : run.rows) {
       csv << row.step << ',' << row.time << ',' << row.robot << ',' << row.u << ','
           << row.position.x() << ',' << row.position.y() << ',' << row.s << ','
-          << (row.fallback ? 1 : 0) << ',' << row.stats.wall_ms << '\n';
+          << (row.fallback ? 1 : 0) << ',' << row.stats.wall_ms << ','
+          << planner::toString(row.stats.path) << ',' << row.stats.nlp_solves << ','
+          << row.stats.bb_nodes << ',' << row.stats.ipopt_iterations << '\n';
     }
     if (!csv) {
       std::cerr << "error: cannot write " << csv_path << "\n";
