@@ -133,6 +133,8 @@ struct RobotSolver::Impl {
     std::vector<Eigen::Vector2d> targets;
     Eigen::Vector2d here;
     int samples_per_step = 1;
+    // Arc lengths the robot can be at, at step k: [slowest[k-1], fastest[k-1]].
+    std::vector<double> slowest, fastest;
   };
 
   void buildGeometry(const PlanRequest& rq) {
@@ -140,12 +142,21 @@ struct RobotSolver::Impl {
     const double dt = rq.settings->dt;
     geo.samples_per_step = m;
     geo.reach.resize(h);
-    double s = rq.start.s, u = 0.0;
+    geo.slowest.resize(h);
+    geo.fastest.resize(h);
+    const scenario::Limits& l = rq.robot->limits;
+    double s = rq.start.s, u = 0.0, s_brake = rq.start.s, u_brake = 0.0;
+    const double u_end = rq.robot->loop ? kInfinity : rq.robot->path.length();
     for (int k = 0; k < h; ++k) {
-      const double next = std::min(rq.robot->limits.s_max, s + rq.robot->limits.a_max * dt);
+      const double next = std::min(l.s_max, s + l.a_max * dt);
       u += 0.5 * (s + next) * dt;
       s = next;
       geo.reach[k] = u;
+      const double slower = std::max(0.0, s_brake + l.a_min * dt);
+      u_brake += 0.5 * (s_brake + slower) * dt;
+      s_brake = slower;
+      geo.slowest[k] = std::min(u_end, rq.start.u + u_brake);
+      geo.fastest[k] = std::min(u_end, rq.start.u + u);
     }
     geo.here = rq.robot->path.position(rq.start.u);
     geo.targets.resize(rq.others.size() * h * m);
@@ -168,9 +179,24 @@ struct RobotSolver::Impl {
   const Eigen::Vector2d& instantTarget(std::size_t n, int k) const {
     return target(n, k, geo.samples_per_step);
   }
-  // Can neighbour n possibly be within `range` of this robot at step k?
+  // Can neighbour n possibly be within `range` of this robot at step k? (Conservative:
+  // arc length bounds displacement. For the safety rows, which must miss nothing.)
   bool withinReach(std::size_t n, int k, double range) const {
     return (instantTarget(n, k) - geo.here).norm() <= range + geo.reach[k - 1] + 1e-9;
+  }
+  // Is neighbour n within eta_d of some point the robot can be at, at step k? (Sampled
+  // along the reachable stretch of path. For link candidates: a link the robot cannot
+  // really make only turns a solvable problem into an infeasible one.)
+  bool linkable(const PlanRequest& rq, std::size_t n, int k) const {
+    const double eta = rq.settings->eta_d;
+    if (!withinReach(n, k, eta)) return false;
+    const double lo = geo.slowest[k - 1], hi = geo.fastest[k - 1];
+    const int samples = std::max(2, static_cast<int>(std::ceil((hi - lo) / 0.05)));
+    for (int i = 0; i <= samples; ++i) {
+      const double u = lo + (hi - lo) * i / samples;
+      if ((rq.robot->path.position(u) - instantTarget(n, k)).norm() <= eta) return true;
+    }
+    return false;
   }
 
   // The parts of the spec that do not depend on the connectivity choices.
@@ -472,10 +498,9 @@ struct RobotSolver::Impl {
     int k;
     std::size_t n;
   };
-  bool relaxedBinaries(const PlanRequest& rq, const Links& must, std::vector<Binary>* binaries,
-                       std::vector<CardinalityConstraint>* rows, SolveStats* stats) const {
+  void relaxedBinaries(const PlanRequest& rq, const Links& must, std::vector<Binary>* binaries,
+                       std::vector<CardinalityConstraint>* rows) const {
     const int h = rq.settings->horizon;
-    const double eta = rq.settings->eta_d;
     for (int k = 1; k <= h; ++k) {
       const int need = rq.settings->n_conn - static_cast<int>(must[k - 1].size());
       if (need <= 0) continue;
@@ -484,17 +509,15 @@ struct RobotSolver::Impl {
       for (std::size_t n = 0; n < rq.others.size(); ++n) {
         const int id = rq.others[n].robot->id;
         if (std::find(must[k - 1].begin(), must[k - 1].end(), id) != must[k - 1].end()) continue;
-        if (!withinReach(n, k, eta)) continue;
+        if (!linkable(rq, n, k)) continue;
         row.indices.push_back(static_cast<int>(binaries->size()));
         binaries->push_back({k, n});
       }
-      if (static_cast<int>(row.indices.size()) < need) {
-        stats->failure = "fewer robots within reach than n_conn at step " + std::to_string(k);
-        return false;
-      }
-      rows->push_back(row);
+      // Fewer robots can be in range than n_conn: keep as many as can be (the shortfall
+      // is unavoidable, and refusing to plan would strand the robot where it is).
+      row.rhs = std::min<double>(need, row.indices.size());
+      if (row.rhs > 0) rows->push_back(row);
     }
-    return true;
   }
 
   // The relaxation at a node: node[b] = 0 or 1 fixes binary b, -1 leaves it in [0, 1]
@@ -534,7 +557,7 @@ struct RobotSolver::Impl {
     const int h = rq.settings->horizon;
     std::vector<Binary> binaries;
     std::vector<CardinalityConstraint> rows;
-    if (!relaxedBinaries(rq, must, &binaries, &rows, stats)) return false;
+    relaxedBinaries(rq, must, &binaries, &rows);
     if (binaries.empty()) {  // the must-links already give n_conn everywhere
       *best_links = must;
       return solveWithLinks(rq, must, deadline, stats, best);
@@ -691,12 +714,10 @@ std::string RobotSolver::checkDerivatives(const PlanRequest& rq, bool relaxed) {
   if (relaxed) {  // the branch-and-bound root: every binary free
     std::vector<Impl::Binary> binaries;
     std::vector<CardinalityConstraint> rows;
-    SolveStats unused;
-    if (im.relaxedBinaries(rq, must, &binaries, &rows, &unused)) {
-      im.setRelaxedNode(rq, must, binaries, rows, std::vector<signed char>(binaries.size(), -1),
-                        links);
-      for (std::size_t b = 0; b < binaries.size(); ++b) im.spec.start[rq.settings->horizon + b] = 0.6;
-    }
+    im.relaxedBinaries(rq, must, &binaries, &rows);
+    im.setRelaxedNode(rq, must, binaries, rows, std::vector<signed char>(binaries.size(), -1),
+                      links);
+    for (std::size_t b = 0; b < binaries.size(); ++b) im.spec.start[rq.settings->horizon + b] = 0.6;
   }
   // A fresh application so the checker's options do not leak into real solves.
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
