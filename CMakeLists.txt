@@ -8,16 +8,23 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 
-find_package(catkin REQUIRED)
+# ROS is used by the nodes in src/ros only; the core libraries never include it.
+find_package(catkin REQUIRED COMPONENTS
+  roscpp std_msgs geometry_msgs rosgraph_msgs tf2 tf2_ros tf2_geometry_msgs
+  message_generation)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(PkgConfig REQUIRED)
 # Ipopt's flags (they carry -DHAVE_CSTDDEF, without which its headers do not compile).
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
+add_message_files(FILES LinkSet.msg RobotPlan.msg)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES mvpc_path mvpc_comm mvpc_scenario mvpc_planner mvpc_eval
+  CATKIN_DEPENDS message_runtime roscpp std_msgs geometry_msgs
 )
 
 # Warnings are errors on the project's own code only (not on gtest or ROS headers).
@@ -53,6 +60,30 @@ add_library(mvpc_eval src/eval/audit.cpp)
 target_include_directories(mvpc_eval PUBLIC include)
 target_link_libraries(mvpc_eval PUBLIC mvpc_scenario)
 mvpc_strict(mvpc_eval)
+
+# --- sim module ---
+
+# --- control module ---
+
+# ---------------------------------------------------------------------------
+# ROS adapters: message conversions and node wrappers (src/ros). Nodes are thin.
+add_library(mvpc_ros src/ros/plan_conversions.cpp src/ros/pose_conversions.cpp
+  src/ros/node_params.cpp)
+target_include_directories(mvpc_ros PUBLIC include src/ros ${catkin_INCLUDE_DIRS})
+target_link_libraries(mvpc_ros PUBLIC mvpc_planner ${catkin_LIBRARIES})
+add_dependencies(mvpc_ros ${PROJECT_NAME}_generate_messages_cpp)
+mvpc_strict(mvpc_ros)
+
+function(mvpc_node name)
+  add_executable(${name} src/ros/${name}.cpp)
+  target_link_libraries(${name} PRIVATE mvpc_ros ${ARGN})
+  mvpc_strict(${name})
+  set_target_properties(${name} PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+  install(TARGETS ${name} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endfunction()
+
+# --- nodes ---
 
 # ---------------------------------------------------------------------------
 # Command-line tools (no roscore needed).
@@ -97,4 +128,5 @@ if(CATKIN_ENABLE_TESTING)
   mvpc_unit_test(test_generate_scenario mvpc_scenario)
   mvpc_unit_test(test_planner mvpc_planner mvpc_eval)
   target_link_libraries(test_planner PkgConfig::IPOPT)
+  mvpc_unit_test(test_ros_conversions mvpc_ros)
 endif()

@@ -13,6 +13,17 @@
 
   <buildtool_depend>catkin</buildtool_depend>
 
+  <!-- ROS nodes (src/ros) -->
+  <depend>roscpp</depend>
+  <depend>std_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>rosgraph_msgs</depend>
+  <depend>tf2</depend>
+  <depend>tf2_ros</depend>
+  <depend>tf2_geometry_msgs</depend>
+  <build_depend>message_generation</build_depend>
+  <exec_depend>message_runtime</exec_depend>
+
   <!-- ROS-free core -->
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>

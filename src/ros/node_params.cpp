@@ -1,0 +1,65 @@
+#include "node_params.h"
+
+#include <ros/ros.h>
+
+#include <cmath>
+
+#include "mvpc_testbed/scenario/scenario_loader.h"
+
+namespace mvpc::ros_adapters {
+
+scenario::Scenario loadScenarioParam(const ros::NodeHandle& private_nh) {
+  std::string key = private_nh.resolveName("scenario_file");
+  if (!private_nh.hasParam("scenario_file") && !private_nh.searchParam("scenario_file", key))
+    throw ParameterError("parameter scenario_file is not set (neither " +
+                         private_nh.resolveName("scenario_file") +
+                         " nor one up the namespace tree): give the scenario YAML file");
+  std::string file;
+  if (!private_nh.getParam(key, file) || file.empty())
+    throw ParameterError("parameter " + key + " must be a non-empty file path");
+  return scenario::loadScenario(file);  // ScenarioError names file and field
+}
+
+int loadRobotIdParam(const ros::NodeHandle& private_nh, const scenario::Scenario& scenario) {
+  int id = -1;
+  const std::string key = private_nh.resolveName("robot_id");
+  if (!private_nh.getParam("robot_id", id))
+    throw ParameterError("parameter " + key + " (an integer robot id) is required");
+  if (!scenario.hasRobot(id)) {
+    std::string ids;
+    for (int known : scenario.robotIds()) ids += (ids.empty() ? "" : ", ") + std::to_string(known);
+    throw ParameterError("parameter " + key + ": robot " + std::to_string(id) +
+                         " is not in scenario " + scenario.source + " (ids: " + ids + ")");
+  }
+  return id;
+}
+
+double loadBoundedParam(const ros::NodeHandle& nh, const std::string& name, double fallback,
+                        double min, double max) {
+  double value = fallback;
+  if (nh.hasParam(name) && !nh.getParam(name, value))
+    throw ParameterError("parameter " + nh.resolveName(name) + " must be a number");
+  if (!std::isfinite(value) || value < min || value > max)
+    throw ParameterError("parameter " + nh.resolveName(name) + " = " + std::to_string(value) +
+                         " is outside [" + std::to_string(min) + ", " + std::to_string(max) +
+                         "]");
+  return value;
+}
+
+int runNode(int argc, char** argv, const std::string& name,
+            const std::function<std::shared_ptr<void>(ros::NodeHandle& nh,
+                                                      ros::NodeHandle& private_nh)>& make) {
+  ros::init(argc, argv, name);
+  ros::NodeHandle nh, private_nh("~");
+  std::shared_ptr<void> node;
+  try {
+    node = make(nh, private_nh);
+  } catch (const std::exception& e) {  // ParameterError, ScenarioError, yaml errors
+    ROS_FATAL("%s: refusing to start: %s", ros::this_node::getName().c_str(), e.what());
+    return 1;
+  }
+  ros::spin();
+  return 0;
+}
+
+}  // namespace mvpc::ros_adapters

@@ -1,0 +1,41 @@
+// Parameter loading shared by the nodes: one place that finds and validates the scenario
+// and reads typed, range-checked settings, naming the parameter on every refusal.
+#pragma once
+
+#include <ros/node_handle.h>
+
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "mvpc_testbed/scenario/scenario.h"
+
+namespace mvpc::ros_adapters {
+
+// A node that cannot start: the message names the parameter or file and what is wrong.
+class ParameterError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The scenario file from `~scenario_file`, else the nearest `scenario_file` up the
+// namespace tree (launch files set it once, globally). Throws ParameterError.
+scenario::Scenario loadScenarioParam(const ros::NodeHandle& private_nh);
+
+// `~robot_id`: required, and must be one of the scenario's ids. Throws ParameterError.
+int loadRobotIdParam(const ros::NodeHandle& private_nh, const scenario::Scenario& scenario);
+
+// A number from `nh` (default when unset) that must lie in [min, max]. Throws
+// ParameterError naming the resolved parameter.
+double loadBoundedParam(const ros::NodeHandle& nh, const std::string& name, double fallback,
+                        double min, double max);
+
+// A node's main: ros::init, then `make` loads and validates the settings and builds the
+// node object (kept alive while spinning). A ParameterError or ScenarioError from `make`
+// is logged as fatal, naming the problem, and the node exits with status 1.
+int runNode(int argc, char** argv, const std::string& name,
+            const std::function<std::shared_ptr<void>(ros::NodeHandle& nh,
+                                                      ros::NodeHandle& private_nh)>& make);
+
+}  // namespace mvpc::ros_adapters

@@ -1,0 +1,21 @@
+// RobotPlan: core struct <-> message. Messages from the network are validated before use:
+// a malformed plan is rejected with a reason, never turned into a robot command.
+#pragma once
+
+#include <ros/time.h>
+
+#include <string>
+
+#include "mvpc_testbed/RobotPlan.h"
+#include "mvpc_testbed/planner/robot_plan.h"
+
+namespace mvpc::ros_adapters {
+
+// stamp: the instant the plan takes effect (run epoch + step * dt).
+mvpc_testbed::RobotPlan toMsg(const planner::RobotPlan& plan, const ros::Time& stamp);
+
+// False (and *error says why) when the message is not a usable plan: sizes that differ,
+// non-finite or negative speeds, dt <= 0, an empty horizon, a zero stamp.
+bool fromMsg(const mvpc_testbed::RobotPlan& msg, planner::RobotPlan* plan, std::string* error);
+
+}  // namespace mvpc::ros_adapters

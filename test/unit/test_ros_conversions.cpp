@@ -1,0 +1,136 @@
+// RobotPlan message <-> core struct: the round trip keeps every field, and malformed
+// messages are refused with a reason.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "plan_conversions.h"
+
+using mvpc::planner::RobotPlan;
+using mvpc::planner::SolvePath;
+using mvpc::ros_adapters::fromMsg;
+using mvpc::ros_adapters::toMsg;
+
+namespace {
+
+RobotPlan threeStepPlan() {
+  RobotPlan plan;
+  plan.robot_id = 7;
+  plan.step = 12;
+  plan.dt = 0.5;
+  plan.start_u = 1.0;
+  plan.start_s = 0.1;
+  plan.speeds = {0.2, 0.1, 0.0};
+  plan.arc_lengths = {1.075, 1.15, 1.175};  // trapezoids of 0.5 s each
+  plan.points = {{1, 2}, {1.1, 2}, {1.2, 2}};
+  plan.links = {{3}, {3, 4}, {}};
+  plan.fallback = false;
+  plan.stats.path = SolvePath::kBranchAndBound;
+  plan.stats.wall_ms = 4.5;
+  plan.stats.bb_nodes = 3;
+  return plan;
+}
+
+}  // namespace
+
+TEST(PlanConversions, RoundTripKeepsEveryField) {
+  const RobotPlan plan = threeStepPlan();
+  const auto msg = toMsg(plan, ros::Time(106.0));
+  EXPECT_EQ(msg.header.frame_id, "arena");
+  EXPECT_EQ(msg.solve_path, "branch-and-bound");
+  RobotPlan back;
+  std::string error;
+  ASSERT_TRUE(fromMsg(msg, &back, &error)) << error;
+  EXPECT_EQ(back.robot_id, 7);
+  EXPECT_EQ(back.step, 12);
+  EXPECT_DOUBLE_EQ(back.dt, 0.5);
+  EXPECT_DOUBLE_EQ(back.start_s, 0.1);
+  EXPECT_EQ(back.speeds, plan.speeds);
+  EXPECT_EQ(back.arc_lengths, plan.arc_lengths);
+  EXPECT_EQ(back.links, plan.links);
+  EXPECT_DOUBLE_EQ(back.points[2].x(), 1.2);
+  EXPECT_EQ(back.stats.path, SolvePath::kBranchAndBound);
+  EXPECT_EQ(back.stats.bb_nodes, 3);
+}
+
+TEST(PlanConversions, RefusesMalformedPlans) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  struct Case {
+    const char* name;
+    void (*spoil)(mvpc_testbed::RobotPlan*);
+    const char* phrase;
+  };
+  const Case cases[] = {
+      {"zero stamp", [](mvpc_testbed::RobotPlan* m) { m->header.stamp = ros::Time(); }, "stamp"},
+      {"empty", [](mvpc_testbed::RobotPlan* m) {
+         m->speeds.clear(); m->arc_lengths.clear(); m->points.clear(); m->links.clear(); },
+       "empty"},
+      {"short arc lengths", [](mvpc_testbed::RobotPlan* m) { m->arc_lengths.pop_back(); },
+       "mis-sized"},
+      {"short links", [](mvpc_testbed::RobotPlan* m) { m->links.pop_back(); }, "mis-sized"},
+      {"zero dt", [](mvpc_testbed::RobotPlan* m) { m->dt = 0.0; }, "dt"},
+      {"negative speed", [](mvpc_testbed::RobotPlan* m) { m->speeds[1] = -0.1; }, "step 2"},
+      {"infinite point", [](mvpc_testbed::RobotPlan* m) {
+         m->points[0].y = std::numeric_limits<double>::infinity(); }, "step 1"},
+  };
+  for (const Case& c : cases) {
+    auto msg = toMsg(threeStepPlan(), ros::Time(106.0));
+    c.spoil(&msg);
+    RobotPlan out;
+    std::string error;
+    EXPECT_FALSE(fromMsg(msg, &out, &error)) << c.name;
+    EXPECT_NE(error.find(c.phrase), std::string::npos) << c.name << ": " << error;
+  }
+  auto msg = toMsg(threeStepPlan(), ros::Time(106.0));
+  msg.start_u = nan;
+  RobotPlan out;
+  std::string error;
+  EXPECT_FALSE(fromMsg(msg, &out, &error));
+  EXPECT_NE(error.find("start state"), std::string::npos) << error;
+}
+
+// ---------------------------------------------------------------------------
+// Planar poses.
+#include "pose_conversions.h"
+
+using mvpc::ros_adapters::fromPoseMsg;
+using mvpc::ros_adapters::PlanarPose;
+using mvpc::ros_adapters::toPoseMsg;
+
+TEST(PoseConversions, YawSurvivesTheQuaternion) {
+  for (double yaw : {0.0, 0.3, 1.5707963, -2.9, 3.1}) {
+    const auto msg = toPoseMsg({1.0, -2.0, yaw}, ros::Time(5.0));
+    // Quaternion of a rotation about z by yaw: (0, 0, sin(yaw/2), cos(yaw/2)).
+    EXPECT_NEAR(msg.pose.orientation.z, std::sin(yaw / 2), 1e-12);
+    PlanarPose back;
+    std::string error;
+    ASSERT_TRUE(fromPoseMsg(msg, &back, &error)) << error;
+    EXPECT_NEAR(back.yaw, yaw, 1e-9);
+    EXPECT_DOUBLE_EQ(back.x, 1.0);
+    EXPECT_DOUBLE_EQ(back.y, -2.0);
+  }
+}
+
+TEST(PoseConversions, RefusesBadPoses) {
+  PlanarPose out;
+  std::string error;
+  auto msg = toPoseMsg({1.0, 2.0, 0.5}, ros::Time(5.0));
+  msg.pose.position.x = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(fromPoseMsg(msg, &out, &error));
+  EXPECT_NE(error.find("non-finite"), std::string::npos);
+
+  msg = toPoseMsg({1.0, 2.0, 0.5}, ros::Time(5.0), "map");
+  EXPECT_FALSE(fromPoseMsg(msg, &out, &error));
+  EXPECT_NE(error.find("'map'"), std::string::npos);
+
+  msg = toPoseMsg({1.0, 2.0, 0.5}, ros::Time(5.0));
+  msg.pose.orientation.w = 0.0;
+  msg.pose.orientation.z = 0.0;  // the all-zero quaternion of a default message
+  EXPECT_FALSE(fromPoseMsg(msg, &out, &error));
+  EXPECT_NE(error.find("unit length"), std::string::npos);
+
+  msg = toPoseMsg({1.0, 2.0, 0.5}, ros::Time());
+  EXPECT_FALSE(fromPoseMsg(msg, &out, &error));
+  EXPECT_NE(error.find("stamp"), std::string::npos);
+}
