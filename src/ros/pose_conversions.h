@@ -7,12 +7,11 @@
 
 #include <string>
 
+#include "mvpc_testbed/path/planar_pose.h"
+
 namespace mvpc::ros_adapters {
 
-struct PlanarPose {
-  double x = 0.0, y = 0.0;  // m, arena frame
-  double yaw = 0.0;         // rad, heading of base_link x about arena z
-};
+using path::PlanarPose;
 
 geometry_msgs::PoseStamped toPoseMsg(const PlanarPose& pose, const ros::Time& stamp,
                                      const std::string& frame = "arena");
