@@ -812,64 +812,78 @@ std::vector<int> SequentialPlanner::decisionOrder(long step) const {
   return ids;
 }
 
-std::map<int, RobotPlan> SequentialPlanner::solveRound(long step,
-                                                       const std::map<int, RobotState>& start,
-                                                       const std::vector<int>& order,
-                                                       int* fallbacks) {
+std::map<int, RobotPlan> SequentialPlanner::shiftedPlans(
+    long step, const std::map<int, RobotState>& start) const {
   const scenario::PlannerSettings& settings = scenario_.planner;
-  const int h = settings.horizon;
-  // Every robot's previous plan shifted to this step (or at rest where there is none).
   std::map<int, RobotPlan> previous;
   for (const scenario::Robot& r : scenario_.robots) {
-    const RobotState& s = start.at(r.id);
     const auto it = plans_.find(r.id);
     if (it != plans_.end() && it->second.step == step - 1) {
       previous.emplace(r.id, shifted(r.path, it->second));
     } else {
-      previous.emplace(r.id, restingPlan(r.path, r.id, step, settings.dt, h, s.u, s.s,
-                                         r.limits.a_min));
+      const RobotState& s = start.at(r.id);
+      previous.emplace(r.id, restingPlan(r.path, r.id, step, settings.dt, settings.horizon,
+                                         s.u, s.s, r.limits.a_min));
     }
   }
+  return previous;
+}
+
+RobotPlan SequentialPlanner::planRobot(int id, long step, const RobotState& start,
+                                       const std::map<int, RobotPlan>& fresh,
+                                       const std::map<int, RobotPlan>& previous) {
+  const scenario::PlannerSettings& settings = scenario_.planner;
+  const int h = settings.horizon;
+  const scenario::Robot& r = scenario_.robot(id);
+  // Others as this robot sees them: new plans of robots before it, shifted previous
+  // plans of robots after it. The links the new plans count on must be kept (DESIGN.md);
+  // those of shifted plans are not binding — their robots choose again after this one.
+  std::vector<Neighbour> others;
+  for (const scenario::Robot& other : scenario_.robots) {
+    if (other.id == id) continue;
+    Neighbour nb;
+    nb.robot = &other;
+    const auto done = fresh.find(other.id);
+    nb.plan = done != fresh.end() ? &done->second : &previous.at(other.id);
+    nb.counts_on_me.assign(h, 0);
+    const bool binding = done != fresh.end() && options_.keep_relied_links;
+    for (int k = 0; binding && k < h && k < nb.plan->horizon(); ++k) {
+      const auto& l = nb.plan->links[k];
+      nb.counts_on_me[k] = std::find(l.begin(), l.end(), id) != l.end();
+    }
+    others.push_back(std::move(nb));
+  }
+  if (atGoal(id, start)) return holdAtGoal(r, step, others);
+  PlanRequest rq;
+  rq.robot = &r;
+  rq.cap = &caps_.at(id);
+  rq.settings = &settings;
+  rq.step = step;
+  rq.start = start;
+  rq.zones = &zones_.at(id);
+  rq.others = std::move(others);
+  const auto prev = plans_.find(id);
+  rq.previous = prev != plans_.end() && prev->second.step == step - 1 ? &previous.at(id) : nullptr;
+  RobotPlan plan = solver_.solve(rq);
+  plan.step = step;
+  return plan;
+}
+
+void SequentialPlanner::recordPlan(const RobotPlan& plan) {
+  assert(scenario_.hasRobot(plan.robot_id));
+  plans_[plan.robot_id] = plan;
+}
+
+std::map<int, RobotPlan> SequentialPlanner::solveRound(long step,
+                                                       const std::map<int, RobotState>& start,
+                                                       const std::vector<int>& order,
+                                                       int* fallbacks) {
+  const std::map<int, RobotPlan> previous = shiftedPlans(step, start);
   std::map<int, RobotPlan> fresh;
   *fallbacks = 0;
   for (int id : order) {
-    const scenario::Robot& r = scenario_.robot(id);
-    const RobotState& s = start.at(id);
-    // Others as this robot sees them: new plans of robots before it, shifted previous
-    // plans of robots after it. The links the new plans count on must be kept (DESIGN.md);
-    // those of shifted plans are not binding — their robots choose again after this one.
-    std::vector<Neighbour> others;
-    for (const scenario::Robot& other : scenario_.robots) {
-      if (other.id == id) continue;
-      Neighbour nb;
-      nb.robot = &other;
-      const auto done = fresh.find(other.id);
-      nb.plan = done != fresh.end() ? &done->second : &previous.at(other.id);
-      nb.counts_on_me.assign(h, 0);
-      const bool binding = done != fresh.end() && options_.keep_relied_links;
-      for (int k = 0; binding && k < h && k < nb.plan->horizon(); ++k) {
-        const auto& l = nb.plan->links[k];
-        nb.counts_on_me[k] = std::find(l.begin(), l.end(), id) != l.end();
-      }
-      others.push_back(std::move(nb));
-    }
-    if (atGoal(id, s)) {
-      fresh.emplace(id, holdAtGoal(r, step, others));
-      continue;
-    }
-    PlanRequest rq;
-    rq.robot = &r;
-    rq.cap = &caps_.at(id);
-    rq.settings = &settings;
-    rq.step = step;
-    rq.start = s;
-    rq.zones = &zones_.at(id);
-    rq.others = std::move(others);
-    const auto prev = plans_.find(id);
-    rq.previous = prev != plans_.end() && prev->second.step == step - 1 ? &previous.at(id) : nullptr;
-    RobotPlan plan = solver_.solve(rq);
+    RobotPlan plan = planRobot(id, step, start.at(id), fresh, previous);
     if (plan.fallback) ++*fallbacks;
-    plan.step = step;
     fresh.emplace(id, std::move(plan));
   }
   return fresh;

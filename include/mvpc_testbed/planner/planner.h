@@ -112,6 +112,18 @@ class SequentialPlanner {
   // (predicted for that instant). Plans from the previous round are shifted internally.
   RoundReport plan(long step, const std::map<int, RobotState>& start);
 
+  // The parts of a round, for a planner that owns one robot (distributed mode): it
+  // receives the new plans of robots before it and plans only its own.
+  // Every robot's previous plan shifted to `step` (at rest at `start` where none is known).
+  std::map<int, RobotPlan> shiftedPlans(long step, const std::map<int, RobotState>& start) const;
+  // Robot `id`'s plan for `step` against `fresh` (new plans of robots before it in the
+  // order; the links they count on bind) and `previous` (from shiftedPlans) for the rest.
+  RobotPlan planRobot(int id, long step, const RobotState& start,
+                      const std::map<int, RobotPlan>& fresh,
+                      const std::map<int, RobotPlan>& previous);
+  // Makes `plan` its robot's latest (another node's plan, or the own one once published).
+  void recordPlan(const RobotPlan& plan);
+
   const std::map<int, RobotPlan>& plans() const { return plans_; }
   const RobotPlan& plan(int robot_id) const { return plans_.at(robot_id); }
   bool atGoal(int robot_id, const RobotState& state) const;

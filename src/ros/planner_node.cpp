@@ -1,0 +1,348 @@
+// planner_node: the receding-horizon planner live (DESIGN.md). Every dt from the run's
+// epoch it takes every robot's latest pose, predicts its start state for the instant the
+// next plans take effect, runs the sequential round and publishes each robot's plan.
+//
+//   centralised (default): one node plans every robot in decision order.
+//   distributed (~mode:=distributed ~robot_id:=<id>): one node per robot; it waits, up to
+//     ~wait_budget x dt, for the new plans of the robots before it in the order and
+//     publishes its shifted previous plan (4.18) if one is late.
+//
+// The run's epoch t0: once every robot has a fresh pose near its path start the planner is
+// armed; it starts on /start (std_msgs/Empty), or at once with ~auto_start (simulation).
+// The plans of step k take effect at t0 + k dt and are computed from t0 + (k-1) dt; step 0
+// is computed when the run starts, so t0 = start + dt. The epoch is latched on /run_epoch
+// (std_msgs/Time) and the scenario on /scenario (std_msgs/String) by the centralised node,
+// or in distributed mode by the node of the first robot in the priority order (the leader);
+// the other nodes start from the leader's /run_epoch.
+#include <ros/ros.h>
+#include <std_msgs/Empty.h>
+#include <std_msgs/String.h>
+#include <std_msgs/Time.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include "mvpc_testbed/planner/live_state.h"
+#include "node_params.h"
+#include "plan_conversions.h"
+#include "pose_conversions.h"
+
+namespace mvpc::ros_adapters {
+namespace {
+
+struct PlannerNodeSettings {
+  bool distributed = false;       // ~mode: centralised | distributed
+  int robot_id = -1;              // ~robot_id: the robot a distributed node plans
+  bool auto_start = false;        // start once armed, without waiting for /start
+  double pose_timeout = 0.5;      // s: older poses do not arm the run (and are warned of)
+  double start_tolerance = 0.10;  // m: a robot this close to its path start is ready
+  double projection_window = 0.3; // m either side of the last progress along the path
+  double goal_tolerance = 0.02;   // m and m/s: this near the goal at rest counts as there
+  double wait_budget = 0.6;       // x dt: distributed wait for earlier robots' plans
+  planner::PlannerOptions options;  // ~robot_time_budget, ~max_cpu_time
+};
+
+PlannerNodeSettings loadSettings(const ros::NodeHandle& pnh, const scenario::Scenario& sc) {
+  PlannerNodeSettings s;
+  const std::string mode = pnh.param<std::string>("mode", "centralised");
+  if (mode != "centralised" && mode != "distributed")
+    throw ParameterError("parameter " + pnh.resolveName("mode") + " = '" + mode +
+                         "': expected centralised or distributed");
+  s.distributed = mode == "distributed";
+  if (s.distributed) s.robot_id = loadRobotIdParam(pnh, sc);
+  s.auto_start = pnh.param("auto_start", s.auto_start);
+  const double dt = sc.planner.dt;
+  s.pose_timeout = loadBoundedParam(pnh, "pose_timeout", s.pose_timeout, 1e-3, 10.0);
+  s.start_tolerance = loadBoundedParam(pnh, "start_tolerance", s.start_tolerance, 1e-3, 1.0);
+  s.projection_window =
+      loadBoundedParam(pnh, "projection_window", s.projection_window, 0.01, 5.0);
+  s.goal_tolerance = loadBoundedParam(pnh, "goal_tolerance", s.goal_tolerance, 1e-4, 0.2);
+  s.wait_budget = loadBoundedParam(pnh, "wait_budget", s.wait_budget, 0.05, 0.95);
+  // The whole round must fit in one dt; one robot's solve in a share of it.
+  s.options.robot_time_budget = loadBoundedParam(pnh, "robot_time_budget",
+                                                 s.options.robot_time_budget, 1e-3, dt);
+  s.options.max_cpu_time =
+      loadBoundedParam(pnh, "max_cpu_time", s.options.max_cpu_time, 1e-3, dt);
+  return s;
+}
+
+// What the node knows of one robot's measured motion.
+struct MeasuredRobot {
+  explicit MeasuredRobot(const scenario::Robot& r, double window)
+      : robot(&r), progress(r.path, window) {}
+  const scenario::Robot* robot;
+  planner::PathProgress progress;
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();
+  ros::Time stamp;  // of the last accepted pose; zero: none yet
+};
+
+class PlannerNode {
+ public:
+  PlannerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
+      : scenario_(loadScenarioParam(pnh)),
+        settings_(loadSettings(pnh, scenario_)),
+        planner_(scenario_, settings_.options) {
+    const std::vector<int> priority = scenario_.planner.order.random
+                                          ? scenario_.robotIds()
+                                          : scenario_.planner.order.ids;
+    leader_ = !settings_.distributed || settings_.robot_id == priority.front();
+    for (const scenario::Robot& r : scenario_.robots) {
+      robots_.emplace(r.id, MeasuredRobot(r, settings_.projection_window));
+      const std::string ns = "/robot_" + std::to_string(r.id) + "/";
+      pose_subs_.push_back(nh.subscribe<geometry_msgs::PoseStamped>(
+          ns + "pose", 1, [this, id = r.id](const geometry_msgs::PoseStampedConstPtr& m) {
+            onPose(id, *m);
+          }));
+      if (!settings_.distributed || r.id == settings_.robot_id) {
+        plan_pubs_[r.id] = nh.advertise<mvpc_testbed::RobotPlan>(ns + "plan", 1, true);
+      } else {
+        plan_subs_.push_back(nh.subscribe<mvpc_testbed::RobotPlan>(
+            ns + "plan", 10, [this, id = r.id](const mvpc_testbed::RobotPlanConstPtr& m) {
+              onPlan(id, *m);
+            }));
+      }
+    }
+    if (leader_) {
+      epoch_pub_ = nh.advertise<std_msgs::Time>("/run_epoch", 1, true);
+      scenario_pub_ = nh.advertise<std_msgs::String>("/scenario", 1, true);
+      std_msgs::String text;
+      std::ostringstream head;
+      head << "# scenario " << scenario_.source << "; eta_d: " << scenario_.planner.eta_d
+           << " m\n";
+      text.data = head.str() + scenario_.text;
+      scenario_pub_.publish(text);
+      start_sub_ = nh.subscribe<std_msgs::Empty>("/start", 1, [this](const std_msgs::EmptyConstPtr&) {
+        start_requested_ = true;
+        tryStart();
+      });
+      arm_timer_ = nh.createTimer(ros::Duration(0.1), [this](const ros::TimerEvent&) { tryStart(); });
+    } else {
+      epoch_sub_ = nh.subscribe<std_msgs::Time>("/run_epoch", 1, [this](const std_msgs::TimeConstPtr& m) {
+        if (epoch_.isZero() && !m->data.isZero()) begin(m->data);
+      });
+    }
+    nh_ = nh;
+    ROS_INFO("planner_node: %s%s, scenario %s: %zu robots, dt %.3f s, H %d, n_conn %d, "
+             "eta_d %.3f m; %s",
+             settings_.distributed ? "distributed, robot " : "centralised",
+             settings_.distributed ? std::to_string(settings_.robot_id).c_str() : "",
+             scenario_.source.c_str(), scenario_.robots.size(), scenario_.planner.dt,
+             scenario_.planner.horizon, scenario_.planner.n_conn, scenario_.planner.eta_d,
+             leader_ ? (settings_.auto_start ? "starts once armed" : "starts on /start once armed")
+                     : "starts on the leader's /run_epoch");
+  }
+
+ private:
+  double dt() const { return scenario_.planner.dt; }
+  ros::Time stepTime(long step) const { return epoch_ + ros::Duration(step * dt()); }
+
+  void onPose(int id, const geometry_msgs::PoseStamped& msg) {
+    PlanarPose pose;
+    std::string error;
+    if (!fromPoseMsg(msg, &pose, &error)) {
+      ROS_WARN_THROTTLE(2.0, "planner_node: robot %d: pose rejected: %s", id, error.c_str());
+      return;
+    }
+    MeasuredRobot& m = robots_.at(id);
+    if (!m.stamp.isZero() && msg.header.stamp < m.stamp) {
+      ROS_WARN_THROTTLE(2.0, "planner_node: robot %d: pose rejected: stamp older than the last",
+                        id);
+      return;
+    }
+    m.position = {pose.x, pose.y};
+    m.progress.update(m.position);
+    m.stamp = msg.header.stamp;
+  }
+
+  void onPlan(int id, const mvpc_testbed::RobotPlan& msg) {
+    planner::RobotPlan plan;
+    std::string error;
+    if (msg.robot_id != id)
+      error = "robot_id " + std::to_string(msg.robot_id) + " on the topic of robot " +
+              std::to_string(id);
+    else if (fromMsg(msg, &plan, &error) && plan.horizon() != scenario_.planner.horizon)
+      error = "horizon " + std::to_string(plan.horizon()) + ", scenario's is " +
+              std::to_string(scenario_.planner.horizon);
+    if (!error.empty()) {
+      ROS_WARN_THROTTLE(2.0, "planner_node: plan of robot %d rejected: %s", id, error.c_str());
+      return;
+    }
+    planner_.recordPlan(plan);
+    if (pending_step_ >= 0) tryPlanOwn();
+  }
+
+  // Armed once every robot has a fresh pose near its path start.
+  bool armed(std::string* waiting_for) const {
+    const ros::Time now = ros::Time::now();
+    for (const auto& [id, m] : robots_) {
+      if (m.stamp.isZero() || (now - m.stamp).toSec() > settings_.pose_timeout) {
+        *waiting_for = "a fresh pose of robot " + std::to_string(id);
+        return false;
+      }
+      const double d = (m.position - m.robot->start()).norm();
+      if (d > settings_.start_tolerance) {
+        std::ostringstream why;
+        why << "robot " << id << " at its start (" << d << " m away, tolerance "
+            << settings_.start_tolerance << " m)";
+        *waiting_for = why.str();
+        return false;
+      }
+    }
+    return true;
+  }
+
+  void tryStart() {
+    if (!epoch_.isZero()) return;
+    std::string waiting_for;
+    if (!armed(&waiting_for)) {
+      ROS_INFO_THROTTLE(5.0, "planner_node: not armed: waiting for %s", waiting_for.c_str());
+      return;
+    }
+    if (!settings_.auto_start && !start_requested_) {
+      ROS_INFO_THROTTLE(5.0, "planner_node: armed; waiting for /start");
+      return;
+    }
+    arm_timer_.stop();
+    const ros::Time t0 = ros::Time::now() + ros::Duration(dt());
+    std_msgs::Time epoch;
+    epoch.data = t0;
+    epoch_pub_.publish(epoch);
+    begin(t0);
+  }
+
+  void begin(const ros::Time& t0) {
+    epoch_ = t0;
+    ROS_INFO("planner_node: run epoch t0 = %.3f s; first plans take effect then", t0.toSec());
+    planStep(0);
+    round_timer_ = nh_.createTimer(ros::Duration(dt()), [this](const ros::TimerEvent& e) {
+      planStep(std::lround((e.current_expected - epoch_).toSec() / dt()) + 1);
+    });
+  }
+
+  // Start states at the instant step `step` takes effect.
+  std::map<int, planner::RobotState> startStates(long step) const {
+    const ros::Time at = stepTime(step);
+    std::map<int, planner::RobotState> start;
+    for (const auto& [id, m] : robots_) {
+      if ((ros::Time::now() - m.stamp).toSec() > settings_.pose_timeout)
+        ROS_WARN_THROTTLE(2.0, "planner_node: robot %d: pose %.2f s old; predicting from it",
+                          id, (ros::Time::now() - m.stamp).toSec());
+      const auto plan = planner_.plans().find(id);
+      const bool has_plan = plan != planner_.plans().end();
+      start[id] = planner::predictStart(
+          *m.robot, has_plan ? &plan->second : nullptr,
+          has_plan ? stepTime(plan->second.step).toSec() : 0.0, m.progress.u(),
+          m.stamp.toSec(), at.toSec(), settings_.goal_tolerance);
+    }
+    return start;
+  }
+
+  void planStep(long step) {
+    if (settings_.distributed) {
+      if (pending_step_ >= 0) publishOwnFallback("still waiting for step " + std::to_string(pending_step_));
+      pending_step_ = step;
+      pending_start_ = startStates(step);
+      const ros::Duration budget(settings_.wait_budget * dt());
+      deadline_timer_ = nh_.createTimer(budget, [this, step](const ros::TimerEvent&) {
+        if (pending_step_ == step) publishOwnFallback("earlier robots' plans late");
+      }, true);
+      tryPlanOwn();
+      return;
+    }
+    const planner::RoundReport report = planner_.plan(step, startStates(step));
+    for (const auto& [id, plan] : planner_.plans()) publish(plan);
+    reportRound(report.step, report.wall_ms, report.fallbacks);
+  }
+
+  // Distributed: solve once every robot before this one has its plan for the step.
+  void tryPlanOwn() {
+    const long step = pending_step_;
+    const std::vector<int> order = planner_.decisionOrder(step);
+    std::map<int, planner::RobotPlan> fresh;
+    for (int id : order) {
+      if (id == settings_.robot_id) break;
+      const auto plan = planner_.plans().find(id);
+      if (plan == planner_.plans().end() || plan->second.step != step) return;  // not yet
+      fresh.emplace(id, plan->second);
+    }
+    pending_step_ = -1;
+    deadline_timer_.stop();
+    const auto t0 = ros::WallTime::now();
+    const auto previous = planner_.shiftedPlans(step, pending_start_);
+    planner::RobotPlan own = planner_.planRobot(settings_.robot_id, step,
+                                                pending_start_.at(settings_.robot_id), fresh,
+                                                previous);
+    planner_.recordPlan(own);
+    publish(own);
+    reportRound(step, (ros::WallTime::now() - t0).toSec() * 1e3, own.fallback ? 1 : 0);
+  }
+
+  void publishOwnFallback(const std::string& why) {
+    const long step = pending_step_;
+    pending_step_ = -1;
+    const int id = settings_.robot_id;
+    const auto previous = planner_.shiftedPlans(step, pending_start_);
+    planner::RobotPlan own = previous.at(id);
+    own.fallback = true;
+    own.stats = {};
+    own.stats.failure = why;
+    planner_.recordPlan(own);
+    publish(own);
+    ROS_WARN_THROTTLE(2.0, "planner_node: robot %d step %ld: %s; keeping the shifted plan (4.18)",
+                      id, step, why.c_str());
+  }
+
+  void publish(const planner::RobotPlan& plan) {
+    const ros::Time stamp = stepTime(plan.step);
+    if (ros::Time::now() > stamp)
+      ROS_WARN_THROTTLE(2.0, "planner_node: robot %d's plan for step %ld is %.3f s late",
+                        plan.robot_id, plan.step, (ros::Time::now() - stamp).toSec());
+    plan_pubs_.at(plan.robot_id).publish(toMsg(plan, stamp));
+  }
+
+  void reportRound(long step, double wall_ms, int fallbacks) {
+    if (fallbacks > 0)
+      ROS_WARN_THROTTLE(2.0, "planner_node: step %ld: %d fallback(s)", step, fallbacks);
+    if (wall_ms > 1e3 * dt())
+      ROS_WARN_THROTTLE(2.0, "planner_node: step %ld took %.0f ms, longer than dt", step, wall_ms);
+    ROS_DEBUG("planner_node: step %ld planned in %.1f ms", step, wall_ms);
+    bool all_at_goal = true;
+    for (const auto& [id, plan] : planner_.plans())
+      all_at_goal = all_at_goal && plan.stats.path == planner::SolvePath::kAtGoal;
+    if (all_at_goal && !finished_) {
+      finished_ = true;
+      ROS_INFO("planner_node: every robot at its goal at step %ld (t0 + %.1f s)", step,
+               step * dt());
+    }
+  }
+
+  scenario::Scenario scenario_;
+  PlannerNodeSettings settings_;
+  planner::SequentialPlanner planner_;
+  ros::NodeHandle nh_;
+  bool leader_ = true;
+  std::map<int, MeasuredRobot> robots_;
+  std::vector<ros::Subscriber> pose_subs_, plan_subs_;
+  std::map<int, ros::Publisher> plan_pubs_;
+  ros::Publisher epoch_pub_, scenario_pub_;
+  ros::Subscriber start_sub_, epoch_sub_;
+  ros::Timer arm_timer_, round_timer_, deadline_timer_;
+  bool start_requested_ = false;
+  bool finished_ = false;
+  ros::Time epoch_;
+  long pending_step_ = -1;  // distributed: the step waiting for earlier robots' plans
+  std::map<int, planner::RobotState> pending_start_;
+};
+
+}  // namespace
+}  // namespace mvpc::ros_adapters
+
+int main(int argc, char** argv) {
+  return mvpc::ros_adapters::runNode(argc, argv, "planner",
+                                     [](ros::NodeHandle& nh, ros::NodeHandle& pnh) {
+                                       return std::make_shared<mvpc::ros_adapters::PlannerNode>(nh, pnh);
+                                     });
+}
