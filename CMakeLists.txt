@@ -23,7 +23,7 @@ generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES mvpc_path mvpc_comm mvpc_scenario mvpc_planner mvpc_eval
+  LIBRARIES mvpc_path mvpc_comm mvpc_scenario mvpc_planner mvpc_eval mvpc_sim mvpc_control
   CATKIN_DEPENDS message_runtime roscpp std_msgs geometry_msgs
 )
 
@@ -51,26 +51,34 @@ mvpc_strict(mvpc_scenario)
 
 # Ipopt is linked here only: no other target sees it.
 add_library(mvpc_planner src/planner/robot_plan.cpp src/planner/turn_rate_cap.cpp
-  src/planner/speed_profile_nlp.cpp src/planner/planner.cpp src/planner/offline_run.cpp)
+  src/planner/speed_profile_nlp.cpp src/planner/planner.cpp src/planner/offline_run.cpp
+  src/planner/live_state.cpp)
 target_include_directories(mvpc_planner PUBLIC include)
 target_link_libraries(mvpc_planner PUBLIC mvpc_scenario PRIVATE PkgConfig::IPOPT)
 mvpc_strict(mvpc_planner)
 
-add_library(mvpc_eval src/eval/audit.cpp)
+add_library(mvpc_eval src/eval/audit.cpp src/eval/measured_run.cpp)
 target_include_directories(mvpc_eval PUBLIC include)
 target_link_libraries(mvpc_eval PUBLIC mvpc_scenario)
 mvpc_strict(mvpc_eval)
 
 # --- sim module ---
+add_library(mvpc_sim src/sim/fleet_simulator.cpp)
+target_include_directories(mvpc_sim PUBLIC include)
+mvpc_strict(mvpc_sim)
 
 # --- control module ---
+add_library(mvpc_control src/control/trajectory_follower.cpp)
+target_include_directories(mvpc_control PUBLIC include)
+target_link_libraries(mvpc_control PUBLIC mvpc_planner mvpc_scenario)
+mvpc_strict(mvpc_control)
 
 # ---------------------------------------------------------------------------
 # ROS adapters: message conversions and node wrappers (src/ros). Nodes are thin.
 add_library(mvpc_ros src/ros/plan_conversions.cpp src/ros/pose_conversions.cpp
-  src/ros/node_params.cpp)
+  src/ros/node_params.cpp src/ros/run_monitor.cpp)
 target_include_directories(mvpc_ros PUBLIC include src/ros ${catkin_INCLUDE_DIRS})
-target_link_libraries(mvpc_ros PUBLIC mvpc_planner ${catkin_LIBRARIES})
+target_link_libraries(mvpc_ros PUBLIC mvpc_planner mvpc_eval ${catkin_LIBRARIES})
 add_dependencies(mvpc_ros ${PROJECT_NAME}_generate_messages_cpp)
 mvpc_strict(mvpc_ros)
 
@@ -84,6 +92,10 @@ function(mvpc_node name)
 endfunction()
 
 # --- nodes ---
+mvpc_node(follower_node mvpc_control)
+mvpc_node(sim_node mvpc_sim)
+mvpc_node(planner_node)
+mvpc_node(run_monitor_node)
 
 # ---------------------------------------------------------------------------
 # Command-line tools (no roscore needed).
@@ -128,5 +140,22 @@ if(CATKIN_ENABLE_TESTING)
   mvpc_unit_test(test_generate_scenario mvpc_scenario)
   mvpc_unit_test(test_planner mvpc_planner mvpc_eval)
   target_link_libraries(test_planner PkgConfig::IPOPT)
+  mvpc_unit_test(test_live_state mvpc_planner)
+  mvpc_unit_test(test_measured_run mvpc_eval)
   mvpc_unit_test(test_ros_conversions mvpc_ros)
+  mvpc_unit_test(test_trajectory_follower mvpc_control mvpc_sim)
+  mvpc_unit_test(test_fleet_simulator mvpc_sim)
+
+  # rostest: the closed loop in simulation
+  find_package(rostest REQUIRED)
+  catkin_add_executable_with_gtest(sim_run_check test/integration/sim_run_check.cpp
+    EXCLUDE_FROM_ALL)
+  target_link_libraries(sim_run_check mvpc_ros mvpc_eval)
+  mvpc_strict(sim_run_check)
+  set_target_properties(sim_run_check PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+  add_dependencies(tests sim_run_check)
+  add_rostest(test/integration/sim_five_robots.test DEPENDENCIES sim_run_check)
+  add_rostest(test/integration/sim_five_robots_distributed.test DEPENDENCIES sim_run_check)
+
 endif()

@@ -1,0 +1,27 @@
+# follower_node settings (private parameters; launch/follower.launch and sim.launch load
+# this file into robot_<id>/follower). Units SI. Every value is checked at start-up; an
+# unknown key is refused. Defaults in include/mvpc_testbed/control/trajectory_follower.h.
+
+rate: 50.0            # Hz, control ticks on a timer between poses (a pose ticks at once)
+pose_timeout: 0.25    # s, an older pose is stale: the robot stops
+
+along:                # along-track error (desired minus projected arc length) -> speed
+  kp: 2.0             # 1/s
+  ki: 1.0             # 1/s^2 (with kp 2: critically damped at 1 rad/s)
+  kd: 0.0             # s/s; off: commanded speed makes this loop first order
+  integral_max: 0.05  # m/s, the most the integral term may add
+
+# Steering acts per metre travelled: w = s kappa - v (cross.kp e_c + cross.ki I + heading.kp e_h),
+# critically damped in distance for heading.kp = 2 sqrt(cross.kp) (decay length 10 cm).
+cross:                # cross-track error, m, left of the path positive
+  kp: 100.0           # 1/m^2
+  ki: 0.0             # 1/m^3; must stay below heading.kp x cross.kp
+  integral_max: 0.5   # 1/m, the most curvature the integral term may add
+heading:              # heading error, rad, relative to the path tangent
+  kp: 20.0            # 1/m
+
+limit_margin: 1.2     # v_max, w_max = limit_margin x the robot's s_max, omega_max
+# v_max: 0.3          # m/s, overrides limit_margin (>= the robot's s_max)
+# w_max: 1.5          # rad/s (>= the robot's omega_max)
+goal_tolerance: 0.02  # m, reference at rest at the path end and robot this close: stop
+projection_window: 0.3  # m, pose projected near the last projection (path crossings)

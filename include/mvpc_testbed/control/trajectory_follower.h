@@ -1,0 +1,136 @@
+// Per-robot trajectory follower (seed 4.3): turns the plan in force into a unicycle
+// command (v, w). The desired state comes from the RobotPlan in force at the current time,
+// integrated exactly as the planner assumed (RobotPlan::stateAt); feed-forward v = s,
+// w = s kappa(u); PID feedback on the along-track error (to v) and on the cross-track and
+// heading errors (to w); saturation to the robot's limits with anti-windup.
+//
+// Pure logic: the caller passes every time (seconds, any fixed epoch, e.g. ros::Time) —
+// no clock is read here. Anything but normal tracking commands exactly zero (a
+// differential-drive robot told (0, 0) stops) and resets the integrators.
+#pragma once
+
+#include <limits>
+#include <map>
+#include <string>
+
+#include "mvpc_testbed/path/planar_pose.h"
+#include "mvpc_testbed/planner/robot_plan.h"
+#include "mvpc_testbed/scenario/scenario.h"
+
+namespace mvpc::control {
+
+// Gains in the units stated; the cross-track and heading terms act per metre travelled
+// (they are multiplied by the commanded speed, see TrajectoryFollower::update).
+struct FollowerGains {
+  double along_kp = 2.0;            // 1/s: m of along-track error -> m/s
+  double along_ki = 1.0;            // 1/s^2 (with kp 2: critically damped, 1 rad/s)
+  double along_kd = 0.0;            // dimensionless (off: the speed loop is first order)
+  double along_integral_max = 0.05; // m/s, largest speed the integral term may add
+  double cross_kp = 100.0;          // 1/m^2: m of cross-track error -> rad per m travelled
+  double cross_ki = 0.0;            // 1/m^3 (per m of error and m travelled)
+  double cross_integral_max = 0.5;  // 1/m, largest curvature the integral term may add
+  double heading_kp = 20.0;         // 1/m: rad of heading error -> rad per m travelled
+};
+
+struct FollowerSettings {
+  double rate = 50.0;          // Hz, timer ticks between poses (the node's, not used here)
+  double pose_timeout = 0.25;  // s, an older pose is stale: stop
+  FollowerGains gains;
+  // Command limits; followerSettingsFor() derives them from the robot's scenario limits
+  // times kLimitMargin, so feedback has headroom above what the plan itself uses.
+  double v_max = 0.24;            // m/s (>= 0; commands are never negative: plans never
+                                  // reverse, and a robot ahead of its reference waits)
+  double w_max = 1.2;             // rad/s
+  double goal_tolerance = 0.02;   // m, robot within this of its goal (reference there): stop
+  double projection_window = 0.3; // m, the measured pose is projected within this (plus
+                                  // v_max times the time since the last projection) of
+                                  // the last projection: a path crossing does not jump
+};
+
+// Feedback headroom above the scenario's s_max and omega_max.
+constexpr double kLimitMargin = 1.2;
+
+// Defaults with v_max, w_max = margin x the robot's s_max, omega_max.
+FollowerSettings followerSettingsFor(const scenario::Limits& limits,
+                                     double margin = kLimitMargin);
+
+enum class FollowerStatus {
+  kTracking,     // following the plan in force
+  kNoPlan,       // no plan has taken effect yet
+  kPlanStale,    // the plan in force is past its horizon and was not replaced
+  kNoPose,       // no pose received yet
+  kPoseStale,    // the latest pose is older than pose_timeout
+  kPoseInvalid,  // the latest pose was not finite (rejected)
+  kAtGoal,       // reference at rest at the path end and the robot within goal_tolerance
+};
+const char* toString(FollowerStatus status);
+
+struct FollowerOutput {
+  FollowerStatus status = FollowerStatus::kNoPlan;
+  double v = 0.0, w = 0.0;      // command, m/s and rad/s (exactly 0 unless kTracking)
+  bool has_reference = false;   // a plan is in force (also when stale: held at its end)
+  path::PlanarPose reference;   // desired pose at the tick time: ps(u_d), tangent heading
+  double reference_u = 0.0;     // m, desired arc length (unwrapped, as in the plan)
+  double reference_s = 0.0;     // m/s, desired speed
+  // Errors at the latest pose's instant (valid when status is kTracking or kAtGoal):
+  double along_error = 0.0;     // m, desired minus projected arc length
+  double cross_error = 0.0;     // m, signed distance from the path, left positive
+  double heading_error = 0.0;   // rad, heading minus path tangent at the projection
+};
+
+class TrajectoryFollower {
+ public:
+  // The robot's path and limits are copied; settings must be valid (the node validates).
+  TrajectoryFollower(const scenario::Robot& robot, const FollowerSettings& settings);
+
+  // A plan that takes effect at effective_time (its stamp: run epoch + step * dt). Plans
+  // not yet in force are kept; the latest one in force is used. False (and *error says
+  // why) for another robot's plan, a malformed one, or one older than the plan in force.
+  bool addPlan(const planner::RobotPlan& plan, double effective_time, std::string* error);
+
+  // The latest measured pose and its time. A non-finite pose is stored as invalid: the
+  // follower stops until a finite one arrives.
+  void setPose(const path::PlanarPose& pose, double stamp);
+
+  // One control tick at time `now`.
+  FollowerOutput update(double now);
+
+  const FollowerSettings& settings() const { return settings_; }
+
+ private:
+  struct Errors {
+    double along = 0.0, cross = 0.0, heading = 0.0;
+  };
+  // The plan in force at `now` (dropping older ones), or nullptr.
+  const planner::RobotPlan* planInForce(double now);
+  // Desired arc length and speed of the plan in force at time t (its start state carried
+  // back linearly for a t just before it took effect).
+  void desiredAt(double t, double* u, double* s) const;
+  Errors measureErrors(double u_desired);
+  void resetFeedback();
+  FollowerOutput stop(FollowerStatus status, FollowerOutput out);
+
+  scenario::Robot robot_;
+  FollowerSettings settings_;
+  std::map<double, planner::RobotPlan> plans_;  // by effective time; front: in force
+  // Effective time of the plan in force (plans_.begin()); -infinity before the first.
+  double in_force_since_ = -std::numeric_limits<double>::infinity();
+
+  bool has_pose_ = false, pose_valid_ = false;
+  path::PlanarPose pose_;
+  double pose_stamp_ = 0.0;
+
+  // Feedback state (reset whenever the robot is stopped).
+  bool has_projection_ = false;
+  double last_projection_ = 0.0;        // m, wrapped on a loop
+  double last_projection_stamp_ = 0.0;  // s, the pose it came from
+  bool has_previous_tick_ = false;
+  double previous_tick_ = 0.0;          // s
+  double along_integral_ = 0.0;         // m s
+  double cross_integral_ = 0.0;         // m^2 (cross-track error integrated over distance)
+  bool has_previous_along_ = false;
+  double previous_along_ = 0.0, previous_along_stamp_ = 0.0;
+  double along_rate_ = 0.0;             // m/s, d(along error)/dt between distinct poses
+};
+
+}  // namespace mvpc::control

@@ -1,0 +1,15 @@
+<!-- The headless demo (scripts/testbed demo): sim.launch plus a monitor that prints the
+     per-robot arrival and tracking error and the run's minimum pairwise distance, then
+     ends the launch. -->
+<launch>
+  <arg name="scenario" default="$(find mvpc_testbed)/config/scenarios/five_robots.yaml"/>
+  <arg name="mode" default="centralised"/>
+  <arg name="rate" default="1.0"/>
+  <include file="$(find mvpc_testbed)/launch/sim.launch">
+    <arg name="scenario" value="$(arg scenario)"/>
+    <arg name="mode" value="$(arg mode)"/>
+    <arg name="rate" value="$(arg rate)"/>
+  </include>
+  <node pkg="mvpc_testbed" type="run_monitor_node" name="run_monitor" required="true"
+        output="screen"/>
+</launch>

@@ -1,0 +1,38 @@
+<!-- The whole loop on simulated truth, for any scenario file:
+       roslaunch mvpc_testbed sim.launch scenario:=/path/to/scenario.yaml
+                 mode:=centralised|distributed rate:=1.0 record:=false
+     sim_node (robots, /clock) -> pose -> planner_node(s) -> plan -> follower_node per
+     robot -> cmd_vel -> sim_node. The run starts as soon as every robot is at its start. -->
+<launch>
+  <arg name="scenario" default="$(find mvpc_testbed)/config/scenarios/five_robots.yaml"/>
+  <arg name="mode" default="centralised"/>
+  <arg name="rate" default="1.0"/>
+  <arg name="record" default="false"/>
+  <arg name="sim_settings" default="$(find mvpc_testbed)/config/sim.yaml"/>
+  <arg name="follower_settings" default="$(find mvpc_testbed)/config/follower.yaml"/>
+  <arg name="planner_settings" default="$(find mvpc_testbed)/config/planner.yaml"/>
+
+  <param name="use_sim_time" value="true"/>
+  <param name="scenario_file" value="$(arg scenario)"/>
+
+  <node pkg="mvpc_testbed" type="sim_node" name="sim" required="true" output="screen">
+    <rosparam file="$(arg sim_settings)" command="load"/>
+    <param name="rate" value="$(arg rate)"/>
+  </node>
+
+  <node if="$(eval mode == 'centralised')" pkg="mvpc_testbed" type="planner_node"
+        name="planner" required="true" output="screen">
+    <rosparam file="$(arg planner_settings)" command="load"/>
+    <param name="mode" value="centralised"/>
+    <param name="auto_start" value="true"/>
+  </node>
+  <node pkg="mvpc_testbed" type="spawn_robot_nodes" name="robots" required="true"
+        output="screen">
+    <param name="follower_settings" value="$(arg follower_settings)"/>
+    <param name="planner_settings" value="$(arg planner_settings)"/>
+    <param name="mode" value="$(arg mode)"/>
+    <param name="planner_auto_start" value="true"/>
+  </node>
+
+  <include if="$(arg record)" file="$(find mvpc_testbed)/launch/record.launch"/>
+</launch>

@@ -1,0 +1,438 @@
+// Trajectory follower: closed-loop tracking on a simulated unicycle with a speed bias and
+// an initial offset, and known values worked out by hand — the reference of a
+// constant-acceleration plan, the feedback terms' signs and sizes, plan switching by
+// effective time, stopping on stale or missing inputs, saturation with anti-windup, the
+// goal, loops and a self-crossing path.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "mvpc_testbed/control/trajectory_follower.h"
+#include "mvpc_testbed/sim/fleet_simulator.h"
+
+using Eigen::Vector2d;
+using mvpc::control::FollowerOutput;
+using mvpc::control::FollowerSettings;
+using mvpc::control::FollowerStatus;
+using mvpc::control::TrajectoryFollower;
+using mvpc::path::PlanarPose;
+using mvpc::path::SplinePath;
+using mvpc::planner::RobotPlan;
+using mvpc::scenario::Robot;
+
+namespace {
+
+constexpr int kId = 4;
+
+Robot makeRobot(const std::vector<Vector2d>& waypoints, bool loop) {
+  Robot robot;
+  robot.id = kId;
+  robot.waypoints = waypoints;
+  robot.loop = loop;
+  robot.path = SplinePath(waypoints, loop);  // default Limits: s_max 0.2, omega_max 1
+  return robot;
+}
+
+// Along x from the origin: u is x, the left normal is +y.
+Robot straightRobot(double length) {
+  return makeRobot({{0.0, 0.0}, {0.5 * length, 0.0}, {length, 0.0}}, false);
+}
+
+std::vector<Vector2d> circle(double r, int n) {
+  std::vector<Vector2d> pts;
+  for (int i = 0; i <= n; ++i) {
+    const double a = 2.0 * M_PI * i / n;
+    pts.push_back({2.0 + r * std::cos(a), 2.0 + r * std::sin(a)});
+  }
+  pts.back() = pts.front();
+  return pts;
+}
+
+RobotPlan makePlan(const SplinePath& path, double start_u, double start_s,
+                   std::vector<double> speeds, double dt = 1.0, long step = 0) {
+  RobotPlan plan;
+  plan.robot_id = kId;
+  plan.step = step;
+  plan.dt = dt;
+  plan.start_u = start_u;
+  plan.start_s = start_s;
+  plan.speeds = std::move(speeds);
+  plan.links.assign(plan.speeds.size(), {});
+  mvpc::planner::integrate(path, &plan);
+  return plan;
+}
+
+// A pose on the path at arc length u, heading along it, shifted `left` metres to the left.
+PlanarPose poseOnPath(const SplinePath& path, double u, double left = 0.0) {
+  const Vector2d t = path.tangent(u).normalized();
+  const Vector2d p = path.position(u) + left * Vector2d(-t.y(), t.x());
+  return {p.x(), p.y(), path.heading(u)};
+}
+
+void addPlan(TrajectoryFollower* follower, const RobotPlan& plan, double effective) {
+  std::string error;
+  ASSERT_TRUE(follower->addPlan(plan, effective, &error)) << error;
+}
+
+void expectStopped(const FollowerOutput& out, FollowerStatus status) {
+  EXPECT_EQ(out.status, status) << toString(out.status);
+  EXPECT_EQ(out.v, 0.0);  // exactly zero, not small
+  EXPECT_EQ(out.w, 0.0);
+}
+
+}  // namespace
+
+// Must show: a curved path, a unicycle 5 % fast (both wheels: v and w) with a wheel lag
+// and acceleration limit, starting 5 cm to the side of the path; the plan ramps up at the
+// robot's acceleration. From 3 s on, the true position stays within 1 cm of the reference.
+TEST(TrajectoryFollower, ConvergesOnCurvedPathWithSpeedBiasAndOffset) {
+  // S-curve y = 0.3 sin(pi x) over x in [0, 3]: curvature up to 0.3 pi^2 = 3 /m, both signs.
+  std::vector<Vector2d> waypoints;
+  for (int i = 0; i <= 24; ++i) {
+    const double x = 0.125 * i;
+    waypoints.push_back({0.5 + x, 1.0 + 0.3 * std::sin(M_PI * x)});
+  }
+  Robot robot = makeRobot(waypoints, false);
+  robot.limits.s_max = 0.2;
+  robot.limits.a_max = 0.1;
+  robot.limits.omega_max = 1.0;
+  const SplinePath& path = robot.path;
+  ASSERT_GT(path.length(), 3.0);
+
+  // Speeds at 1 s steps: up at a_max to s_max, cruise, down at a_max to rest. Where the
+  // curve is tightest, s_max * kappa = 0.6 rad/s < omega_max.
+  std::vector<double> speeds = {0.1, 0.2};
+  speeds.insert(speeds.end(), 11, 0.2);
+  speeds.insert(speeds.end(), {0.1, 0.0});
+  const RobotPlan plan = makePlan(path, 0.0, 0.0, speeds);
+  ASSERT_LT(plan.arc_lengths.back(), path.length());  // 0.2 + 2.2 + 0.2 = 2.6 m
+
+  auto run = [&](const FollowerSettings& settings, double* max_error_after_3s,
+                 double* initial_error) {
+    mvpc::sim::FleetSimulator sim(1000.0, mvpc::sim::DriveSettings(),
+                                  mvpc::sim::NoiseSettings(), 1);
+    sim.addRobot(kId, poseOnPath(path, 0.0, 0.05), 1.05);
+    TrajectoryFollower follower(robot, settings);
+    addPlan(&follower, plan, 0.0);
+    *max_error_after_3s = 0.0;
+    const double tick = 1.0 / settings.rate;
+    const int ticks = static_cast<int>(std::lround((plan.horizon() + 1.0) / tick));
+    for (int k = 0; k <= ticks; ++k) {
+      const double t = k * tick;
+      const PlanarPose truth = sim.pose(kId);
+      follower.setPose(truth, t);
+      const FollowerOutput out = follower.update(t);
+      EXPECT_EQ(out.status, t <= plan.horizon() ? FollowerStatus::kTracking
+                                                : FollowerStatus::kPlanStale);
+      const double error =
+          std::hypot(out.reference.x - truth.x, out.reference.y - truth.y);
+      if (k == 0) *initial_error = error;
+      if (t >= 3.0 && t <= plan.horizon()) *max_error_after_3s = std::max(*max_error_after_3s, error);
+      sim.setCommand(kId, out.v, out.w);
+      sim.advance(tick);
+    }
+  };
+
+  const FollowerSettings settings = mvpc::control::followerSettingsFor(robot.limits);
+  EXPECT_DOUBLE_EQ(settings.rate, 50.0);
+  double max_error = 0.0, initial = 0.0;
+  run(settings, &max_error, &initial);
+  EXPECT_NEAR(initial, 0.05, 1e-6);
+  EXPECT_LT(max_error, 0.01);
+  RecordProperty("max_error_after_3s_mm", std::to_string(1e3 * max_error));
+
+  // The test has teeth: feed-forward alone keeps the 5 cm and adds 5 % of the distance.
+  FollowerSettings open_loop = settings;
+  open_loop.gains = {};
+  open_loop.gains.along_kp = open_loop.gains.along_ki = 0.0;
+  open_loop.gains.cross_kp = open_loop.gains.heading_kp = 0.0;
+  run(open_loop, &max_error, &initial);
+  EXPECT_GT(max_error, 0.05);
+}
+
+// u = a t^2 / 2 for a plan accelerating from rest at a = 0.1 m/s^2 (speeds 0.1, 0.2, 0.3 at
+// 1 s steps), and the command is pure feed-forward when the pose sits on the reference.
+TEST(TrajectoryFollower, ReferenceOfConstantAccelerationPlan) {
+  const Robot robot = straightRobot(3.0);
+  FollowerSettings settings;
+  settings.v_max = 0.5;  // above the plan's 0.3 m/s
+  TrajectoryFollower follower(robot, settings);
+  addPlan(&follower, makePlan(robot.path, 0.0, 0.0, {0.1, 0.2, 0.3}), 100.0);
+  for (double tau : {0.0, 0.5, 1.5, 2.25, 2.9}) {
+    const double u = 0.5 * 0.1 * tau * tau, s = 0.1 * tau;
+    follower.setPose({u, 0.0, 0.0}, 100.0 + tau);
+    const FollowerOutput out = follower.update(100.0 + tau);
+    ASSERT_TRUE(out.has_reference);
+    EXPECT_NEAR(out.reference_u, u, 1e-12) << tau;
+    EXPECT_NEAR(out.reference_s, s, 1e-12) << tau;
+    EXPECT_NEAR(out.reference.x, u, 1e-6);
+    EXPECT_NEAR(out.reference.y, 0.0, 1e-6);
+    EXPECT_NEAR(out.reference.yaw, 0.0, 1e-6);
+    EXPECT_EQ(out.status, FollowerStatus::kTracking);
+    EXPECT_NEAR(out.along_error, 0.0, 1e-6);
+    EXPECT_NEAR(out.v, s, 1e-5);  // errors ~0: v = s, w = s kappa = 0
+    EXPECT_NEAR(out.w, 0.0, 1e-5);
+  }
+}
+
+// On a circle of radius 0.8 m (left turn), w = s / R when on the reference.
+TEST(TrajectoryFollower, FeedForwardTurnRateIsSpeedTimesCurvature) {
+  const Robot robot = makeRobot(circle(0.8, 48), true);
+  TrajectoryFollower follower(robot, FollowerSettings());
+  addPlan(&follower, makePlan(robot.path, 1.0, 0.15, {0.15, 0.15}), 0.0);
+  follower.setPose(poseOnPath(robot.path, 1.0 + 0.15 * 0.7), 0.7);
+  const FollowerOutput out = follower.update(0.7);
+  EXPECT_EQ(out.status, FollowerStatus::kTracking);
+  EXPECT_NEAR(out.v, 0.15, 1e-5);
+  EXPECT_NEAR(out.w, 0.15 / 0.8, 1e-3);  // the spline through 48 points is a circle to ~1e-4
+}
+
+// Signs and sizes of each feedback term, by hand, on the straight path (kappa = 0) with
+// the reference moving at 0.1 m/s and the default gains (kp_a 2, kc 100, kh 20):
+TEST(TrajectoryFollower, FeedbackTermsHaveTheRightSignAndSize) {
+  const Robot robot = straightRobot(3.0);
+  const double u_ref = 0.5 + 0.1 * 1.0;  // 1 s into a plan from u 0.5 at 0.1 m/s
+  auto tick = [&](const PlanarPose& pose) {
+    TrajectoryFollower follower(robot, FollowerSettings());
+    addPlan(&follower, makePlan(robot.path, 0.5, 0.1, {0.1, 0.1, 0.1}), 0.0);
+    follower.setPose(pose, 1.0);
+    return follower.update(1.0);
+  };
+  // 5 cm left, aligned: e_c = +0.05; v = 0.1; w = -v kc e_c = -0.1 * 100 * 0.05 = -0.5.
+  FollowerOutput out = tick({u_ref, 0.05, 0.0});
+  EXPECT_NEAR(out.cross_error, 0.05, 1e-9);
+  EXPECT_NEAR(out.v, 0.1, 1e-9);
+  EXPECT_NEAR(out.w, -0.5, 1e-6);
+  // On the path, turned 0.1 rad left: w = -v kh e_h = -0.1 * 20 * 0.1 = -0.2.
+  out = tick({u_ref, 0.0, 0.1});
+  EXPECT_NEAR(out.heading_error, 0.1, 1e-9);
+  EXPECT_NEAR(out.w, -0.2, 1e-6);
+  // 2 cm behind: v = 0.1 + kp e_a = 0.1 + 2 * 0.02 = 0.14 (the integral starts at 0).
+  out = tick({u_ref - 0.02, 0.0, 0.0});
+  EXPECT_NEAR(out.along_error, 0.02, 1e-9);
+  EXPECT_NEAR(out.v, 0.14, 1e-9);
+  // Heading wraps: yaw 2 pi - 0.1 is 0.1 rad to the right, so it turns left: w = +0.2.
+  out = tick({u_ref, 0.0, 2.0 * M_PI - 0.1});
+  EXPECT_NEAR(out.heading_error, -0.1, 1e-9);
+  EXPECT_NEAR(out.w, 0.2, 1e-6);
+}
+
+// Errors are taken at the pose's instant: a pose that was on the reference when taken,
+// 0.1 s ago, is no along-track error (it would be 0.1 s * 0.1 m/s = 1 cm otherwise).
+TEST(TrajectoryFollower, ErrorsAtThePoseInstant) {
+  const Robot robot = straightRobot(3.0);
+  TrajectoryFollower follower(robot, FollowerSettings());
+  addPlan(&follower, makePlan(robot.path, 0.0, 0.1, {0.1, 0.1, 0.1}), 0.0);
+  follower.setPose({0.1 * 1.0, 0.0, 0.0}, 1.0);
+  const FollowerOutput out = follower.update(1.1);
+  EXPECT_NEAR(out.along_error, 0.0, 1e-9);
+  EXPECT_NEAR(out.reference_u, 0.11, 1e-12);
+  EXPECT_NEAR(out.v, 0.1, 1e-9);
+}
+
+// The derivative acts between distinct poses: 0 -> 1 cm of along error in 0.1 s is
+// 0.1 m/s; with kd 0.5 alone, v = 0.1 + 0.5 * 0.1 = 0.15, also on a timer tick that repeats
+// the last pose.
+TEST(TrajectoryFollower, DerivativeOfAlongErrorBetweenPoses) {
+  const Robot robot = straightRobot(3.0);
+  FollowerSettings settings;
+  settings.gains.along_kp = settings.gains.along_ki = 0.0;
+  settings.gains.along_kd = 0.5;
+  TrajectoryFollower follower(robot, settings);
+  addPlan(&follower, makePlan(robot.path, 0.0, 0.1, {0.1, 0.1, 0.1}), 0.0);
+  follower.setPose({0.10, 0.0, 0.0}, 1.0);  // on the reference (u 0.10)
+  EXPECT_NEAR(follower.update(1.0).v, 0.1, 1e-9);
+  follower.setPose({0.10, 0.0, 0.0}, 1.1);  // stood still: reference at 0.11
+  EXPECT_NEAR(follower.update(1.1).v, 0.15, 1e-9);
+  EXPECT_NEAR(follower.update(1.12).v, 0.15, 1e-9);
+}
+
+// A plan is used from its effective time on, not before; an older one is refused.
+TEST(TrajectoryFollower, SwitchesPlansByEffectiveTime) {
+  const Robot robot = straightRobot(8.0);
+  TrajectoryFollower follower(robot, FollowerSettings());
+  addPlan(&follower, makePlan(robot.path, 1.0, 0.1, {0.1, 0.1, 0.1, 0.1}, 1.0, 10), 10.0);
+  addPlan(&follower, makePlan(robot.path, 5.0, 0.2, {0.2, 0.2, 0.2}, 1.0, 12), 12.0);
+
+  FollowerOutput out = follower.update(9.5);
+  expectStopped(out, FollowerStatus::kNoPlan);
+  EXPECT_FALSE(out.has_reference);
+  EXPECT_NEAR(follower.update(11.0).reference_u, 1.0 + 0.1 * 1.0, 1e-12);
+  EXPECT_NEAR(follower.update(11.999).reference_u, 1.0 + 0.1 * 1.999, 1e-9);  // not yet 5
+  EXPECT_NEAR(follower.update(12.0).reference_u, 5.0, 1e-12);
+  EXPECT_NEAR(follower.update(12.5).reference_u, 5.0 + 0.2 * 0.5, 1e-12);
+
+  std::string error;
+  EXPECT_FALSE(follower.addPlan(makePlan(robot.path, 1.0, 0.1, {0.1}), 11.0, &error));
+  EXPECT_NE(error.find("before the plan in force"), std::string::npos) << error;
+  RobotPlan other = makePlan(robot.path, 1.0, 0.1, {0.1});
+  other.robot_id = kId + 1;
+  EXPECT_FALSE(follower.addPlan(other, 13.0, &error));
+  EXPECT_NE(error.find("robot 5"), std::string::npos) << error;
+  RobotPlan empty = other;
+  empty.robot_id = kId;
+  empty.speeds.clear();
+  empty.arc_lengths.clear();
+  EXPECT_FALSE(follower.addPlan(empty, 13.0, &error));
+}
+
+// Missing or stale inputs stop the robot: exactly zero, with the reason as the status.
+TEST(TrajectoryFollower, StopsWithoutFreshPlanOrPose) {
+  const Robot robot = straightRobot(3.0);
+  FollowerSettings settings;
+  settings.pose_timeout = 0.25;
+  TrajectoryFollower follower(robot, settings);
+  follower.setPose({0.1, 0.0, 0.0}, 0.0);
+  expectStopped(follower.update(0.0), FollowerStatus::kNoPlan);
+
+  TrajectoryFollower no_pose(robot, settings);
+  addPlan(&no_pose, makePlan(robot.path, 0.0, 0.1, {0.1, 0.1, 0.1}), 0.0);
+  expectStopped(no_pose.update(0.5), FollowerStatus::kNoPose);
+
+  // Plan of 3 steps of 1 s taking effect at 0: in force until 3 s, stale after.
+  addPlan(&follower, makePlan(robot.path, 0.0, 0.1, {0.1, 0.1, 0.1}), 0.0);
+  follower.setPose({0.29, 0.0, 0.0}, 2.9);
+  EXPECT_EQ(follower.update(2.9).status, FollowerStatus::kTracking);
+  follower.setPose({0.3, 0.0, 0.0}, 3.0);
+  const FollowerOutput at_end = follower.update(3.0);
+  EXPECT_EQ(at_end.status, FollowerStatus::kTracking);
+  follower.setPose({0.3, 0.0, 0.0}, 3.01);
+  const FollowerOutput stale = follower.update(3.01);
+  expectStopped(stale, FollowerStatus::kPlanStale);
+  EXPECT_TRUE(stale.has_reference);  // held at the plan's last point
+  EXPECT_NEAR(stale.reference_u, 0.3, 1e-12);
+
+  // Pose 0.24 s old: used; 0.26 s old: stale.
+  addPlan(&follower, makePlan(robot.path, 0.3, 0.1, {0.1, 0.1, 0.1}), 3.0 + 1e-3);
+  follower.setPose({0.3, 0.0, 0.0}, 3.0);
+  EXPECT_EQ(follower.update(3.24).status, FollowerStatus::kTracking);
+  EXPECT_GT(follower.update(3.24).v, 0.0);
+  expectStopped(follower.update(3.26), FollowerStatus::kPoseStale);
+}
+
+// A non-finite pose is refused: zero command saying why, until a finite one arrives.
+TEST(TrajectoryFollower, RejectsNonFinitePose) {
+  const Robot robot = straightRobot(3.0);
+  TrajectoryFollower follower(robot, FollowerSettings());
+  addPlan(&follower, makePlan(robot.path, 0.0, 0.1, {0.1, 0.1, 0.1}), 0.0);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  for (const PlanarPose& bad : {PlanarPose{nan, 0.0, 0.0}, PlanarPose{0.1, inf, 0.0},
+                                PlanarPose{0.1, 0.0, nan}}) {
+    follower.setPose(bad, 1.0);
+    const FollowerOutput out = follower.update(1.0);
+    expectStopped(out, FollowerStatus::kPoseInvalid);
+    EXPECT_STREQ(toString(out.status), "pose invalid (not finite)");
+  }
+  follower.setPose({0.1, 0.0, 0.0}, 1.0);
+  EXPECT_EQ(follower.update(1.0).status, FollowerStatus::kTracking);
+}
+
+// Reference at rest at the path end and the robot within 2 cm of the goal: stop. 5 cm
+// short: keep tracking (v = kp e_a = 2 * 0.05 = 0.1).
+TEST(TrajectoryFollower, StopsAtGoal) {
+  const Robot robot = straightRobot(2.0);
+  TrajectoryFollower follower(robot, FollowerSettings());
+  addPlan(&follower, mvpc::planner::restingPlan(robot.path, kId, 30, 1.0, 5, 2.0, 0.0, -0.1),
+          30.0);
+  follower.setPose({2.01, 0.005, 0.0}, 31.0);
+  expectStopped(follower.update(31.0), FollowerStatus::kAtGoal);
+  follower.setPose({1.95, 0.0, 0.0}, 31.1);
+  const FollowerOutput short_of_goal = follower.update(31.1);
+  EXPECT_EQ(short_of_goal.status, FollowerStatus::kTracking);
+  EXPECT_NEAR(short_of_goal.v, 0.1, 1e-6);
+}
+
+// Saturation: v <= v_max, |w| <= w_max. Anti-windup: a robot held back for 5 s (the
+// command at v_max from 0.61 s on) does not wind up the integral, so it overshoots its
+// reference by about 1.4 cm when it catches up. By hand (reference 0.1 m/s, kp 2, ki 1,
+// v_max 0.24): until saturation e = 0.1 t and v = 0.1 + 0.2 t + 0.05 t^2 reaches 0.24 at
+// t = 0.608 s with the integral I0 = 0.05 t^2 = 0.0185 m s, then held. Released, it
+// leaves the limit at e0 = (0.14 - I0) / 2 = 0.0608 m; then I'' + 2 I' + I = 0 (double
+// pole at -1), I(0) = I0, I'(0) = e0, so e = I' = (e0 - (e0 + I0) t) e^-t, least at
+// t = 1.77 s: -(e0 + I0) e^-1.77 = -13.5 mm (a little more with the 20 ms tick). Wound up
+// over the 5 s instead (I ~ 1.2 m s), the overshoot would be tens of cm. The integral
+// bound is lifted here so that only anti-windup keeps it down.
+TEST(TrajectoryFollower, SaturatesWithoutWindingUp) {
+  const Robot robot = straightRobot(3.0);
+  FollowerSettings settings;  // v_max 0.24, w_max 1.2
+  settings.gains.along_integral_max = 100.0;
+  auto overshoot = [&](const FollowerSettings& s) {
+    TrajectoryFollower follower(robot, s);
+    // 0.1 m/s for 20 s, then to rest: ends at 0.1 * 20 + 0.05 = 2.05 m.
+    std::vector<double> speeds(20, 0.1);
+    speeds.push_back(0.0);
+    addPlan(&follower, makePlan(robot.path, 0.0, 0.1, speeds), 0.0);
+    double x = 0.0, most_ahead = 0.0;
+    const double tick = 0.02;
+    for (int k = 0; k * tick <= 20.0; ++k) {
+      const double t = k * tick;
+      follower.setPose({x, 0.0, 0.0}, t);
+      const FollowerOutput out = follower.update(t);
+      EXPECT_LE(out.v, s.v_max);
+      EXPECT_GE(out.v, 0.0);
+      most_ahead = std::max(most_ahead, x - out.reference_u);
+      if (t >= 1.0 && t < 5.0) {
+        EXPECT_EQ(out.v, s.v_max) << t;  // held back: saturated
+      }
+      if (t >= 5.0) x += out.v * tick;  // released: a perfect kinematic robot
+    }
+    return most_ahead;
+  };
+  const double with_anti_windup = overshoot(settings);
+  EXPECT_GT(with_anti_windup, 0.012);
+  EXPECT_LT(with_anti_windup, 0.016);
+
+  // The turn rate saturates too: 30 cm left at 0.1 m/s asks w = -0.1 * 100 * 0.3 = -3.
+  TrajectoryFollower follower(robot, settings);
+  addPlan(&follower, makePlan(robot.path, 0.0, 0.1, {0.1}), 0.0);
+  follower.setPose({0.05, 0.3, 0.0}, 0.5);
+  EXPECT_DOUBLE_EQ(follower.update(0.5).w, -settings.w_max);
+}
+
+// A loop's plan is unwrapped (second lap: u > U); the projection is not. The along error
+// is still the short way round: ~0, not -U.
+TEST(TrajectoryFollower, LoopPlansAreUnwrapped) {
+  const Robot robot = makeRobot(circle(0.8, 48), true);
+  const double U = robot.path.length();
+  EXPECT_NEAR(U, 2.0 * M_PI * 0.8, 1e-3);
+  TrajectoryFollower follower(robot, FollowerSettings());
+  addPlan(&follower, makePlan(robot.path, U + 0.2, 0.1, {0.1, 0.1}), 0.0);
+  follower.setPose(poseOnPath(robot.path, U + 0.2 + 0.05 - 0.01), 0.5);  // 1 cm behind
+  const FollowerOutput out = follower.update(0.5);
+  EXPECT_EQ(out.status, FollowerStatus::kTracking);
+  EXPECT_NEAR(out.along_error, 0.01, 1e-6);
+  // Across the seam: reference at U - 0.01 + 0.02 (next lap), robot 1 cm before the seam.
+  TrajectoryFollower seam(robot, FollowerSettings());
+  addPlan(&seam, makePlan(robot.path, U - 0.01, 0.1, {0.1, 0.1}), 0.0);
+  seam.setPose(poseOnPath(robot.path, U - 0.01), 0.2);
+  EXPECT_NEAR(seam.update(0.2).along_error, 0.02, 1e-6);
+}
+
+// On a figure-eight the two branches meet at the crossing: a pose exactly there is as
+// near to both. Tracking through it, the projection stays on the branch being driven.
+TEST(TrajectoryFollower, ProjectionKeepsItsBranchThroughACrossing) {
+  std::vector<Vector2d> waypoints;
+  for (int i = 0; i <= 32; ++i) {
+    const double a = 2.0 * M_PI * i / 32;
+    waypoints.push_back({2.0 + 1.5 * std::sin(a), 2.0 + 0.75 * std::sin(2.0 * a)});
+  }
+  waypoints.back() = waypoints.front();
+  const Robot robot = makeRobot(waypoints, true);
+  const SplinePath& path = robot.path;
+  // The crossing (2, 2) is at u = 0 and at u = U / 2 (by symmetry).
+  ASSERT_LT((path.position(0.5 * path.length()) - Vector2d(2.0, 2.0)).norm(), 1e-6);
+  TrajectoryFollower follower(robot, FollowerSettings());
+  const double start = 0.5 * path.length() - 0.3;
+  addPlan(&follower, makePlan(path, start, 0.2, std::vector<double>(4, 0.2)), 0.0);
+  for (int k = 0; k <= 150; ++k) {  // 3 s at 50 Hz, through the crossing at 1.5 s
+    const double t = 0.02 * k;
+    follower.setPose(poseOnPath(path, start + 0.2 * t), t);
+    const FollowerOutput out = follower.update(t);
+    ASSERT_NEAR(out.along_error, 0.0, 1e-4) << "t " << t;
+    ASSERT_NEAR(out.heading_error, 0.0, 1e-4) << "t " << t;
+  }
+}
