@@ -118,7 +118,8 @@ class PlannerNode {
         start_requested_ = true;
         tryStart();
       });
-      arm_timer_ = nh.createTimer(ros::Duration(0.1), [this](const ros::TimerEvent&) { tryStart(); });
+      arm_timer_ = nh.createWallTimer(ros::WallDuration(0.1),
+                                      [this](const ros::WallTimerEvent&) { tryStart(); });
     } else {
       epoch_sub_ = nh.subscribe<std_msgs::Time>("/run_epoch", 1, [this](const std_msgs::TimeConstPtr& m) {
         if (epoch_.isZero() && !m->data.isZero()) begin(m->data);
@@ -195,7 +196,7 @@ class PlannerNode {
   }
 
   void tryStart() {
-    if (!epoch_.isZero()) return;
+    if (!epoch_.isZero() || ros::Time::now().isZero()) return;  // started, or no /clock yet
     std::string waiting_for;
     if (!armed(&waiting_for)) {
       ROS_INFO_THROTTLE(5.0, "planner_node: not armed: waiting for %s", waiting_for.c_str());
@@ -213,10 +214,33 @@ class PlannerNode {
     begin(t0);
   }
 
+  // Step 0 is planned at once; then a round every dt in phase with the epoch: the one
+  // for step k starts at t0 + (k-1) dt, whenever this node joined.
   void begin(const ros::Time& t0) {
+    if (ros::Time::now().isZero()) {  // a follower node may hear the epoch before /clock
+      pending_epoch_ = t0;
+      epoch_wait_ = nh_.createWallTimer(ros::WallDuration(0.01), [this](const ros::WallTimerEvent&) {
+        if (!ros::Time::now().isZero() && epoch_.isZero()) {
+          epoch_wait_.stop();
+          begin(pending_epoch_);
+        }
+      });
+      return;
+    }
     epoch_ = t0;
     ROS_INFO("planner_node: run epoch t0 = %.3f s; first plans take effect then", t0.toSec());
     planStep(0);
+    const ros::Duration to_epoch = t0 - ros::Time::now();
+    if (to_epoch <= ros::Duration(0.0)) {
+      startRounds();
+    } else {
+      round_timer_ = nh_.createTimer(to_epoch, [this](const ros::TimerEvent&) { startRounds(); }, true);
+    }
+  }
+
+  void startRounds() {
+    const long next = std::lround(std::floor((ros::Time::now() - epoch_).toSec() / dt())) + 1;
+    planStep(next);
     round_timer_ = nh_.createTimer(ros::Duration(dt()), [this](const ros::TimerEvent& e) {
       planStep(std::lround((e.current_expected - epoch_).toSec() / dt()) + 1);
     });
@@ -227,7 +251,9 @@ class PlannerNode {
     const ros::Time at = stepTime(step);
     std::map<int, planner::RobotState> start;
     for (const auto& [id, m] : robots_) {
-      if ((ros::Time::now() - m.stamp).toSec() > settings_.pose_timeout)
+      if (m.stamp.isZero())
+        ROS_WARN_THROTTLE(2.0, "planner_node: robot %d: no pose yet; taking it at its start", id);
+      else if ((ros::Time::now() - m.stamp).toSec() > settings_.pose_timeout)
         ROS_WARN_THROTTLE(2.0, "planner_node: robot %d: pose %.2f s old; predicting from it",
                           id, (ros::Time::now() - m.stamp).toSec());
       const auto plan = planner_.plans().find(id);
@@ -253,7 +279,12 @@ class PlannerNode {
       return;
     }
     const planner::RoundReport report = planner_.plan(step, startStates(step));
-    for (const auto& [id, plan] : planner_.plans()) publish(plan);
+    for (const auto& [id, plan] : planner_.plans()) {
+      publish(plan);
+      if (plan.fallback && plan.stats.path == planner::SolvePath::kFallback)
+        ROS_WARN_THROTTLE(2.0, "planner_node: robot %d step %ld: keeping the shifted plan (4.18): %s",
+                          id, step, plan.stats.failure.c_str());
+    }
     reportRound(report.step, report.wall_ms, report.fallbacks);
   }
 
@@ -277,6 +308,9 @@ class PlannerNode {
                                                 previous);
     planner_.recordPlan(own);
     publish(own);
+    if (own.fallback && own.stats.path == planner::SolvePath::kFallback)
+      ROS_WARN_THROTTLE(2.0, "planner_node: robot %d step %ld: keeping the shifted plan (4.18): %s",
+                        own.robot_id, step, own.stats.failure.c_str());
     reportRound(step, (ros::WallTime::now() - t0).toSec() * 1e3, own.fallback ? 1 : 0);
   }
 
@@ -304,11 +338,10 @@ class PlannerNode {
   }
 
   void reportRound(long step, double wall_ms, int fallbacks) {
-    if (fallbacks > 0)
-      ROS_WARN_THROTTLE(2.0, "planner_node: step %ld: %d fallback(s)", step, fallbacks);
     if (wall_ms > 1e3 * dt())
       ROS_WARN_THROTTLE(2.0, "planner_node: step %ld took %.0f ms, longer than dt", step, wall_ms);
-    ROS_DEBUG("planner_node: step %ld planned in %.1f ms", step, wall_ms);
+    ROS_DEBUG("planner_node: step %ld planned in %.1f ms, %d fallback(s)", step, wall_ms,
+              fallbacks);
     bool all_at_goal = true;
     for (const auto& [id, plan] : planner_.plans())
       all_at_goal = all_at_goal && plan.stats.path == planner::SolvePath::kAtGoal;
@@ -329,7 +362,9 @@ class PlannerNode {
   std::map<int, ros::Publisher> plan_pubs_;
   ros::Publisher epoch_pub_, scenario_pub_;
   ros::Subscriber start_sub_, epoch_sub_;
-  ros::Timer arm_timer_, round_timer_, deadline_timer_;
+  ros::WallTimer arm_timer_, epoch_wait_;
+  ros::Timer round_timer_, deadline_timer_;
+  ros::Time pending_epoch_;  // heard before /clock ran
   bool start_requested_ = false;
   bool finished_ = false;
   ros::Time epoch_;
