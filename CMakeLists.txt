@@ -116,6 +116,9 @@ mvpc_tool(plan_scenario mvpc_planner mvpc_eval)
 add_executable(bench_planner bench/planner.cpp)
 target_link_libraries(bench_planner PRIVATE mvpc_planner mvpc_eval)
 mvpc_strict(bench_planner)
+add_executable(bench_follower bench/follower.cpp)
+target_link_libraries(bench_follower PRIVATE mvpc_control mvpc_sim)
+mvpc_strict(bench_follower)
 
 install(TARGETS mvpc_path mvpc_comm mvpc_scenario mvpc_planner mvpc_eval
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -158,4 +161,12 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/integration/sim_five_robots.test DEPENDENCIES sim_run_check)
   add_rostest(test/integration/sim_five_robots_distributed.test DEPENDENCIES sim_run_check)
 
+  # rostest: follower (find_package(rostest) above)
+  add_rostest_gtest(follower_watchdog_check test/integration/follower_watchdog.test
+    test/integration/follower_watchdog_check.cpp)
+  target_link_libraries(follower_watchdog_check mvpc_ros mvpc_control)
+  mvpc_strict(follower_watchdog_check)
+  set_target_properties(follower_watchdog_check PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+  add_dependencies(follower_watchdog_check follower_node)
 endif()

@@ -8,7 +8,7 @@ pose_timeout: 0.25    # s, an older pose is stale: the robot stops
 along:                # along-track error (desired minus projected arc length) -> speed
   kp: 2.0             # 1/s
   ki: 1.0             # 1/s^2 (with kp 2: critically damped at 1 rad/s)
-  kd: 0.0             # s/s; off: commanded speed makes this loop first order
+  kd: 0.0             # dimensionless; off: commanded speed makes this loop first order
   integral_max: 0.05  # m/s, the most the integral term may add
 
 # Steering acts per metre travelled: w = s kappa - v (cross.kp e_c + cross.ki I + heading.kp e_h),

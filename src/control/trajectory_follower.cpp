@@ -204,8 +204,9 @@ FollowerOutput TrajectoryFollower::update(double now) {
   const double v = std::clamp(speed(along_integral_), 0.0, settings_.v_max);
 
   // Turn rate: feed-forward s kappa (4.3) minus a steering curvature times the commanded
-  // speed. In distance sigma travelled, with w = v kappa - v (kc e_c + ki I + kh e_h) and
-  // the linearised unicycle de_c/dsigma = e_h, de_h/dsigma = w / v - kappa:
+  // speed. In distance sigma travelled, with w = v kappa - v (kc e_c + ki I + kh e_h) (the
+  // feed-forward s kappa(u_d) is v kappa at the robot once it tracks), I = integral of e_c
+  // dsigma, and the linearised unicycle de_c/dsigma = e_h, de_h/dsigma = w / v - kappa:
   //   e_c''' + kh e_c'' + kc e_c' + ki e_c = 0,
   // stable for kh, kc > 0 and 0 <= ki < kh kc (Routh); ki = 0, kh = 2 sqrt(kc) is
   // critically damped with a decay length 1 / sqrt(kc) (10 cm at the defaults). Steering

@@ -25,6 +25,7 @@
 #include <memory>
 #include <sstream>
 
+#include "mvpc_testbed/eval/statistics.h"
 #include "mvpc_testbed/planner/live_state.h"
 #include "node_params.h"
 #include "plan_conversions.h"
@@ -342,13 +343,17 @@ class PlannerNode {
       ROS_WARN_THROTTLE(2.0, "planner_node: step %ld took %.0f ms, longer than dt", step, wall_ms);
     ROS_DEBUG("planner_node: step %ld planned in %.1f ms, %d fallback(s)", step, wall_ms,
               fallbacks);
+    if (!finished_) round_ms_.push_back(wall_ms);
     bool all_at_goal = true;
     for (const auto& [id, plan] : planner_.plans())
       all_at_goal = all_at_goal && plan.stats.path == planner::SolvePath::kAtGoal;
     if (all_at_goal && !finished_) {
       finished_ = true;
-      ROS_INFO("planner_node: every robot at its goal at step %ld (t0 + %.1f s)", step,
-               step * dt());
+      ROS_INFO("planner_node: every robot at its goal at step %ld (t0 + %.1f s); %s round "
+               "time median %.1f ms, p99 %.1f ms, max %.1f ms over %zu rounds",
+               step, step * dt(), settings_.distributed ? "own" : "whole",
+               eval::percentile(round_ms_, 0.5), eval::percentile(round_ms_, 0.99),
+               eval::percentile(round_ms_, 1.0), round_ms_.size());
     }
   }
 
@@ -368,6 +373,7 @@ class PlannerNode {
   bool start_requested_ = false;
   bool finished_ = false;
   ros::Time epoch_;
+  std::vector<double> round_ms_;  // wall time of each round until every robot arrived
   long pending_step_ = -1;  // distributed: the step waiting for earlier robots' plans
   std::map<int, planner::RobotState> pending_start_;
 };

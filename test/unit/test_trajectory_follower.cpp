@@ -130,7 +130,7 @@ TEST(TrajectoryFollower, ConvergesOnCurvedPathWithSpeedBiasAndOffset) {
       const double error =
           std::hypot(out.reference.x - truth.x, out.reference.y - truth.y);
       if (k == 0) *initial_error = error;
-      if (t >= 3.0 && t <= plan.horizon()) *max_error_after_3s = std::max(*max_error_after_3s, error);
+      if (t >= 3.0) *max_error_after_3s = std::max(*max_error_after_3s, error);
       sim.setCommand(kId, out.v, out.w);
       sim.advance(tick);
     }
@@ -146,7 +146,6 @@ TEST(TrajectoryFollower, ConvergesOnCurvedPathWithSpeedBiasAndOffset) {
 
   // The test has teeth: feed-forward alone keeps the 5 cm and adds 5 % of the distance.
   FollowerSettings open_loop = settings;
-  open_loop.gains = {};
   open_loop.gains.along_kp = open_loop.gains.along_ki = 0.0;
   open_loop.gains.cross_kp = open_loop.gains.heading_kp = 0.0;
   run(open_loop, &max_error, &initial);
@@ -218,6 +217,27 @@ TEST(TrajectoryFollower, FeedbackTermsHaveTheRightSignAndSize) {
   out = tick({u_ref, 0.0, 2.0 * M_PI - 0.1});
   EXPECT_NEAR(out.heading_error, -0.1, 1e-9);
   EXPECT_NEAR(out.w, 0.2, 1e-6);
+}
+
+// The cross-track integral grows per metre travelled: held 1 cm left while moving at
+// 0.1 m/s for 1 s (50 ticks of 20 ms), I = 50 * 0.01 m * 0.1 m/s * 0.02 s = 0.001 m^2, so
+// with kc 100, ki 200: w = -v (kc e_c + ki I) = -0.1 (1 + 0.2) = -0.12 rad/s (-0.1 at first).
+TEST(TrajectoryFollower, CrossTrackIntegralGrowsWithDistance) {
+  const Robot robot = straightRobot(3.0);
+  FollowerSettings settings;
+  settings.gains.cross_ki = 200.0;
+  TrajectoryFollower follower(robot, settings);
+  addPlan(&follower, makePlan(robot.path, 0.0, 0.1, std::vector<double>(5, 0.1)), 0.0);
+  FollowerOutput out;
+  for (int k = 0; k <= 50; ++k) {
+    const double t = 1.0 + 0.02 * k;
+    follower.setPose({0.1 * t, 0.01, 0.0}, t);
+    out = follower.update(t);
+    if (k == 0) {
+      EXPECT_NEAR(out.w, -0.1, 1e-9);
+    }
+  }
+  EXPECT_NEAR(out.w, -0.12, 1e-9);
 }
 
 // Errors are taken at the pose's instant: a pose that was on the reference when taken,
