@@ -8,10 +8,16 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 
+# Debian's pluginlib (pulled in by rosbag) runs ament's Python helpers through CMake's
+# FindPython3: it must find the interpreter catkin uses (Debian's), not another on PATH.
+if(PYTHON_EXECUTABLE AND NOT Python3_EXECUTABLE)
+  set(Python3_EXECUTABLE ${PYTHON_EXECUTABLE} CACHE FILEPATH "Python 3 for ament/catkin helpers")
+endif()
+
 # ROS is used by the nodes in src/ros only; the core libraries never include it.
 find_package(catkin REQUIRED COMPONENTS
-  roscpp std_msgs geometry_msgs rosgraph_msgs tf2 tf2_ros tf2_geometry_msgs
-  message_generation)
+  roscpp std_msgs geometry_msgs sensor_msgs rosgraph_msgs tf2 tf2_ros tf2_geometry_msgs
+  cv_bridge rosbag message_generation)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -44,7 +50,7 @@ target_include_directories(mvpc_comm PUBLIC include)
 mvpc_strict(mvpc_comm)
 
 add_library(mvpc_scenario src/scenario/scenario.cpp src/scenario/scenario_loader.cpp
-  src/scenario/scenario_generator.cpp)
+  src/scenario/scenario_generator.cpp src/scenario/yaml_reader.cpp)
 target_include_directories(mvpc_scenario PUBLIC include)
 target_link_libraries(mvpc_scenario PUBLIC mvpc_path mvpc_comm PRIVATE yaml-cpp)
 mvpc_strict(mvpc_scenario)
@@ -57,6 +63,17 @@ target_include_directories(mvpc_planner PUBLIC include)
 target_link_libraries(mvpc_planner PUBLIC mvpc_scenario PRIVATE PkgConfig::IPOPT)
 mvpc_strict(mvpc_planner)
 
+# Dense KKT solver behind HSL MA27's interface (src/planner/dense_kkt): Ipopt's HSL loader
+# dlopens it at run time from next to libmvpc_planner.so, so the planner does not link it
+# (its ma27 symbols would clash with Ipopt's loader stubs); it is only built with it.
+pkg_check_modules(LAPACK REQUIRED IMPORTED_TARGET lapack)
+add_library(mvpc_dense_kkt SHARED src/planner/dense_kkt/dense_kkt_ma27.cpp)
+target_link_libraries(mvpc_dense_kkt PRIVATE PkgConfig::LAPACK)
+set_target_properties(mvpc_dense_kkt PROPERTIES CXX_VISIBILITY_PRESET hidden)
+mvpc_strict(mvpc_dense_kkt)
+add_dependencies(mvpc_planner mvpc_dense_kkt)
+install(TARGETS mvpc_dense_kkt LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+
 add_library(mvpc_eval src/eval/audit.cpp src/eval/measured_run.cpp)
 target_include_directories(mvpc_eval PUBLIC include)
 target_link_libraries(mvpc_eval PUBLIC mvpc_scenario)
@@ -66,6 +83,28 @@ mvpc_strict(mvpc_eval)
 add_library(mvpc_sim src/sim/fleet_simulator.cpp)
 target_include_directories(mvpc_sim PUBLIC include)
 mvpc_strict(mvpc_sim)
+# The synthetic overhead camera: the localisation module's calibration structs and its
+# OpenCV (both PUBLIC there), the AprilTag family bitmaps; targets from the block below.
+add_library(mvpc_sim_camera src/sim/overhead_camera.cpp)
+target_include_directories(mvpc_sim_camera PUBLIC include)
+target_link_libraries(mvpc_sim_camera PUBLIC mvpc_localisation mvpc_scenario
+  PRIVATE PkgConfig::APRILTAG)
+mvpc_strict(mvpc_sim_camera)
+
+# --- localisation module ---
+# AprilTag 3 and OpenCV are used by the localisation core and the simulator's camera only.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d videoio)
+pkg_check_modules(APRILTAG REQUIRED IMPORTED_TARGET apriltag)
+add_library(mvpc_localisation src/localisation/calibration.cpp
+  src/localisation/camera_model.cpp src/localisation/floor_pose.cpp
+  src/localisation/fusion.cpp src/localisation/arena_calibration.cpp
+  src/localisation/tag_detector.cpp src/localisation/localiser.cpp
+  src/localisation/robot_localiser.cpp src/localisation/localiser_config.cpp
+  src/localisation/tag_family.cpp)
+target_include_directories(mvpc_localisation PUBLIC include ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(mvpc_localisation PUBLIC mvpc_scenario ${OpenCV_LIBS}
+  PRIVATE PkgConfig::APRILTAG yaml-cpp)
+mvpc_strict(mvpc_localisation)
 
 # --- control module ---
 add_library(mvpc_control src/control/trajectory_follower.cpp)
@@ -82,6 +121,11 @@ target_link_libraries(mvpc_ros PUBLIC mvpc_planner mvpc_eval ${catkin_LIBRARIES}
 add_dependencies(mvpc_ros ${PROJECT_NAME}_generate_messages_cpp)
 mvpc_strict(mvpc_ros)
 
+# Camera frames and calibration <-> sensor_msgs (the localiser's and cameras' nodes).
+add_library(mvpc_ros_camera src/ros/camera_conversions.cpp)
+target_link_libraries(mvpc_ros_camera PUBLIC mvpc_ros mvpc_localisation)
+mvpc_strict(mvpc_ros_camera)
+
 function(mvpc_node name)
   add_executable(${name} src/ros/${name}.cpp)
   target_link_libraries(${name} PRIVATE mvpc_ros ${ARGN})
@@ -93,9 +137,12 @@ endfunction()
 
 # --- nodes ---
 mvpc_node(follower_node mvpc_control)
-mvpc_node(sim_node mvpc_sim)
+mvpc_node(sim_node mvpc_sim mvpc_sim_camera mvpc_ros_camera)
+target_sources(sim_node PRIVATE src/ros/sim_camera.cpp)
 mvpc_node(planner_node)
 mvpc_node(run_monitor_node)
+mvpc_node(camera_node mvpc_ros_camera)
+mvpc_node(localiser_node mvpc_ros_camera)
 
 # ---------------------------------------------------------------------------
 # Command-line tools (no roscore needed).
@@ -111,6 +158,10 @@ endfunction()
 mvpc_tool(describe_scenario mvpc_scenario)
 mvpc_tool(generate_scenario mvpc_scenario)
 mvpc_tool(plan_scenario mvpc_planner mvpc_eval)
+# Tools on recorded frames and bags (the rosbag API; still no roscore).
+mvpc_tool(render_footage mvpc_sim_camera mvpc_ros_camera mvpc_planner mvpc_eval)
+mvpc_tool(localise_frames mvpc_ros_camera)
+mvpc_tool(calibrate_arena mvpc_localisation)
 
 # Benchmarks: built with the project, never run as tests.
 add_executable(bench_planner bench/planner.cpp)
@@ -119,6 +170,9 @@ mvpc_strict(bench_planner)
 add_executable(bench_follower bench/follower.cpp)
 target_link_libraries(bench_follower PRIVATE mvpc_control mvpc_sim)
 mvpc_strict(bench_follower)
+add_executable(bench_localiser bench/localiser.cpp)
+target_link_libraries(bench_localiser PRIVATE mvpc_sim_camera mvpc_eval)
+mvpc_strict(bench_localiser)
 
 install(TARGETS mvpc_path mvpc_comm mvpc_scenario mvpc_planner mvpc_eval
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -143,8 +197,21 @@ if(CATKIN_ENABLE_TESTING)
   mvpc_unit_test(test_generate_scenario mvpc_scenario)
   mvpc_unit_test(test_planner mvpc_planner mvpc_eval)
   target_link_libraries(test_planner PkgConfig::IPOPT)
+  mvpc_unit_test(test_dense_kkt mvpc_dense_kkt)
   mvpc_unit_test(test_live_state mvpc_planner)
   mvpc_unit_test(test_measured_run mvpc_eval)
+  # --- localisation tests ---
+  mvpc_unit_test(test_localiser_tracking mvpc_localisation PkgConfig::APRILTAG)
+  mvpc_unit_test(test_camera_model mvpc_localisation)
+  mvpc_unit_test(test_floor_pose mvpc_localisation PkgConfig::APRILTAG)
+  mvpc_unit_test(test_fusion mvpc_localisation)
+  mvpc_unit_test(test_arena_calibration mvpc_localisation)
+  mvpc_unit_test(test_overhead_camera mvpc_sim_camera)
+  target_link_libraries(test_overhead_camera PkgConfig::APRILTAG)
+  mvpc_unit_test(test_localisation_accuracy mvpc_sim_camera)
+  mvpc_unit_test(test_calibrate_rendered mvpc_sim_camera)
+  add_dependencies(test_calibrate_rendered calibrate_arena)  # runs the tool itself
+  mvpc_unit_test(test_tag_detector mvpc_localisation PkgConfig::APRILTAG)
   mvpc_unit_test(test_ros_conversions mvpc_ros)
   mvpc_unit_test(test_trajectory_follower mvpc_control mvpc_sim)
   mvpc_unit_test(test_fleet_simulator mvpc_sim)
@@ -160,6 +227,28 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(tests sim_run_check)
   add_rostest(test/integration/sim_five_robots.test DEPENDENCIES sim_run_check)
   add_rostest(test/integration/sim_five_robots_distributed.test DEPENDENCIES sim_run_check)
+  add_rostest(test/integration/sim_five_robots_localiser.test DEPENDENCIES sim_run_check)
+
+  # rostest: replay of recorded (rendered) footage; the bag is made at build time.
+  set(MVPC_REPLAY_BAG ${CMAKE_BINARY_DIR}/test_data/replay_five_robots.bag)
+  add_custom_command(OUTPUT ${MVPC_REPLAY_BAG}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/test_data
+    COMMAND render_footage ${PROJECT_SOURCE_DIR}/config/scenarios/five_robots.yaml
+      --cameras ${PROJECT_SOURCE_DIR}/config/sim_cameras.yaml --out ${MVPC_REPLAY_BAG}
+      --seconds 4 > /dev/null
+    DEPENDS render_footage ${PROJECT_SOURCE_DIR}/config/scenarios/five_robots.yaml
+      ${PROJECT_SOURCE_DIR}/config/sim_cameras.yaml
+    COMMENT "Rendering the replay test's bag")
+  add_custom_target(replay_test_bag DEPENDS ${MVPC_REPLAY_BAG})
+  catkin_add_executable_with_gtest(replay_check test/integration/replay_check.cpp
+    EXCLUDE_FROM_ALL)
+  target_link_libraries(replay_check mvpc_ros)
+  mvpc_strict(replay_check)
+  set_target_properties(replay_check PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+  add_dependencies(tests replay_check replay_test_bag localise_frames)
+  add_rostest(test/integration/replay_bag.test ARGS bag:=${MVPC_REPLAY_BAG}
+    DEPENDENCIES replay_check replay_test_bag localise_frames)
 
   # rostest: follower (find_package(rostest) above)
   add_rostest_gtest(follower_watchdog_check test/integration/follower_watchdog.test

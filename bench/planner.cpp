@@ -1,7 +1,9 @@
 // bench_planner [--robots 2,5,10,...] [--horizons 5,10,...] [--max-steps N] [--seed S]
+//               [--linear-solver dense|mumps]
 // Benchmarks the receding-horizon planner on generated scenarios: for every (N, H) it
-// runs the whole scenario offline (runOffline, default PlannerOptions) and prints one
-// table row: per-robot solve time (median, p99; every solve of a robot not at its goal),
+// runs the whole scenario offline (runOffline, default PlannerOptions but for
+// --linear-solver, Ipopt's solver of its KKT systems) and prints one table row: per-robot
+// solve time (median, p99; every solve of a robot not at its goal),
 // full-round time (median, p99), Ipopt iterations per solve (median), fallbacks,
 // completion time (audited from the executed motion) and steps run.
 // Built with the project, never run as a test.
@@ -34,8 +36,9 @@ namespace {
 
 void usage(std::ostream& out) {
   out << "usage: bench_planner [--robots N,N,...] [--horizons H,H,...] [--max-steps N] [--seed S]\n"
+         "                     [--linear-solver dense|mumps]\n"
          "Times the receding-horizon planner on generated scenarios (defaults: robots\n"
-         "2,5,10,20,50; horizons 5,10,20; max-steps 400; seed 1).\n";
+         "2,5,10,20,50; horizons 5,10,20; max-steps 400; seed 1; linear solver dense).\n";
 }
 
 
@@ -80,7 +83,8 @@ struct CaseResult {
   std::string error;         // set when the case could not run
 };
 
-CaseResult runCase(int robots, int horizon, unsigned seed, long max_steps) {
+CaseResult runCase(int robots, int horizon, unsigned seed, long max_steps,
+                   planner::LinearSolver linear_solver) {
   CaseResult c;
   c.robots = robots;
   c.horizon = horizon;
@@ -96,7 +100,8 @@ CaseResult runCase(int robots, int horizon, unsigned seed, long max_steps) {
     const scenario::Scenario sc =
         scenario::parseScenario(scenario::generateScenarioYaml(gen), label);
 
-    const planner::PlannerOptions options;
+    planner::PlannerOptions options;
+    options.linear_solver = linear_solver;
     const planner::OfflineRun run = planner::runOffline(sc, options, max_steps);
 
     std::vector<double> solve_ms, iterations, round_ms;
@@ -160,13 +165,15 @@ int main(int argc, char** argv) {
   std::vector<int> horizons = {5, 10, 20};
   long max_steps = 400;
   long seed = 1;
+  planner::LinearSolver linear_solver = planner::PlannerOptions().linear_solver;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--help" || arg == "-h") {
       usage(std::cout);
       return 0;
     }
-    if (arg != "--robots" && arg != "--horizons" && arg != "--max-steps" && arg != "--seed") {
+    if (arg != "--robots" && arg != "--horizons" && arg != "--max-steps" && arg != "--seed" &&
+        arg != "--linear-solver") {
       std::cerr << "error: unknown argument '" << arg << "'\n";
       usage(std::cerr);
       return 2;
@@ -193,6 +200,13 @@ int main(int argc, char** argv) {
         std::cerr << "error: --max-steps expects a positive integer, got '" << value << "'\n";
         return 2;
       }
+    } else if (arg == "--linear-solver") {
+      if (value != "dense" && value != "mumps") {
+        std::cerr << "error: --linear-solver expects dense or mumps, got '" << value << "'\n";
+        return 2;
+      }
+      linear_solver =
+          value == "dense" ? planner::LinearSolver::kDense : planner::LinearSolver::kMumps;
     } else {  // --seed
       if (!parseLong(value, &seed) || seed < 0 ||
           seed > static_cast<long>(std::numeric_limits<unsigned>::max())) {
@@ -202,8 +216,10 @@ int main(int argc, char** argv) {
     }
   }
 
-  std::printf("machine: nproc %u; build: %s; planner single-threaded, default PlannerOptions\n",
-              std::thread::hardware_concurrency(), buildNote());
+  std::printf("machine: nproc %u; build: %s; planner single-threaded, default PlannerOptions, "
+              "linear solver %s\n",
+              std::thread::hardware_concurrency(), buildNote(),
+              linear_solver == planner::LinearSolver::kDense ? "dense" : "mumps");
   std::printf("generated scenarios, seed %ld, max-steps %ld; solve stats over robot solves not at goal\n\n",
               seed, max_steps);
   printHeader();
@@ -213,7 +229,7 @@ int main(int argc, char** argv) {
   for (const int n : robots) {
     for (const int h : horizons) {
       std::cerr << "N=" << n << " H=" << h << " ..." << std::endl;
-      const CaseResult c = runCase(n, h, static_cast<unsigned>(seed), max_steps);
+      const CaseResult c = runCase(n, h, static_cast<unsigned>(seed), max_steps, linear_solver);
       std::fprintf(stderr, "N=%d H=%d done in %.1f s\n", n, h, c.case_s);
       printRow(c);
       std::fflush(stdout);

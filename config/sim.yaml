@@ -25,3 +25,12 @@ heading_noise: 0.005    # rad/sqrt(s)
 # True wheel speeds are these factors times what the robot believes (robot id -> factor);
 # robots not listed are exact. Here robot 2 is 3% fast and robot 4 2% slow.
 speed_bias: {"2": 1.03, "4": 0.98}
+
+# Synthetic overhead cameras (issue 5): sim.launch localiser:=true sets cameras_file to a
+# camera list (config/sim_cameras.yaml); unset, nothing is rendered. How they render:
+camera_render:
+  blur_sigma: 0.5     # px, optical blur
+  noise_sigma: 2.0    # grey levels, sensor noise
+  supersampling: 8    # anti-aliasing of the tag edges
+  body_radius: 0.08   # m, the robots' dark bodies (0: none)
+  distort: true       # apply the intrinsics' lens distortion

@@ -5,10 +5,12 @@
   <arg name="scenario" default="$(find mvpc_testbed)/config/scenarios/five_robots.yaml"/>
   <arg name="mode" default="centralised"/>
   <arg name="rate" default="1.0"/>
+  <arg name="localiser" default="false"/>
   <include file="$(find mvpc_testbed)/launch/sim.launch">
     <arg name="scenario" value="$(arg scenario)"/>
     <arg name="mode" value="$(arg mode)"/>
     <arg name="rate" value="$(arg rate)"/>
+    <arg name="localiser" value="$(arg localiser)"/>
   </include>
   <node pkg="mvpc_testbed" type="run_monitor_node" name="run_monitor" required="true"
         output="screen"/>

@@ -1,8 +1,10 @@
 <!-- The whole loop on simulated truth, for any scenario file:
        roslaunch mvpc_testbed sim.launch scenario:=/path/to/scenario.yaml
-                 mode:=centralised|distributed rate:=1.0 record:=false
+                 mode:=centralised|distributed rate:=1.0 record:=false localiser:=false
      sim_node (robots, /clock) -> pose -> planner_node(s) -> plan -> follower_node per
-     robot -> cmd_vel -> sim_node. The run starts as soon as every robot is at its start. -->
+     robot -> cmd_vel -> sim_node. The run starts as soon as every robot is at its start.
+     localiser:=true closes the loop through the cameras instead of the simulator's truth:
+     sim_node renders the cameras of `cameras` -> localiser_node -> robot_<id>/pose. -->
 <launch>
   <arg name="scenario" default="$(find mvpc_testbed)/config/scenarios/five_robots.yaml"/>
   <arg name="mode" default="centralised"/>
@@ -11,6 +13,9 @@
   <arg name="sim_settings" default="$(find mvpc_testbed)/config/sim.yaml"/>
   <arg name="follower_settings" default="$(find mvpc_testbed)/config/follower.yaml"/>
   <arg name="planner_settings" default="$(find mvpc_testbed)/config/planner.yaml"/>
+  <arg name="localiser" default="false"/>
+  <arg name="cameras" default="$(find mvpc_testbed)/config/sim_cameras.yaml"/>
+  <arg name="localiser_settings" default="$(find mvpc_testbed)/config/localiser.yaml"/>
 
   <param name="use_sim_time" value="true"/>
   <param name="scenario_file" value="$(arg scenario)"/>
@@ -18,6 +23,14 @@
   <node pkg="mvpc_testbed" type="sim_node" name="sim" required="true" output="screen">
     <rosparam file="$(arg sim_settings)" command="load"/>
     <param name="rate" value="$(arg rate)"/>
+    <param if="$(arg localiser)" name="cameras_file" value="$(arg cameras)"/>
+    <param if="$(arg localiser)" name="publish_pose" value="false"/>
+  </node>
+
+  <node if="$(arg localiser)" pkg="mvpc_testbed" type="localiser_node" name="localiser"
+        required="true" output="screen">
+    <param name="settings_file" value="$(arg localiser_settings)"/>
+    <param name="cameras_file" value="$(arg cameras)"/>
   </node>
 
   <node if="$(eval mode == 'centralised')" pkg="mvpc_testbed" type="planner_node"

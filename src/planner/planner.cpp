@@ -1,12 +1,14 @@
 #include "mvpc_testbed/planner/planner.h"
 
 #include <Eigen/Geometry>
+#include <HSLLoader.h>
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 #include <algorithm>
 #include <cassert>
 #include <chrono>
 #include <cstdio>
+#include <dlfcn.h>
 #include <fstream>
 #include <cmath>
 #include <limits>
@@ -14,6 +16,7 @@
 #include <set>
 #include <tuple>
 #include <sstream>
+#include <string>
 #include <unistd.h>
 
 #include "speed_profile_nlp.h"
@@ -100,9 +103,58 @@ std::vector<ConflictZone> conflictZones(const scenario::Robot& robot,
   return zones;
 }
 
+namespace {
+
+// ---- linear solver for Ipopt's KKT systems ---------------------------------------------
+// Debian's Ipopt 3.11 has only MUMPS built in, but loads HSL solvers at run time through
+// its HSL loader (HSLLoader.h; 3.11 has no "hsllib" option, LSL_loadHSL takes the path).
+// Our dense solver (src/planner/dense_kkt) provides MA27's entry points from
+// libmvpc_dense_kkt.so next to libmvpc_planner.so (devel and install space alike). Loaded
+// once per process; if that fails, MUMPS, with one warning.
+bool denseKktLoaded() {
+  static const bool loaded = [] {
+    static const char anchor = 0;
+    Dl_info self{};
+    std::string why = "cannot locate libmvpc_planner.so";
+    if (dladdr(&anchor, &self) != 0 && self.dli_fname != nullptr) {
+      const std::string planner_lib = self.dli_fname;
+      const std::string lib =
+          planner_lib.substr(0, planner_lib.rfind('/') + 1) + "libmvpc_dense_kkt.so";
+      char message[512] = "";
+      if (LSL_loadHSL(lib.c_str(), message, sizeof message) != 0) {
+        why = message;
+      } else if (!LSL_isMA27available()) {
+        why = lib + " has no MA27 entry points";
+      } else {
+        return true;
+      }
+    }
+    std::fprintf(stderr, "mvpc planner: dense KKT solver not available (%s); using MUMPS\n",
+                 why.c_str());
+    return false;
+  }();
+  return loaded;
+}
+
+// Dense factorisation costs ~dim^3 / 3 flops, MUMPS a set-up cost that dominates small
+// systems. Per Ipopt iteration on the same NLPs (bench_planner N = 10, H = 20, both solvers
+// on each): dense faster up to ~300 rows (n + 2 m), MUMPS faster beyond. (N = 5 and 50 at
+// H = 10 stay below 200.)
+constexpr int kDenseKktMaxDimension = 300;
+
+}  // namespace
+
 struct RobotSolver::Impl {
   explicit Impl(const PlannerOptions& o) : options(o), app(IpoptApplicationFactory()) {
     Ipopt::OptionsList& opt = *app->Options();
+    // linear_solver is chosen per NLP (runNlp). The dense solver, behind MA27's interface,
+    // needs no scaling (MC19 is not there: Ipopt would ask for it with MA27), sizes its
+    // workspaces exactly and pivots by a fixed rule (no pivot tolerance to raise).
+    opt.SetStringValue("linear_system_scaling", "none");
+    opt.SetNumericValue("ma27_la_init_factor", 1.0);
+    opt.SetNumericValue("ma27_liw_init_factor", 1.0);
+    opt.SetNumericValue("ma27_pivtol", 1e-8);
+    opt.SetNumericValue("ma27_pivtolmax", 1e-8);
     opt.SetIntegerValue("print_level", 0);
     opt.SetStringValue("sb", "yes");  // no banner
     opt.SetNumericValue("tol", options.tolerance);
@@ -397,6 +449,16 @@ struct RobotSolver::Impl {
 
   // ---- solving --------------------------------------------------------------------
 
+  // Ipopt's KKT system: a row per variable and per constraint, one more per inequality
+  // (its slack); n + 2 m bounds it.
+  const char* linearSolverFor(SpeedProfileNlp& nlp) const {
+    if (options.linear_solver != LinearSolver::kDense || !denseKktLoaded()) return "mumps";
+    Ipopt::Index n = 0, m = 0, nnz_jac = 0, nnz_hess = 0;
+    Ipopt::TNLP::IndexStyleEnum style = Ipopt::TNLP::C_STYLE;
+    nlp.get_nlp_info(n, m, nnz_jac, nnz_hess, style);
+    return n + 2 * m <= kDenseKktMaxDimension ? "ma27" : "mumps";
+  }
+
   // max_iterations < 0: the options' limit.
   bool runNlp(Clock::time_point deadline, SolveStats* stats, NlpResult* out,
               int max_iterations = -1) {
@@ -409,6 +471,7 @@ struct RobotSolver::Impl {
     app->Options()->SetIntegerValue("max_iter",
                                     max_iterations < 0 ? options.max_iterations : max_iterations);
     Ipopt::SmartPtr<SpeedProfileNlp> nlp = new SpeedProfileNlp(spec);
+    app->Options()->SetStringValue("linear_solver", linearSolverFor(*nlp));
     const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(GetRawPtr(nlp));
     ++stats->nlp_solves;
     Ipopt::SmartPtr<Ipopt::SolveStatistics> solve_stats = app->Statistics();

@@ -26,6 +26,7 @@
 #include "mvpc_testbed/sim/fleet_simulator.h"
 #include "node_params.h"
 #include "pose_conversions.h"
+#include "sim_camera.h"
 
 namespace mvpc::ros_adapters {
 namespace {
@@ -44,6 +45,8 @@ struct SimNodeSettings {
   sim::DriveSettings drive;
   sim::NoiseSettings noise;
   std::map<int, double> speed_bias;  // robot id -> factor; unlisted robots 1.0
+  std::vector<localisation::CameraConfig> cameras;  // ~cameras_file (unset: no camera)
+  sim::RenderSettings render;               // how they render
 };
 
 double loadPositiveParam(const ros::NodeHandle& nh, const std::string& name, double fallback,
@@ -133,6 +136,9 @@ SimNodeSettings loadSimSettings(const ros::NodeHandle& nh, const scenario::Scena
   s.noise.position_noise = loadBoundedParam(nh, "position_noise", s.noise.position_noise, 0.0, 1.0);
   s.noise.heading_noise = loadBoundedParam(nh, "heading_noise", s.noise.heading_noise, 0.0, 1.0);
   s.speed_bias = loadSpeedBiasParam(nh, scenario);
+  const std::string cameras_file = nh.param<std::string>("cameras_file", "");
+  if (!cameras_file.empty()) s.cameras = localisation::loadCameraList(cameras_file);
+  s.render = loadRenderSettings(nh);
   return s;
 }
 
@@ -179,6 +185,10 @@ class SimNode {
           prefix + "/sim/blocked", 1,
           [this, id](const std_msgs::Bool::ConstPtr& msg) { onBlocked(id, msg->data); });
     }
+    for (const localisation::CameraConfig& camera : settings.cameras)
+      cameras_.push_back(std::make_unique<SimCameraPublisher>(nh, camera, settings.render,
+                                                              scenario.arena));
+    for (const scenario::Robot& robot : scenario.robots) mounts_[robot.id] = robot.tag;
     clock_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 1);
     ROS_INFO("sim_node: %zu robots, rate %.2f x real time, %.0f Hz integration, /clock %.0f Hz, "
              "poses %.0f Hz (sim), %s",
@@ -291,20 +301,31 @@ class SimNode {
     const double clock_period = 1.0 / settings_.clock_rate;
     const double pose_period = 1.0 / settings_.pose_rate;
     double clock_due = 0.0, pose_due = 0.0;  // sim s since start
+    std::vector<double> camera_due(cameras_.size(), 0.0);
     std::vector<std::pair<int, path::PlanarPose>> poses;
     while (ros::ok() && !stopping_) {
       double now = 0.0, poses_at = 0.0;
       bool publish_poses = false;
+      std::vector<sim::RobotView> views;
       {
         std::lock_guard<std::mutex> lock(mutex_);
         advanceTo(elapsedNow());
         now = elapsed_;
         publish_poses = now >= pose_due;
-        if (publish_poses) {
+        const bool camera_frame = std::any_of(camera_due.begin(), camera_due.end(),
+                                              [now](double due) { return now >= due; });
+        if (publish_poses || camera_frame) {
           poses.clear();
           for (int id : sim_.robotIds()) poses.emplace_back(id, sim_.pose(id));
           poses_at = sim_.time();  // the whole internal step the poses are at
         }
+      }
+      for (size_t c = 0; c < cameras_.size(); ++c) {
+        if (now < camera_due[c]) continue;
+        if (views.empty())
+          for (const auto& [id, pose] : poses) views.push_back({id, pose, mounts_.at(id)});
+        cameras_[c]->submit(views, ros::Time(settings_.start_time + poses_at));
+        camera_due[c] = nextDue(camera_due[c], cameras_[c]->period(), now);
       }
       if (now >= clock_due) {
         rosgraph_msgs::Clock clock;
@@ -316,7 +337,9 @@ class SimNode {
         publishPoses(poses, ros::Time(settings_.start_time + poses_at));
         pose_due = nextDue(pose_due, pose_period, now);
       }
-      const double wake = std::min(clock_due, pose_due) / settings_.rate;
+      double wake = std::min(clock_due, pose_due);
+      for (double due : camera_due) wake = std::min(wake, due);
+      wake /= settings_.rate;
       std::this_thread::sleep_until(
           wall_start_ + std::chrono::duration_cast<Clock::duration>(
                             std::chrono::duration<double>(wake)));
@@ -328,6 +351,8 @@ class SimNode {
   sim::FleetSimulator sim_;
   double elapsed_ = 0.0;        // sim s since start the simulator has been advanced to
   std::map<int, RobotIo> robots_;
+  std::map<int, scenario::TagMount> mounts_;
+  std::vector<std::unique_ptr<SimCameraPublisher>> cameras_;
   ros::Publisher clock_;
   tf2_ros::TransformBroadcaster tf_;
   Clock::time_point wall_start_;

@@ -1,131 +1,16 @@
 #include "mvpc_testbed/scenario/scenario_loader.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <initializer_list>
 #include <map>
 #include <set>
-#include <sstream>
+
+#include "mvpc_testbed/scenario/yaml_reader.h"
 
 namespace mvpc::scenario {
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
-// Reads typed fields out of YAML maps; every failure names the file and the field.
-class Reader {
- public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
-
-  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
-    throw ScenarioError(source_, field, what);
-  }
-
-  static std::string join(const std::string& path, const std::string& key) {
-    return path.empty() ? key : path + "." + key;
-  }
-
-  // Refuses keys that are not in `allowed` (a typo must not silently become a default).
-  void onlyKeys(const YAML::Node& map, const std::string& path,
-                std::initializer_list<const char*> allowed) const {
-    for (const auto& kv : map) {
-      const std::string key = kv.first.as<std::string>();
-      if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) {
-        std::string list;
-        for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
-        fail(join(path, key), "unknown field (expected one of: " + list + ")");
-      }
-    }
-  }
-
-  YAML::Node map(const YAML::Node& parent, const std::string& key, const std::string& path,
-                 bool required) const {
-    const YAML::Node node = parent[key];
-    if (!node) {
-      if (required) fail(join(path, key), "missing (required section)");
-      return node;
-    }
-    if (!node.IsMap()) fail(join(path, key), "expected a map of fields");
-    return node;
-  }
-
-  double number(const YAML::Node& parent, const std::string& key, const std::string& path,
-                std::optional<double> fallback) const {
-    const YAML::Node node = parent[key];
-    const std::string field = join(path, key);
-    if (!node) {
-      if (!fallback) fail(field, "missing (required number)");
-      return *fallback;
-    }
-    return scalarNumber(node, field);
-  }
-
-  double scalarNumber(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsScalar()) fail(field, "expected a number");
-    double v = 0.0;
-    try {
-      v = node.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(field, "expected a number, got '" + node.Scalar() + "'");
-    }
-    if (!std::isfinite(v)) fail(field, "must be finite, got " + node.Scalar());
-    return v;
-  }
-
-  long long integer(const YAML::Node& parent, const std::string& key, const std::string& path,
-                    std::optional<long long> fallback) const {
-    const YAML::Node node = parent[key];
-    const std::string field = join(path, key);
-    if (!node) {
-      if (!fallback) fail(field, "missing (required integer)");
-      return *fallback;
-    }
-    return scalarInteger(node, field);
-  }
-
-  long long scalarInteger(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsScalar()) fail(field, "expected an integer");
-    try {
-      return node.as<long long>();
-    } catch (const YAML::Exception&) {
-      fail(field, "expected an integer, got '" + node.Scalar() + "'");
-    }
-  }
-
-  bool boolean(const YAML::Node& parent, const std::string& key, const std::string& path,
-               bool fallback) const {
-    const YAML::Node node = parent[key];
-    if (!node) return fallback;
-    if (!node.IsScalar()) fail(join(path, key), "expected true or false");
-    try {
-      return node.as<bool>();
-    } catch (const YAML::Exception&) {
-      fail(join(path, key), "expected true or false, got '" + node.Scalar() + "'");
-    }
-  }
-
-  std::string string(const YAML::Node& parent, const std::string& key, const std::string& path,
-                     const std::string& fallback) const {
-    const YAML::Node node = parent[key];
-    if (!node) return fallback;
-    if (!node.IsScalar()) fail(join(path, key), "expected a string");
-    return node.Scalar();
-  }
-
-  const std::string& source() const { return source_; }
-
- private:
-  std::string source_;
-};
-
-Limits readLimits(const Reader& in, const YAML::Node& node, const std::string& path,
+Limits readLimits(const YamlReader& in, const YAML::Node& node, const std::string& path,
                   const Limits& base) {
   in.onlyKeys(node, path, {"s_min", "s_max", "a_min", "a_max", "omega_max"});
   Limits l;
@@ -135,23 +20,27 @@ Limits readLimits(const Reader& in, const YAML::Node& node, const std::string& p
   l.a_max = in.number(node, "a_max", path, base.a_max);
   l.omega_max = in.number(node, "omega_max", path, base.omega_max);
   if (l.s_min != 0.0) {
-    in.fail(Reader::join(path, "s_min"),
-            "must be 0, got " + fmt(l.s_min) +
+    in.fail(YamlReader::join(path, "s_min"),
+            "must be 0, got " + formatNumber(l.s_min) +
                 " (every robot must be able to stop: at its goal, at the end of each plan, "
                 "in a fallback)");
   }
-  if (!(l.s_max > 0.0)) in.fail(Reader::join(path, "s_max"), "must be > 0, got " + fmt(l.s_max));
-  if (!(l.a_min < 0.0)) {
-    in.fail(Reader::join(path, "a_min"), "must be < 0 (braking), got " + fmt(l.a_min));
+  if (!(l.s_max > 0.0)) {
+    in.fail(YamlReader::join(path, "s_max"), "must be > 0, got " + formatNumber(l.s_max));
   }
-  if (!(l.a_max > 0.0)) in.fail(Reader::join(path, "a_max"), "must be > 0, got " + fmt(l.a_max));
+  if (!(l.a_min < 0.0)) {
+    in.fail(YamlReader::join(path, "a_min"), "must be < 0 (braking), got " + formatNumber(l.a_min));
+  }
+  if (!(l.a_max > 0.0)) {
+    in.fail(YamlReader::join(path, "a_max"), "must be > 0, got " + formatNumber(l.a_max));
+  }
   if (!(l.omega_max > 0.0)) {
-    in.fail(Reader::join(path, "omega_max"), "must be > 0, got " + fmt(l.omega_max));
+    in.fail(YamlReader::join(path, "omega_max"), "must be > 0, got " + formatNumber(l.omega_max));
   }
   return l;
 }
 
-comm::RadioParameters readRadio(const Reader& in, const YAML::Node& node,
+comm::RadioParameters readRadio(const YamlReader& in, const YAML::Node& node,
                                 const std::string& path) {
   in.onlyKeys(node, path,
               {"tx_power_dbm", "tx_gain_dbi", "rx_gain_dbi", "frequency_hz", "system_loss_db",
@@ -176,14 +65,14 @@ comm::RadioParameters readRadio(const Reader& in, const YAML::Node& node,
   const std::string problem = comm::validate(r);
   if (!problem.empty()) {
     const std::size_t colon = problem.find(':');
-    in.fail(Reader::join(path, problem.substr(0, colon)), problem.substr(colon + 2));
+    in.fail(YamlReader::join(path, problem.substr(0, colon)), problem.substr(colon + 2));
   }
   return r;
 }
 
-std::vector<Eigen::Vector2d> readWaypoints(const Reader& in, const YAML::Node& robot,
+std::vector<Eigen::Vector2d> readWaypoints(const YamlReader& in, const YAML::Node& robot,
                                            const std::string& path) {
-  const std::string field = Reader::join(path, "waypoints");
+  const std::string field = YamlReader::join(path, "waypoints");
   const YAML::Node node = robot["waypoints"];
   if (!node) in.fail(field, "missing (required list of [x, y] points)");
   if (!node.IsSequence()) in.fail(field, "expected a list of [x, y] points");
@@ -202,7 +91,7 @@ std::vector<Eigen::Vector2d> readWaypoints(const Reader& in, const YAML::Node& r
 
 std::string robotPath(const Robot& r) { return "robots[id=" + std::to_string(r.id) + "]"; }
 
-Robot readRobot(const Reader& in, const YAML::Node& node, std::size_t index,
+Robot readRobot(const YamlReader& in, const YAML::Node& node, std::size_t index,
                 const Limits& defaults) {
   std::string path = "robots[" + std::to_string(index) + "]";
   if (!node.IsMap()) in.fail(path, "expected a map of robot fields");
@@ -223,9 +112,11 @@ Robot readRobot(const Reader& in, const YAML::Node& node, std::size_t index,
   r.tag.y = in.number(tag, "y", tag_path, d.y);
   r.tag.yaw = in.number(tag, "yaw", tag_path, d.yaw);
   if (r.tag.id < 0) in.fail(tag_path + ".id", "must be >= 0, got " + std::to_string(r.tag.id));
-  if (!(r.tag.size > 0.0)) in.fail(tag_path + ".size", "must be > 0, got " + fmt(r.tag.size));
+  if (!(r.tag.size > 0.0)) {
+    in.fail(tag_path + ".size", "must be > 0, got " + formatNumber(r.tag.size));
+  }
   if (!(r.tag.height >= 0.0)) {
-    in.fail(tag_path + ".height", "must be >= 0, got " + fmt(r.tag.height));
+    in.fail(tag_path + ".height", "must be >= 0, got " + formatNumber(r.tag.height));
   }
 
   const YAML::Node limits = in.map(node, "limits", path, false);
@@ -236,13 +127,14 @@ Robot readRobot(const Reader& in, const YAML::Node& node, std::size_t index,
   r.start_speed = in.number(node, "start_speed", path, 0.0);
   if (r.start_speed < 0.0 || r.start_speed > r.limits.s_max) {
     in.fail(path + ".start_speed",
-            "must be in [0, s_max = " + fmt(r.limits.s_max) + "], got " + fmt(r.start_speed));
+            "must be in [0, s_max = " + formatNumber(r.limits.s_max) + "], got " +
+                formatNumber(r.start_speed));
   }
   if (r.loop) {
     const double gap = (r.waypoints.front() - r.waypoints.back()).norm();
     if (gap > 1e-3) {
       in.fail(path + ".waypoints",
-              "loop: true but the last point is " + fmt(gap) +
+              "loop: true but the last point is " + formatNumber(gap) +
                   " m from the first (a loop path's ends must meet)");
     }
     if (r.waypoints.size() < 4) {
@@ -257,11 +149,11 @@ Robot readRobot(const Reader& in, const YAML::Node& node, std::size_t index,
   return r;
 }
 
-DecisionOrder readOrder(const Reader& in, const YAML::Node& planner, const std::string& path,
+DecisionOrder readOrder(const YamlReader& in, const YAML::Node& planner, const std::string& path,
                         const std::vector<int>& ids) {
   DecisionOrder order;
   const YAML::Node node = planner["order"];
-  const std::string field = Reader::join(path, "order");
+  const std::string field = YamlReader::join(path, "order");
   order.seed = static_cast<unsigned>(in.integer(planner, "order_seed", path, 0));
   if (!node) {
     order.ids = ids;  // default: the order robots are listed in
@@ -293,7 +185,7 @@ DecisionOrder readOrder(const Reader& in, const YAML::Node& planner, const std::
 
 // Pairwise distance and connectivity rules for the robots' start or goal points. At the
 // goals only robots that end and stay there count: a loop robot never rests.
-void checkFormation(const Reader& in, const Scenario& s, bool goals) {
+void checkFormation(const YamlReader& in, const Scenario& s, bool goals) {
   const char* what = goals ? "goal" : "start";
   const auto point = [goals](const Robot& r) { return goals ? r.goal() : r.start(); };
   const auto field = [goals](const Robot& r) {
@@ -308,22 +200,23 @@ void checkFormation(const Reader& in, const Scenario& s, bool goals) {
       if (i == j || !counts(s.robots[j])) continue;
       const double d = (point(s.robots[i]) - point(s.robots[j])).norm();
       if (j > i && d < s.planner.d_safe) {
-        in.fail(field(s.robots[j]), std::string(what) + " point is " + fmt(d) + " m from robot " +
-                                        std::to_string(s.robots[i].id) + "'s, closer than d_safe = " +
-                                        fmt(s.planner.d_safe) + " m");
+        in.fail(field(s.robots[j]), std::string(what) + " point is " + formatNumber(d) +
+                                        " m from robot " + std::to_string(s.robots[i].id) +
+                                        "'s, closer than d_safe = " +
+                                        formatNumber(s.planner.d_safe) + " m");
       }
       if (d <= s.planner.eta_d) ++neighbours;
     }
     if (neighbours < s.planner.n_conn) {
       in.fail(field(s.robots[i]),
               std::string(what) + " point has " + std::to_string(neighbours) +
-                  " other robots within eta_d = " + fmt(s.planner.eta_d) + " m, fewer than n_conn = " +
-                  std::to_string(s.planner.n_conn));
+                  " other robots within eta_d = " + formatNumber(s.planner.eta_d) +
+                  " m, fewer than n_conn = " + std::to_string(s.planner.n_conn));
     }
   }
 }
 
-void checkInsideArena(const Reader& in, const Scenario& s, const Robot& r) {
+void checkInsideArena(const YamlReader& in, const Scenario& s, const Robot& r) {
   const double step = 0.01;
   const int samples = static_cast<int>(std::ceil(r.path.length() / step));
   for (int k = 0; k <= samples; ++k) {
@@ -331,8 +224,9 @@ void checkInsideArena(const Reader& in, const Scenario& s, const Robot& r) {
     const Eigen::Vector2d p = r.path.position(u);
     if (p.x() < 0.0 || p.y() < 0.0 || p.x() > s.arena.width || p.y() > s.arena.height) {
       in.fail(robotPath(r) + ".waypoints",
-              "path leaves the arena (" + fmt(s.arena.width) + " x " + fmt(s.arena.height) +
-                  " m) at u = " + fmt(u) + " m, point (" + fmt(p.x()) + ", " + fmt(p.y()) + ")");
+              "path leaves the arena (" + formatNumber(s.arena.width) + " x " +
+                  formatNumber(s.arena.height) + " m) at u = " + formatNumber(u) + " m, point (" +
+                  formatNumber(p.x()) + ", " + formatNumber(p.y()) + ")");
     }
   }
 }
@@ -340,13 +234,8 @@ void checkInsideArena(const Reader& in, const Scenario& s, const Robot& r) {
 }  // namespace
 
 Scenario parseScenario(const std::string& yaml_text, const std::string& source) {
-  const Reader in(source);
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    in.fail("(file)", "not valid YAML: " + e.msg + " at line " + std::to_string(e.mark.line + 1));
-  }
+  const YamlReader in = YamlReader::throwing<ScenarioError>(source);
+  const YAML::Node root = in.parse(yaml_text);
   if (!root.IsMap()) in.fail("(file)", "expected a YAML map at the top level");
   in.onlyKeys(root, "", {"name", "arena", "limits", "planner", "robots"});
 
@@ -359,8 +248,12 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source) 
   in.onlyKeys(arena, "arena", {"width", "height"});
   s.arena.width = in.number(arena, "width", "arena", std::nullopt);
   s.arena.height = in.number(arena, "height", "arena", std::nullopt);
-  if (!(s.arena.width > 0.0)) in.fail("arena.width", "must be > 0, got " + fmt(s.arena.width));
-  if (!(s.arena.height > 0.0)) in.fail("arena.height", "must be > 0, got " + fmt(s.arena.height));
+  if (!(s.arena.width > 0.0)) {
+    in.fail("arena.width", "must be > 0, got " + formatNumber(s.arena.width));
+  }
+  if (!(s.arena.height > 0.0)) {
+    in.fail("arena.height", "must be > 0, got " + formatNumber(s.arena.height));
+  }
 
   s.limits = readLimits(in, in.map(root, "limits", "", true), "limits", Limits());
 
@@ -393,9 +286,9 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source) 
   ps.horizon = static_cast<int>(in.integer(planner, "horizon", pp, d.horizon));
   ps.d_safe = in.number(planner, "d_safe", pp, std::nullopt);
   ps.n_conn = static_cast<int>(in.integer(planner, "n_conn", pp, d.n_conn));
-  if (!(ps.dt > 0.0)) in.fail("planner.dt", "must be > 0, got " + fmt(ps.dt));
+  if (!(ps.dt > 0.0)) in.fail("planner.dt", "must be > 0, got " + formatNumber(ps.dt));
   if (ps.horizon < 1) in.fail("planner.horizon", "must be >= 1, got " + std::to_string(ps.horizon));
-  if (!(ps.d_safe > 0.0)) in.fail("planner.d_safe", "must be > 0, got " + fmt(ps.d_safe));
+  if (!(ps.d_safe > 0.0)) in.fail("planner.d_safe", "must be > 0, got " + formatNumber(ps.d_safe));
   const YAML::Node radio = planner["radio"];
   if (planner["eta_d"] && radio) {
     in.fail("planner.eta_d", "give either eta_d or a radio block to derive it from, not both");
@@ -407,7 +300,7 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source) 
   } else {
     ps.eta_d = in.number(planner, "eta_d", pp, std::nullopt);
   }
-  if (!(ps.eta_d > 0.0)) in.fail("planner.eta_d", "must be > 0, got " + fmt(ps.eta_d));
+  if (!(ps.eta_d > 0.0)) in.fail("planner.eta_d", "must be > 0, got " + formatNumber(ps.eta_d));
   const int others = static_cast<int>(s.robots.size()) - 1;
   if (ps.n_conn < 0 || ps.n_conn > others) {
     in.fail("planner.n_conn", "must be in [0, " + std::to_string(others) +
@@ -416,8 +309,8 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source) 
   }
   if (ps.n_conn > 0 && ps.eta_d <= ps.d_safe) {
     in.fail(radio ? "planner.radio" : "planner.eta_d",
-            "communication range " + fmt(ps.eta_d) + " m is not beyond d_safe = " +
-                fmt(ps.d_safe) + " m: no robot could keep a neighbour");
+            "communication range " + formatNumber(ps.eta_d) + " m is not beyond d_safe = " +
+                formatNumber(ps.d_safe) + " m: no robot could keep a neighbour");
   }
   ps.order = readOrder(in, planner, pp, s.robotIds());
 
@@ -429,19 +322,16 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source) 
     for (const TurnLimitedStretch& t : turnLimitedStretches(r.path, r.limits)) {
       s.warnings.push_back(
           source + ": " + robotPath(r) + ".waypoints: s_max * |kappa| exceeds omega_max = " +
-          fmt(r.limits.omega_max) + " rad/s on u in [" + fmt(t.from) + ", " + fmt(t.to) +
-          "] m (|kappa| up to " + fmt(t.max_abs_curvature) + " 1/m): the planner slows there");
+          formatNumber(r.limits.omega_max) + " rad/s on u in [" + formatNumber(t.from) + ", " +
+          formatNumber(t.to) + "] m (|kappa| up to " + formatNumber(t.max_abs_curvature) +
+          " 1/m): the planner slows there");
     }
   }
   return s;
 }
 
 Scenario loadScenario(const std::string& file_path) {
-  std::ifstream file(file_path);
-  if (!file) throw ScenarioError(file_path, "(file)", "cannot be opened");
-  std::stringstream text;
-  text << file.rdbuf();
-  return parseScenario(text.str(), file_path);
+  return parseScenario(YamlReader::throwing<ScenarioError>(file_path).readText(), file_path);
 }
 
 }  // namespace mvpc::scenario

@@ -14,8 +14,16 @@
 
 namespace mvpc::planner {
 
+// How Ipopt solves its KKT systems.
+enum class LinearSolver {
+  kDense,  // own dense Bunch-Kaufman (LAPACK, src/planner/dense_kkt) for small systems,
+           // MUMPS for large ones and when the dense library cannot be loaded
+  kMumps,  // MUMPS for every system
+};
+
 // Solver settings (not part of the scenario: how hard to try, not what to solve).
 struct PlannerOptions {
+  LinearSolver linear_solver = LinearSolver::kDense;
   double max_cpu_time = 0.1;       // s, Ipopt budget per NLP
   double robot_time_budget = 0.25; // s, all NLPs of one robot in one round
   int max_iterations = 150;        // Ipopt iterations per NLP

@@ -1,0 +1,229 @@
+// bench_localiser [--frames N] [--margin PX]
+// Times the AprilTag localiser on frames of the synthetic overhead camera (sim module): one
+// camera 3 m above the centre of the 4.5 m x 4.5 m arena looking straight down, 160 px/m on
+// the floor at 1280x720 (focal 480 px; 720 px at 1920x1080), tag36h11 12 cm tags at 0.15 m,
+// robots at random poses (>= 0.4 m apart) driving to and fro at up to 0.25 m/s, 60 Hz
+// frames with blur 0.5 px and sensor noise 2 grey levels. For 5 and 50 robots at both sizes
+// it prints, as median and p99 per frame: full-frame AprilTag at decimation 1 and 2 (2
+// threads, on every 10th frame), the localiser's tracking frames and its full-scan frames
+// (interval 1 s, decimation 1), each with the share of robots found and the position RMS
+// against the renderer's truth; and how closely a tracking frame's window corners match
+// full-frame decimation 1 on the same frame. Built with the project, never run as a test.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "mvpc_testbed/eval/statistics.h"
+#include "mvpc_testbed/localisation/localiser.h"
+#include "mvpc_testbed/sim/overhead_camera.h"
+
+using namespace mvpc;
+using Clock = std::chrono::steady_clock;
+using eval::percentile;
+
+namespace {
+
+constexpr double kFrameRate = 60.0;  // Hz
+constexpr double kSpeed = 0.25;      // m/s, the fastest robot of five_robots.yaml
+
+struct Camera {
+  localisation::CameraIntrinsics intrinsics;
+  localisation::CameraExtrinsics extrinsics;
+};
+
+Camera downwardCamera(int width, int height) {
+  Camera c;
+  const double f = 480.0 * height / 720.0;
+  c.intrinsics.camera_name = c.extrinsics.camera_name = "overhead";
+  c.intrinsics.width = width;
+  c.intrinsics.height = height;
+  c.intrinsics.camera_matrix << f, 0, (width - 1) / 2.0, 0, f, (height - 1) / 2.0, 0, 0, 1;
+  c.intrinsics.distortion = {0, 0, 0, 0, 0};
+  Eigen::Matrix3d arena_from_optical;  // optical x = arena x, y = -arena y, z down
+  arena_from_optical << 1, 0, 0, 0, -1, 0, 0, 0, -1;
+  c.extrinsics.arena_from_optical.linear() = arena_from_optical;
+  c.extrinsics.arena_from_optical.translation() = Eigen::Vector3d(2.25, 2.25, 3.0);
+  return c;
+}
+
+// Each robot drives back and forth along its heading (0.1 m each way, up to 0.25 m/s) and
+// sways its heading, so that it stays clear of its neighbours and in view.
+struct Robot {
+  sim::RobotView view;
+  path::PlanarPose centre;
+  double phase = 0.0;  // rad
+};
+
+constexpr double kAmplitude = 0.1;              // m
+constexpr double kRate = kSpeed / kAmplitude;   // rad/s
+
+std::vector<Robot> placeRobots(int count, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> where(0.35, 4.15), angle(-M_PI, M_PI);
+  std::vector<Robot> robots;
+  while (static_cast<int>(robots.size()) < count) {
+    const path::PlanarPose p{where(rng), where(rng), angle(rng)};
+    bool clear = true;
+    for (const Robot& r : robots)
+      clear = clear && std::hypot(r.centre.x - p.x, r.centre.y - p.y) >= 0.4;
+    if (!clear) continue;
+    Robot r;
+    r.centre = r.view.pose = p;
+    r.phase = angle(rng);
+    r.view.robot_id = static_cast<int>(robots.size()) + 1;
+    r.view.mount.id = static_cast<int>(robots.size());
+    r.view.mount.size = 0.12;
+    r.view.mount.height = 0.15;
+    robots.push_back(r);
+  }
+  return robots;
+}
+
+void moveTo(std::vector<Robot>& robots, double t) {
+  for (Robot& r : robots) {
+    const double along = kAmplitude * std::sin(kRate * t + r.phase);
+    r.view.pose.x = r.centre.x + along * std::cos(r.centre.yaw);
+    r.view.pose.y = r.centre.y + along * std::sin(r.centre.yaw);
+    r.view.pose.yaw = r.centre.yaw + 0.2 * std::sin(0.5 * t + r.phase);
+  }
+}
+
+struct Sample {
+  std::vector<double> ms;
+  double sum_sq = 0.0;
+  long poses = 0, expected = 0;
+  void addPose(const path::PlanarPose& estimate, const path::PlanarPose& truth) {
+    sum_sq += std::pow(estimate.x - truth.x, 2) + std::pow(estimate.y - truth.y, 2);
+    ++poses;
+  }
+};
+
+void printRow(const std::string& label, const Sample& s) {
+  if (s.ms.empty()) {
+    std::printf("  %-28s %8s\n", label.c_str(), "(none)");
+    return;
+  }
+  std::printf("  %-28s %8.2f %8.2f %6zu %9.1f %9.2f\n", label.c_str(), percentile(s.ms, 0.5),
+              percentile(s.ms, 0.99), s.ms.size(),
+              s.expected ? 100.0 * s.poses / s.expected : 0.0,
+              s.poses ? 1e3 * std::sqrt(s.sum_sq / s.poses) : -1.0);
+}
+
+double millisecondsSince(Clock::time_point begin) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - begin).count();
+}
+
+void runCase(int width, int height, int robot_count, int frames, double margin) {
+  const Camera camera = downwardCamera(width, height);
+  sim::RenderSettings render;
+  render.blur_sigma = 0.5;
+  render.noise_sigma = 2.0;
+  const scenario::Arena arena;
+  const sim::OverheadCameraRenderer renderer(camera.intrinsics, camera.extrinsics, render, arena);
+  const localisation::CameraModel model(camera.intrinsics, camera.extrinsics);
+
+  std::vector<Robot> robots = placeRobots(robot_count, 7);
+  scenario::Scenario sc;
+  for (const Robot& r : robots) {
+    scenario::Robot robot;
+    robot.id = r.view.robot_id;
+    robot.tag = r.view.mount;
+    sc.robots.push_back(robot);
+  }
+  std::map<int, const scenario::TagMount*> mount_of_tag;
+  for (const scenario::Robot& r : sc.robots) mount_of_tag[r.tag.id] = &r.tag;
+
+  localisation::DetectorSettings decimation1, decimation2;
+  decimation2.decimation = 2.0;
+  localisation::TagDetector raw1(decimation1), raw2(decimation2);
+  localisation::TrackingSettings tracking;
+  tracking.window_margin = margin;
+  localisation::Localiser localiser(sc, {model}, decimation1, tracking);
+
+  Sample raw_1, raw_2, tracked, scanned;
+  double worst_window_px = 0.0;
+  long compared = 0, within = 0;  // tags compared, and with all corners within 0.05 px
+  constexpr int kRawEvery = 10;  // full-frame raw detection on every 10th frame (slow)
+  for (int k = 0; k < frames; ++k) {
+    moveTo(robots, k / kFrameRate);
+    std::vector<sim::RobotView> views;
+    for (const Robot& r : robots) views.push_back(r.view);
+    const cv::Mat image = renderer.render(views, static_cast<unsigned>(k));
+    std::map<int, path::PlanarPose> truth;  // by robot id
+    for (const Robot& r : robots) truth[r.view.robot_id] = r.view.pose;
+
+    const localisation::LocalisedFrame out = localiser.processFrame(0, image, k / kFrameRate);
+    Sample& s = out.stats.full_scan ? scanned : tracked;
+    s.ms.push_back(1e3 * out.stats.seconds);
+    s.expected += robot_count;
+    for (const localisation::RobotObservation& o : out.observations)
+      s.addPose(o.pose.base_link, truth.at(o.robot_id));
+
+    if (k % kRawEvery == 0) {
+      for (auto [detector, sample] : {std::pair{&raw1, &raw_1}, std::pair{&raw2, &raw_2}}) {
+        const Clock::time_point begin = Clock::now();
+        const std::vector<localisation::TagDetection> found = detector->detect(image);
+        sample->ms.push_back(millisecondsSince(begin));
+        sample->expected += robot_count;
+        for (const localisation::TagDetection& d : found) {
+          const auto mount = mount_of_tag.find(d.id);
+          if (mount == mount_of_tag.end()) continue;
+          const auto pose = localisation::robotPoseFromTag(model, d, *mount->second);
+          if (pose) sample->addPose(pose->base_link, truth.at(d.id + 1));
+          if (detector != &raw1 || out.stats.full_scan) continue;
+          for (const localisation::RobotObservation& o : out.observations) {
+            if (o.detection.id != d.id) continue;
+            double worst = 0.0;
+            for (int c = 0; c < 4; ++c)
+              worst = std::max(worst, (o.detection.corners[c] - d.corners[c]).norm());
+            worst_window_px = std::max(worst_window_px, worst);
+            ++compared;
+            if (worst <= 0.05) ++within;
+          }
+        }
+      }
+    }
+  }
+  std::printf("\n%dx%d, %d robots, %d frames at %.0f Hz, window margin %.0f px\n", width, height,
+              robot_count, frames, kFrameRate, margin);
+  std::printf("  %-28s %8s %8s %6s %9s %9s\n", "per frame", "median", "p99", "frames",
+              "found %", "pos RMS");
+  std::printf("  %-28s %8s %8s %6s %9s %9s\n", "", "ms", "ms", "", "", "mm");
+  printRow("full frame, decimation 1", raw_1);
+  printRow("full frame, decimation 2", raw_2);
+  printRow("localiser, tracking", tracked);
+  printRow("localiser, full-scan frame", scanned);
+  std::printf("  windows vs full frame (dec 1): %ld of %ld tags within 0.05 px, largest %.4f px\n",
+              within, compared, worst_window_px);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int frames = 120;
+  double margin = localisation::TrackingSettings{}.window_margin;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--frames" && i + 1 < argc) {
+      frames = std::stoi(argv[++i]);
+    } else if (arg == "--margin" && i + 1 < argc) {
+      margin = std::stod(argv[++i]);
+    } else {
+      std::fprintf(stderr, "usage: bench_localiser [--frames N] [--margin PX]\n");
+      return 2;
+    }
+  }
+  try {
+    for (const auto& [w, h] : {std::pair{1280, 720}, std::pair{1920, 1080}})
+      for (int robots : {5, 50}) runCase(w, h, robots, frames, margin);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_localiser: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,21 @@
+# localiser_node settings (private parameters); the cameras come from a camera list such
+# as config/sim_cameras.yaml. Every value is checked at start.
+detector:               # AprilTag 3 (apriltag_detector_t)
+  family: tag36h11
+  decimation: 1.0       # quad_decimate: full resolution (tracking windows make it cheap)
+  blur: 0.0             # quad_sigma, px
+  threads: 2            # nthreads of the full-frame scan
+  refine_edges: true
+  max_hamming: 0        # corrected bits accepted
+tracking:
+  full_scan_interval: 1.0   # s between full-frame scans (and at once when a tag is missed)
+  window_margin: 10.0       # px around each tag's predicted box (a window's cost grows
+                            # with its area; 10 px covers the white border, one 4 px
+                            # threshold tile and the prediction error)
+  max_velocity_gap: 0.5     # s: constant-velocity prediction from views this close
+  max_speed: 2.0            # m/s: faster apparent motion (a re-found tag) is not extrapolated
+  threads: 2                # window detection threads
+fusion:
+  max_age: 0.05         # s: a view older than this no longer counts (views are not
+                        # extrapolated: keep it about one frame period)
+lost_after: 1.0         # s without a sighting before a robot is warned of

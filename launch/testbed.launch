@@ -1,0 +1,46 @@
+<!-- The real-hardware stack: overhead camera -> localiser -> planner -> one follower per
+     robot -> robot_<id>/cmd_vel, which each robot's driver subscribes to (geometry_msgs/Twist:
+     linear.x m/s, angular.z rad/s; a driver should stop on its own when commands stop).
+       roslaunch mvpc_testbed testbed.launch scenario:=FILE [cameras:=FILE] [device:=/dev/video0]
+                 [mode:=centralised|distributed] [record:=true]
+     Calibrate first: camera intrinsics with Debian's camera_calibration, then
+     calibrate_arena for the extrinsics (README). The planner arms once every robot is seen
+     near its start and starts on `rostopic pub -1 /start std_msgs/Empty`. More cameras:
+     include camera.launch once per camera listed in `cameras`. -->
+<launch>
+  <arg name="scenario"/>
+  <arg name="mode" default="centralised"/>
+  <arg name="cameras" default="$(find mvpc_testbed)/config/sim_cameras.yaml"/>
+  <arg name="camera" default="overhead"/>
+  <arg name="device" default="0"/>
+  <arg name="record" default="false"/>
+  <arg name="localiser_settings" default="$(find mvpc_testbed)/config/localiser.yaml"/>
+  <arg name="follower_settings" default="$(find mvpc_testbed)/config/follower.yaml"/>
+  <arg name="planner_settings" default="$(find mvpc_testbed)/config/planner.yaml"/>
+
+  <param name="scenario_file" value="$(arg scenario)"/>
+
+  <include file="$(find mvpc_testbed)/launch/camera.launch">
+    <arg name="name" value="$(arg camera)"/>
+    <arg name="device" value="$(arg device)"/>
+  </include>
+
+  <node pkg="mvpc_testbed" type="localiser_node" name="localiser" required="true" output="screen">
+    <param name="settings_file" value="$(arg localiser_settings)"/>
+    <param name="cameras_file" value="$(arg cameras)"/>
+  </node>
+
+  <node if="$(eval mode == 'centralised')" pkg="mvpc_testbed" type="planner_node"
+        name="planner" required="true" output="screen">
+    <rosparam file="$(arg planner_settings)" command="load"/>
+    <param name="mode" value="centralised"/>
+  </node>
+
+  <node pkg="mvpc_testbed" type="spawn_robot_nodes" name="robots" required="true" output="screen">
+    <param name="follower_settings" value="$(arg follower_settings)"/>
+    <param name="planner_settings" value="$(arg planner_settings)"/>
+    <param name="mode" value="$(arg mode)"/>
+  </node>
+
+  <include if="$(arg record)" file="$(find mvpc_testbed)/launch/record.launch"/>
+</launch>

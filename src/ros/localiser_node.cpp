@@ -1,0 +1,179 @@
+// localiser_node: robot poses from the overhead cameras' AprilTags (localisation core).
+// Per configured camera it reads /<camera>/image_raw (sensor_msgs/Image) or
+// /<camera>/image_raw/compressed (sensor_msgs/CompressedImage, decoded with OpenCV), tracks
+// the robots' tags, fuses the cameras' views and publishes robot_<id>/pose and the tf
+// arena -> robot_<id>/base_link stamped with the IMAGE's time (so bag replay and sim time
+// are right), and the static tf arena -> <camera>_optical from each camera's extrinsics.
+//
+// Private parameters: cameras_file (a camera list, config/sim_cameras.yaml is the
+// reference) and settings_file (config/localiser.yaml: detector, tracking, fusion,
+// lost_after) — the files localise_frames reads too, so both run the same — and
+// queue_size (frames queued per camera; 1, the default, always takes the newest frame;
+// a replay that must drop no frame sets it large).
+#include <geometry_msgs/TransformStamped.h>
+#include <ros/ros.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include <map>
+#include <memory>
+
+#include "camera_conversions.h"
+#include "mvpc_testbed/localisation/localiser_config.h"
+#include "mvpc_testbed/localisation/robot_localiser.h"
+#include "node_params.h"
+#include "pose_conversions.h"
+
+namespace mvpc::ros_adapters {
+namespace {
+
+std::string requiredFile(const ros::NodeHandle& pnh, const std::string& name) {
+  const std::string file = pnh.param<std::string>(name, "");
+  if (file.empty()) throw ParameterError("parameter " + pnh.resolveName(name) + " (a file) is required");
+  return file;
+}
+
+class LocaliserNode {
+ public:
+  LocaliserNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
+      : scenario_(loadScenarioParam(pnh)),
+        cameras_(localisation::loadCameraList(requiredFile(pnh, "cameras_file"))),
+        config_(localisation::loadLocaliserConfig(requiredFile(pnh, "settings_file"))),
+        queue_size_(static_cast<int>(loadBoundedParam(pnh, "queue_size", 1, 1, 100000))),
+        localiser_(scenario_, localisation::loadCameraModels(cameras_), config_.detector,
+                   config_.tracking, config_.fusion) {
+    std::vector<geometry_msgs::TransformStamped> optical;
+    for (size_t c = 0; c < cameras_.size(); ++c) {
+      const localisation::CameraConfig& camera = cameras_[c];
+      const std::string topic = "/" + camera.name + "/image_raw";
+      if (camera.compressed) {
+        image_subs_.push_back(nh.subscribe<sensor_msgs::CompressedImage>(
+            topic + "/compressed", queue_size_,
+            [this, c](const sensor_msgs::CompressedImageConstPtr& m) {
+              cv::Mat grey;
+              std::string error;
+              if (toGrey(*m, &grey, &error)) onFrame(c, grey, m->header.stamp);
+              else reject(c, error);
+            }));
+      } else {
+        image_subs_.push_back(nh.subscribe<sensor_msgs::Image>(
+            topic, queue_size_, [this, c](const sensor_msgs::ImageConstPtr& m) {
+              cv::Mat grey;
+              std::string error;
+              if (toGrey(m, &grey, &error)) onFrame(c, grey, m->header.stamp);
+              else reject(c, error);
+            }));
+      }
+      const Eigen::Isometry3d& pose = localiser_.cameras()[c].extrinsics().arena_from_optical;
+      geometry_msgs::TransformStamped t;
+      t.header.stamp = ros::Time::now();
+      t.header.frame_id = "arena";
+      t.child_frame_id = camera.name + "_optical";
+      t.transform.translation.x = pose.translation().x();
+      t.transform.translation.y = pose.translation().y();
+      t.transform.translation.z = pose.translation().z();
+      const Eigen::Quaterniond q(pose.rotation());
+      t.transform.rotation.x = q.x();
+      t.transform.rotation.y = q.y();
+      t.transform.rotation.z = q.z();
+      t.transform.rotation.w = q.w();
+      optical.push_back(t);
+      last_frame_.push_back(ros::Time());
+    }
+    static_tf_.sendTransform(optical);
+    for (const scenario::Robot& r : scenario_.robots) {
+      pose_pubs_[r.id] = nh.advertise<geometry_msgs::PoseStamped>(
+          "/robot_" + std::to_string(r.id) + "/pose", 10);
+      last_seen_[r.id] = ros::Time();
+    }
+    lost_timer_ = nh.createWallTimer(ros::WallDuration(0.5), [this](const ros::WallTimerEvent&) {
+      checkLost();
+    });
+    ROS_INFO("localiser_node: %zu camera(s), %zu robots, %s decimation %.1f, full scan every %.1f s",
+             cameras_.size(), scenario_.robots.size(), config_.detector.family.c_str(),
+             config_.detector.decimation, config_.tracking.full_scan_interval);
+  }
+
+ private:
+  void reject(size_t camera, const std::string& error) {
+    ROS_WARN_THROTTLE(2.0, "localiser_node: camera %s: frame rejected: %s",
+                      cameras_[camera].name.c_str(), error.c_str());
+  }
+
+  void onFrame(size_t c, const cv::Mat& grey, const ros::Time& stamp) {
+    const localisation::CameraConfig& camera = cameras_[c];
+    const localisation::CameraIntrinsics& k = localiser_.cameras()[c].intrinsics();
+    if (grey.cols != k.width || grey.rows != k.height) {
+      reject(c, std::to_string(grey.cols) + "x" + std::to_string(grey.rows) +
+                    " frame, calibrated for " + std::to_string(k.width) + "x" +
+                    std::to_string(k.height));
+      return;
+    }
+    if (stamp.isZero()) {
+      reject(c, "zero stamp");
+      return;
+    }
+    if (!last_frame_[c].isZero()) {
+      const double gap = (stamp - last_frame_[c]).toSec();
+      if (gap > 1.5 / camera.rate)
+        ROS_WARN_THROTTLE(5.0, "localiser_node: camera %s: %.3f s between frames, expected %.3f s",
+                          camera.name.c_str(), gap, 1.0 / camera.rate);
+    }
+    last_frame_[c] = stamp;
+    localisation::FrameStats stats;
+    const std::vector<localisation::LocalisedRobot> robots =
+        localiser_.processFrame(static_cast<int>(c), grey, stamp.toSec(), &stats);
+    if (!stats.unknown.empty())
+      ROS_WARN_THROTTLE(5.0, "localiser_node: camera %s: tag %d belongs to no robot of the scenario",
+                        camera.name.c_str(), stats.unknown.front());
+    std::vector<geometry_msgs::TransformStamped> transforms;
+    for (const localisation::LocalisedRobot& robot : robots) {
+      const geometry_msgs::PoseStamped msg = toPoseMsg(robot.pose.base_link, stamp);
+      pose_pubs_.at(robot.robot_id).publish(msg);
+      last_seen_[robot.robot_id] = stamp;
+      geometry_msgs::TransformStamped t;
+      t.header = msg.header;
+      t.child_frame_id = "robot_" + std::to_string(robot.robot_id) + "/base_link";
+      t.transform.translation.x = msg.pose.position.x;
+      t.transform.translation.y = msg.pose.position.y;
+      t.transform.rotation = msg.pose.orientation;
+      transforms.push_back(t);
+    }
+    if (!transforms.empty()) tf_.sendTransform(transforms);
+  }
+
+  void checkLost() {
+    const ros::Time now = ros::Time::now();
+    if (now.isZero()) return;
+    for (const auto& [id, seen] : last_seen_) {
+      const double age = seen.isZero() ? -1.0 : (now - seen).toSec();
+      if (seen.isZero() || age > config_.lost_after)
+        ROS_WARN_THROTTLE(5.0, "localiser_node: robot %d %s", id,
+                          seen.isZero() ? "not seen yet"
+                                        : ("last seen " + std::to_string(age) + " s ago").c_str());
+    }
+  }
+
+  scenario::Scenario scenario_;
+  std::vector<localisation::CameraConfig> cameras_;
+  localisation::LocaliserConfig config_;
+  int queue_size_;
+  localisation::RobotLocaliser localiser_;
+  std::vector<ros::Subscriber> image_subs_;
+  std::map<int, ros::Publisher> pose_pubs_;
+  std::map<int, ros::Time> last_seen_;
+  std::vector<ros::Time> last_frame_;
+  tf2_ros::TransformBroadcaster tf_;
+  tf2_ros::StaticTransformBroadcaster static_tf_;
+  ros::WallTimer lost_timer_;
+};
+
+}  // namespace
+}  // namespace mvpc::ros_adapters
+
+int main(int argc, char** argv) {
+  return mvpc::ros_adapters::runNode(argc, argv, "localiser",
+                                     [](ros::NodeHandle& nh, ros::NodeHandle& pnh) {
+                                       return std::make_shared<mvpc::ros_adapters::LocaliserNode>(nh, pnh);
+                                     });
+}

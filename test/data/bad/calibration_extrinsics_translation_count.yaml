@@ -1,0 +1,7 @@
+# refused: translation needs 3 numbers
+camera_name: overhead
+parent_frame: arena
+child_frame: overhead_optical
+translation: [2.25, 2.25]   # m, optical centre in the arena frame
+rotation: [1.0, 0.0, 0.0, 0.0]   # qx qy qz qw, arena <- optical (unit quaternion)
+reprojection_rms_px: 0.0         # px; 0: a given pose, not calibrated
