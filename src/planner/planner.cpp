@@ -138,8 +138,8 @@ bool denseKktLoaded() {
 
 // Dense factorisation costs ~dim^3 / 3 flops, MUMPS a set-up cost that dominates small
 // systems. Per Ipopt iteration on the same NLPs (bench_planner N = 10, H = 20, both solvers
-// on each): dense faster up to ~300 rows (n + 2 m), MUMPS faster beyond. (N = 5 and 50 at
-// H = 10 stay below 200.)
+// on each): dense faster up to ~300 rows (n + 2 m), even at 300-350, MUMPS faster beyond.
+// (N = 5 and 50 at H = 10 stay below 200.)
 constexpr int kDenseKktMaxDimension = 300;
 
 }  // namespace

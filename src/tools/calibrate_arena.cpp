@@ -30,15 +30,6 @@ void usage(std::ostream& out) {
          "  --min-tags N   reference tags that must be seen, >= 2 (default 2)\n";
 }
 
-// Whole-string finite number; false on anything else.
-bool parseNumber(const std::string& text, double* value) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(v)) return false;
-  *value = v;
-  return true;
-}
-
 std::string joinIds(const std::vector<int>& ids) {
   std::string s;
   for (int id : ids) s += (s.empty() ? "" : " ") + std::to_string(id);
@@ -77,7 +68,7 @@ int main(int argc, char** argv) {
       } else if (arg == "--out") {
         out_path = value;
       } else if (arg == "--max-rms") {
-        if (!parseNumber(value, &settings.max_rms_px) || !(settings.max_rms_px > 0.0)) {
+        if (!mvpc::tools::parseDouble(value, &settings.max_rms_px) || !(settings.max_rms_px > 0.0)) {
           std::cerr << "error: --max-rms expects a number > 0, got '" << value << "'\n";
           return 2;
         }

@@ -21,6 +21,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "camera_conversions.h"
+#include "cli.h"
 #include "mvpc_testbed/localisation/localiser_config.h"
 #include "mvpc_testbed/localisation/robot_localiser.h"
 #include "mvpc_testbed/scenario/scenario_loader.h"
@@ -160,26 +161,23 @@ long fromImages(const std::string& dir, int camera, double rate,
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::map<std::string, std::string> opts;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--help" || arg == "-h") {
-      usage(std::cout);
-      return 0;
-    }
-    static const char* known[] = {"--scenario", "--cameras", "--settings", "--bag",
-                                  "--video", "--images", "--camera", "--out"};
-    if (std::find(std::begin(known), std::end(known), arg) == std::end(known)) {
-      std::cerr << "error: unknown argument '" << arg << "'\n";
-      usage(std::cerr);
-      return 2;
-    }
-    if (i + 1 >= argc) {
-      std::cerr << "error: " << arg << " needs a value\n";
-      return 2;
-    }
-    opts[arg] = argv[++i];
+  tools::CommandLine args;
+  std::string error;
+  if (!tools::parseCommandLine(argc, argv,
+                               {"--scenario", "--cameras", "--settings", "--bag", "--video",
+                                "--images", "--camera", "--out"},
+                               {}, &args, &error) ||
+      !args.positional.empty()) {
+    std::cerr << "error: " << (error.empty() ? "unexpected argument " + args.positional.front() : error)
+              << "\n";
+    usage(std::cerr);
+    return 2;
   }
+  if (args.help) {
+    usage(std::cout);
+    return 0;
+  }
+  std::map<std::string, std::string> opts = args.values;
   const int sources = static_cast<int>(opts.count("--bag") + opts.count("--video") + opts.count("--images"));
   if (!opts.count("--scenario") || !opts.count("--cameras") || !opts.count("--settings") ||
       sources != 1 || (!opts.count("--bag") && !opts.count("--camera"))) {

@@ -34,55 +34,37 @@ void usage(std::ostream& out) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string scenario_path, csv_path, json_path, order_text;
-  long n_conn = -1, max_steps = 1000;
-  bool quiet = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--help" || arg == "-h") {
-      usage(std::cout);
-      return 0;
-    }
-    if (arg == "--quiet") {
-      quiet = true;
-      continue;
-    }
-    if (arg.rfind("--", 0) == 0) {
-      if (i + 1 >= argc) {
-        std::cerr << "error: " << arg << " needs a value\n";
-        return 2;
-      }
-      const std::string value = argv[++i];
-      if (arg == "--n-conn" || arg == "--max-steps") {
-        long v = 0;
-        if (!parseLong(value, &v) || v < 0) {
-          std::cerr << "error: " << arg << " expects a non-negative integer, got '" << value << "'\n";
-          return 2;
-        }
-        (arg == "--n-conn" ? n_conn : max_steps) = v;
-      } else if (arg == "--order") {
-        order_text = value;
-      } else if (arg == "--csv") {
-        csv_path = value;
-      } else if (arg == "--json") {
-        json_path = value;
-      } else {
-        std::cerr << "error: unknown option " << arg << "\n";
-        usage(std::cerr);
-        return 2;
-      }
-      continue;
-    }
-    if (!scenario_path.empty()) {
-      std::cerr << "error: more than one scenario given ('" << arg << "')\n";
-      return 2;
-    }
-    scenario_path = arg;
-  }
-  if (scenario_path.empty()) {
+  tools::CommandLine args;
+  std::string error;
+  if (!tools::parseCommandLine(argc, argv, {"--n-conn", "--max-steps", "--order", "--csv", "--json"},
+                               {"--quiet"}, &args, &error)) {
+    std::cerr << "error: " << error << "\n";
     usage(std::cerr);
     return 2;
   }
+  if (args.help) {
+    usage(std::cout);
+    return 0;
+  }
+  if (args.positional.size() != 1) {
+    if (args.positional.size() > 1) std::cerr << "error: more than one scenario given\n";
+    usage(std::cerr);
+    return 2;
+  }
+  long n_conn = -1, max_steps = 1000;
+  for (const char* name : {"--n-conn", "--max-steps"}) {
+    long v = 0;
+    if (!args.has(name)) continue;
+    if (!parseLong(args.value(name), &v) || v < 0) {
+      std::cerr << "error: " << name << " expects a non-negative integer, got '"
+                << args.value(name) << "'\n";
+      return 2;
+    }
+    (std::string(name) == "--n-conn" ? n_conn : max_steps) = v;
+  }
+  const std::string scenario_path = args.positional.front(), order_text = args.value("--order"),
+                    csv_path = args.value("--csv"), json_path = args.value("--json");
+  const bool quiet = args.flag("--quiet");
 
   scenario::Scenario sc;
   try {

@@ -9,6 +9,7 @@
 #include <rosbag/bag.h>
 
 #include <cmath>
+#include <map>
 #include <cstdio>
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
@@ -31,14 +32,6 @@ void usage(std::ostream& out) {
   out << "usage: render_footage SCENARIO.yaml --cameras CAMERAS.yaml --out RUN.bag\n"
          "                      [--seconds T] [--fps F] [--compressed] [--noise SIGMA] [--blur SIGMA]\n"
          "Renders the scenario's offline run through every camera of the list into a bag.\n";
-}
-
-bool parsePositive(const std::string& text, double* value) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(v) || v <= 0.0) return false;
-  *value = v;
-  return true;
 }
 
 // Every robot's pose at `t` seconds of the executed run: arc length within the step with
@@ -64,54 +57,35 @@ std::vector<sim::RobotView> posesAt(const scenario::Scenario& sc, const planner:
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string scenario_path, cameras_path, out_path;
-  double seconds = -1.0, fps = -1.0, noise = 2.0, blur = 0.5;
-  bool compressed = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--help" || arg == "-h") {
-      usage(std::cout);
-      return 0;
-    }
-    if (arg == "--compressed") {
-      compressed = true;
-      continue;
-    }
-    if (arg.rfind("--", 0) == 0) {
-      if (i + 1 >= argc) {
-        std::cerr << "error: " << arg << " needs a value\n";
-        return 2;
-      }
-      const std::string value = argv[++i];
-      double v = 0.0;
-      if (arg == "--cameras") cameras_path = value;
-      else if (arg == "--out") out_path = value;
-      else if ((arg == "--seconds" || arg == "--fps" || arg == "--noise" || arg == "--blur") &&
-               !parsePositive(value, &v)) {
-        std::cerr << "error: " << arg << " expects a positive number, got '" << value << "'\n";
-        return 2;
-      } else if (arg == "--seconds") seconds = v;
-      else if (arg == "--fps") fps = v;
-      else if (arg == "--noise") noise = v;
-      else if (arg == "--blur") blur = v;
-      else {
-        std::cerr << "error: unknown option " << arg << "\n";
-        usage(std::cerr);
-        return 2;
-      }
-      continue;
-    }
-    if (!scenario_path.empty()) {
-      std::cerr << "error: one scenario file expected, got '" << scenario_path << "' and '"
-                << arg << "'\n";
-      return 2;
-    }
-    scenario_path = arg;
-  }
-  if (scenario_path.empty() || cameras_path.empty() || out_path.empty()) {
+  tools::CommandLine args;
+  std::string error;
+  if (!tools::parseCommandLine(argc, argv, {"--cameras", "--out", "--seconds", "--fps", "--noise", "--blur"},
+                               {"--compressed"}, &args, &error)) {
+    std::cerr << "error: " << error << "\n";
     usage(std::cerr);
     return 2;
   }
+  if (args.help) {
+    usage(std::cout);
+    return 0;
+  }
+  if (args.positional.size() != 1 || !args.has("--cameras") || !args.has("--out")) {
+    usage(std::cerr);
+    return 2;
+  }
+  // Positive numbers; -1: not given.
+  std::map<std::string, double> number = {{"--seconds", -1.0}, {"--fps", -1.0}, {"--noise", 2.0}, {"--blur", 0.5}};
+  for (auto& [name, v] : number) {
+    if (args.has(name) && (!tools::parseDouble(args.value(name), &v) || v <= 0.0)) {
+      std::cerr << "error: " << name << " expects a positive number, got '" << args.value(name) << "'\n";
+      return 2;
+    }
+  }
+  const std::string scenario_path = args.positional.front(), cameras_path = args.value("--cameras"),
+                    out_path = args.value("--out");
+  const double seconds = number["--seconds"], fps = number["--fps"], noise = number["--noise"],
+               blur = number["--blur"];
+  const bool compressed = args.flag("--compressed");
   try {
     const scenario::Scenario sc = scenario::loadScenario(scenario_path);
     const std::vector<localisation::CameraConfig> cameras =

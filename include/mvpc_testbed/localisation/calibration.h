@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "mvpc_testbed/scenario/file_error.h"
+
 #include "mvpc_testbed/scenario/scenario.h"
 
 namespace mvpc::localisation {
@@ -37,15 +39,9 @@ struct CameraExtrinsics {
   std::string opticalFrame() const { return camera_name + "_optical"; }
 };
 
-class CalibrationError : public std::runtime_error {
+class CalibrationError : public FileFieldError {
  public:
-  CalibrationError(const std::string& file, const std::string& field, const std::string& what)
-      : std::runtime_error(file + ": " + field + ": " + what), file_(file), field_(field) {}
-  const std::string& file() const { return file_; }
-  const std::string& field() const { return field_; }
-
- private:
-  std::string file_, field_;
+  using FileFieldError::FileFieldError;
 };
 
 // calibration/arena_tags.yaml (commented reference in that file): reference tags fixed in

@@ -12,6 +12,7 @@
 
 #include "mvpc_testbed/comm/radio_model.h"
 #include "mvpc_testbed/path/spline_path.h"
+#include "mvpc_testbed/scenario/file_error.h"
 
 namespace mvpc::scenario {
 
@@ -86,15 +87,9 @@ struct Scenario {
 };
 
 // A scenario that cannot work: names the file, the field and what is wrong.
-class ScenarioError : public std::runtime_error {
+class ScenarioError : public FileFieldError {
  public:
-  ScenarioError(const std::string& file, const std::string& field, const std::string& what)
-      : std::runtime_error(file + ": " + field + ": " + what), file_(file), field_(field) {}
-  const std::string& file() const { return file_; }
-  const std::string& field() const { return field_; }
-
- private:
-  std::string file_, field_;
+  using FileFieldError::FileFieldError;
 };
 
 // Stretches of a path where s_max * |kappa(u)| > omega_max, as [from, to] arc lengths.
