@@ -152,8 +152,6 @@ class CameraNode {
 }  // namespace mvpc::ros_adapters
 
 int main(int argc, char** argv) {
-  return mvpc::ros_adapters::runNode(argc, argv, "camera",
-                                     [](ros::NodeHandle& nh, ros::NodeHandle& pnh) {
-                                       return std::make_shared<mvpc::ros_adapters::CameraNode>(nh, pnh);
-                                     });
+  using namespace mvpc::ros_adapters;
+  return runNodeOf<CameraNode>(argc, argv, "camera");
 }

@@ -172,8 +172,6 @@ class LocaliserNode {
 }  // namespace mvpc::ros_adapters
 
 int main(int argc, char** argv) {
-  return mvpc::ros_adapters::runNode(argc, argv, "localiser",
-                                     [](ros::NodeHandle& nh, ros::NodeHandle& pnh) {
-                                       return std::make_shared<mvpc::ros_adapters::LocaliserNode>(nh, pnh);
-                                     });
+  using namespace mvpc::ros_adapters;
+  return runNodeOf<LocaliserNode>(argc, argv, "localiser");
 }

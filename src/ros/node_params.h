@@ -38,4 +38,12 @@ int runNode(int argc, char** argv, const std::string& name,
             const std::function<std::shared_ptr<void>(ros::NodeHandle& nh,
                                                       ros::NodeHandle& private_nh)>& make);
 
+// runNode for a node class constructed from (nh, private_nh).
+template <typename Node>
+int runNodeOf(int argc, char** argv, const std::string& name) {
+  return runNode(argc, argv, name, [](ros::NodeHandle& nh, ros::NodeHandle& private_nh) {
+    return std::make_shared<Node>(nh, private_nh);
+  });
+}
+
 }  // namespace mvpc::ros_adapters

@@ -382,8 +382,6 @@ class PlannerNode {
 }  // namespace mvpc::ros_adapters
 
 int main(int argc, char** argv) {
-  return mvpc::ros_adapters::runNode(argc, argv, "planner",
-                                     [](ros::NodeHandle& nh, ros::NodeHandle& pnh) {
-                                       return std::make_shared<mvpc::ros_adapters::PlannerNode>(nh, pnh);
-                                     });
+  using namespace mvpc::ros_adapters;
+  return runNodeOf<PlannerNode>(argc, argv, "planner");
 }

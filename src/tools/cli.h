@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <iostream>
 #include <map>
 #include <set>
 #include <string>
@@ -68,6 +69,23 @@ inline bool parseCommandLine(int argc, char** argv, const std::set<std::string>&
     }
   }
   return true;
+}
+
+// The usual handling of parseCommandLine's result: an error is printed with the usage
+// (status 2), --help prints the usage (status 0). Returns the status to exit with now, or
+// -1 to go on.
+inline int commandLineExit(bool parsed, const CommandLine& args, const std::string& error,
+                           void (*usage)(std::ostream&)) {
+  if (!parsed) {
+    std::cerr << "error: " << error << "\n";
+    usage(std::cerr);
+    return 2;
+  }
+  if (args.help) {
+    usage(std::cout);
+    return 0;
+  }
+  return -1;
 }
 
 }  // namespace mvpc::tools

@@ -36,16 +36,9 @@ void usage(std::ostream& out) {
 int main(int argc, char** argv) {
   tools::CommandLine args;
   std::string error;
-  if (!tools::parseCommandLine(argc, argv, {"--n-conn", "--max-steps", "--order", "--csv", "--json"},
-                               {"--quiet"}, &args, &error)) {
-    std::cerr << "error: " << error << "\n";
-    usage(std::cerr);
-    return 2;
-  }
-  if (args.help) {
-    usage(std::cout);
-    return 0;
-  }
+  const bool parsed = tools::parseCommandLine(argc, argv, {"--n-conn", "--max-steps", "--order", "--csv", "--json"},
+                               {"--quiet"}, &args, &error);
+  if (const int status = tools::commandLineExit(parsed, args, error, usage); status >= 0) return status;
   if (args.positional.size() != 1) {
     if (args.positional.size() > 1) std::cerr << "error: more than one scenario given\n";
     usage(std::cerr);

@@ -59,16 +59,9 @@ std::vector<sim::RobotView> posesAt(const scenario::Scenario& sc, const planner:
 int main(int argc, char** argv) {
   tools::CommandLine args;
   std::string error;
-  if (!tools::parseCommandLine(argc, argv, {"--cameras", "--out", "--seconds", "--fps", "--noise", "--blur"},
-                               {"--compressed"}, &args, &error)) {
-    std::cerr << "error: " << error << "\n";
-    usage(std::cerr);
-    return 2;
-  }
-  if (args.help) {
-    usage(std::cout);
-    return 0;
-  }
+  const bool parsed = tools::parseCommandLine(argc, argv, {"--cameras", "--out", "--seconds", "--fps", "--noise", "--blur"},
+                               {"--compressed"}, &args, &error);
+  if (const int status = tools::commandLineExit(parsed, args, error, usage); status >= 0) return status;
   if (args.positional.size() != 1 || !args.has("--cameras") || !args.has("--out")) {
     usage(std::cerr);
     return 2;
