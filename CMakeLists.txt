@@ -211,6 +211,8 @@ if(CATKIN_ENABLE_TESTING)
   mvpc_unit_test(test_localisation_accuracy mvpc_sim_camera)
   mvpc_unit_test(test_calibrate_rendered mvpc_sim_camera)
   add_dependencies(test_calibrate_rendered calibrate_arena)  # runs the tool itself
+  mvpc_unit_test(test_localise_frames_tool mvpc_sim_camera mvpc_localisation)
+  add_dependencies(test_localise_frames_tool localise_frames)  # runs the tool itself
   mvpc_unit_test(test_tag_detector mvpc_localisation PkgConfig::APRILTAG)
   mvpc_unit_test(test_ros_conversions mvpc_ros)
   mvpc_unit_test(test_trajectory_follower mvpc_control mvpc_sim)

@@ -6,11 +6,15 @@
   <arg name="mode" default="centralised"/>
   <arg name="rate" default="1.0"/>
   <arg name="localiser" default="false"/>
+  <arg name="record" default="false"/>
+  <arg name="bag_dir" default="$(env HOME)/.ros"/>
   <include file="$(find mvpc_testbed)/launch/sim.launch">
     <arg name="scenario" value="$(arg scenario)"/>
     <arg name="mode" value="$(arg mode)"/>
     <arg name="rate" value="$(arg rate)"/>
     <arg name="localiser" value="$(arg localiser)"/>
+    <arg name="record" value="$(arg record)"/>
+    <arg name="bag_dir" value="$(arg bag_dir)"/>
   </include>
   <node pkg="mvpc_testbed" type="run_monitor_node" name="run_monitor" required="true"
         output="screen"/>

@@ -47,5 +47,11 @@
     <param name="planner_auto_start" value="true"/>
   </node>
 
-  <include if="$(arg record)" file="$(find mvpc_testbed)/launch/record.launch"/>
+  <arg name="bag_dir" default="$(env HOME)/.ros"/>
+  <arg name="record_images" default="false"/>
+  <include if="$(arg record)" file="$(find mvpc_testbed)/launch/record.launch">
+    <arg name="scenario_name" value="$(eval scenario.split('/')[-1].rsplit('.', 1)[0])"/>
+    <arg name="bag_dir" value="$(arg bag_dir)"/>
+    <arg name="images" value="$(arg record_images)"/>
+  </include>
 </launch>
