@@ -74,9 +74,9 @@ mvpc_strict(mvpc_dense_kkt)
 add_dependencies(mvpc_planner mvpc_dense_kkt)
 install(TARGETS mvpc_dense_kkt LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 
-add_library(mvpc_eval src/eval/audit.cpp src/eval/measured_run.cpp)
+add_library(mvpc_eval src/eval/audit.cpp src/eval/measured_run.cpp src/eval/run_report.cpp)
 target_include_directories(mvpc_eval PUBLIC include)
-target_link_libraries(mvpc_eval PUBLIC mvpc_scenario)
+target_link_libraries(mvpc_eval PUBLIC mvpc_scenario mvpc_planner)
 mvpc_strict(mvpc_eval)
 
 # --- sim module ---

@@ -706,8 +706,11 @@ struct RobotSolver::Impl {
 
   RobotPlan solve(const PlanRequest& rq) {
     const Clock::time_point t0 = Clock::now();
+    const double budget = rq.time_budget >= 0.0
+                              ? std::min(rq.time_budget, options.robot_time_budget)
+                              : options.robot_time_budget;
     const Clock::time_point deadline =
-        t0 + std::chrono::microseconds(static_cast<long>(options.robot_time_budget * 1e6));
+        t0 + std::chrono::microseconds(static_cast<long>(budget * 1e6));
     SolveStats stats;
     buildGeometry(rq);
     buildBase(rq);
@@ -894,7 +897,8 @@ std::map<int, RobotPlan> SequentialPlanner::shiftedPlans(
 
 RobotPlan SequentialPlanner::planRobot(int id, long step, const RobotState& start,
                                        const std::map<int, RobotPlan>& fresh,
-                                       const std::map<int, RobotPlan>& previous) {
+                                       const std::map<int, RobotPlan>& previous,
+                                       double time_budget) {
   const scenario::PlannerSettings& settings = scenario_.planner;
   const int h = settings.horizon;
   const scenario::Robot& r = scenario_.robot(id);
@@ -925,6 +929,7 @@ RobotPlan SequentialPlanner::planRobot(int id, long step, const RobotState& star
   rq.start = start;
   rq.zones = &zones_.at(id);
   rq.others = std::move(others);
+  rq.time_budget = time_budget;
   const auto prev = plans_.find(id);
   rq.previous = prev != plans_.end() && prev->second.step == step - 1 ? &previous.at(id) : nullptr;
   RobotPlan plan = solver_.solve(rq);
@@ -940,12 +945,16 @@ void SequentialPlanner::recordPlan(const RobotPlan& plan) {
 std::map<int, RobotPlan> SequentialPlanner::solveRound(long step,
                                                        const std::map<int, RobotState>& start,
                                                        const std::vector<int>& order,
+                                                       Clock::time_point deadline,
                                                        int* fallbacks) {
   const std::map<int, RobotPlan> previous = shiftedPlans(step, start);
   std::map<int, RobotPlan> fresh;
   *fallbacks = 0;
   for (int id : order) {
-    RobotPlan plan = planRobot(id, step, start.at(id), fresh, previous);
+    // What is left of the round's budget bounds this robot's solve; once it is spent the
+    // robot keeps its shifted plan (the solver gives up at once).
+    const double left = std::max(0.0, std::chrono::duration<double>(deadline - Clock::now()).count());
+    RobotPlan plan = planRobot(id, step, start.at(id), fresh, previous, left);
     if (plan.fallback) ++*fallbacks;
     fresh.emplace(id, std::move(plan));
   }
@@ -958,10 +967,13 @@ RoundReport SequentialPlanner::plan(long step, const std::map<int, RobotState>& 
   report.step = step;
   report.order = decisionOrder(step);
   int fallbacks = 0;
-  std::map<int, RobotPlan> round = solveRound(step, start, report.order, &fallbacks);
+  const Clock::time_point deadline =
+      t0 + std::chrono::microseconds(
+               static_cast<long>(options_.round_time_budget * scenario_.planner.dt * 1e6));
+  std::map<int, RobotPlan> round = solveRound(step, start, report.order, deadline, &fallbacks);
   // The decision order can make a later robot's problem infeasible (seed): retry once
   // with the robots that fell back moved to the front.
-  if (fallbacks > 0 && options_.reorder_on_fallback) {
+  if (fallbacks > 0 && options_.reorder_on_fallback && Clock::now() < deadline) {
     std::vector<int> reordered;
     for (int id : report.order) {
       if (round.at(id).fallback && round.at(id).stats.path == SolvePath::kFallback) reordered.push_back(id);
@@ -972,7 +984,8 @@ RoundReport SequentialPlanner::plan(long step, const std::map<int, RobotState>& 
     if (reordered != report.order) {
       report.retried = true;
       int retry_fallbacks = 0;
-      std::map<int, RobotPlan> retry = solveRound(step, start, reordered, &retry_fallbacks);
+      std::map<int, RobotPlan> retry =
+          solveRound(step, start, reordered, deadline, &retry_fallbacks);
       if (retry_fallbacks < fallbacks) {
         report.retry_helped = true;
         report.order = reordered;

@@ -3,6 +3,7 @@
 // shifted previous plans of robots after it — or keeps its shifted previous plan (4.18).
 #pragma once
 
+#include <chrono>
 #include <map>
 #include <memory>
 #include <random>
@@ -26,6 +27,10 @@ struct PlannerOptions {
   LinearSolver linear_solver = LinearSolver::kDense;
   double max_cpu_time = 0.1;       // s, Ipopt budget per NLP
   double robot_time_budget = 0.25; // s, all NLPs of one robot in one round
+  double round_time_budget = 0.9;  // x dt: a whole round (and its re-ordered retry) ends
+                                   // within this; robots whose turn comes after it is
+                                   // spent keep their shifted plans (4.18), so the plans
+                                   // are out before they take effect
   int max_iterations = 150;        // Ipopt iterations per NLP
   int exploratory_iterations = 40; // ... per NLP that tries a farther resting gap first
   double tolerance = 1e-6;         // Ipopt tol
@@ -78,6 +83,8 @@ struct PlanRequest {
   const RobotPlan* previous = nullptr;  // own previous plan shifted to this step, if any
   std::vector<Neighbour> others;
   const std::vector<ConflictZone>* zones = nullptr;  // of this robot's path; may be null
+  double time_budget = -1.0;  // s for this solve (< 0: PlannerOptions::robot_time_budget);
+                              // never more than robot_time_budget
 };
 
 // Solves one robot's problem. Owns its Ipopt application and buffers (reused across
@@ -126,9 +133,10 @@ class SequentialPlanner {
   std::map<int, RobotPlan> shiftedPlans(long step, const std::map<int, RobotState>& start) const;
   // Robot `id`'s plan for `step` against `fresh` (new plans of robots before it in the
   // order; the links they count on bind) and `previous` (from shiftedPlans) for the rest.
+  // time_budget (s, < 0: the robot's own) bounds the solve.
   RobotPlan planRobot(int id, long step, const RobotState& start,
                       const std::map<int, RobotPlan>& fresh,
-                      const std::map<int, RobotPlan>& previous);
+                      const std::map<int, RobotPlan>& previous, double time_budget = -1.0);
   // Makes `plan` its robot's latest (another node's plan, or the own one once published).
   void recordPlan(const RobotPlan& plan);
 
@@ -142,7 +150,9 @@ class SequentialPlanner {
   RobotPlan holdAtGoal(const scenario::Robot& robot, long step,
                        const std::vector<Neighbour>& others) const;
   std::map<int, RobotPlan> solveRound(long step, const std::map<int, RobotState>& start,
-                                      const std::vector<int>& order, int* fallbacks);
+                                      const std::vector<int>& order,
+                                      std::chrono::steady_clock::time_point deadline,
+                                      int* fallbacks);
 
   const scenario::Scenario& scenario_;
   PlannerOptions options_;
