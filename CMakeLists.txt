@@ -162,6 +162,9 @@ mvpc_tool(plan_scenario mvpc_planner mvpc_eval)
 mvpc_tool(render_footage mvpc_sim_camera mvpc_ros_camera mvpc_planner mvpc_eval)
 mvpc_tool(localise_frames mvpc_ros_camera)
 mvpc_tool(calibrate_arena mvpc_localisation)
+mvpc_tool(rmse_report mvpc_ros mvpc_eval)
+target_compile_definitions(rmse_report PRIVATE
+  MVPC_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_report")
 
 # Benchmarks: built with the project, never run as tests.
 add_executable(bench_planner bench/planner.cpp)
@@ -217,6 +220,10 @@ if(CATKIN_ENABLE_TESTING)
   mvpc_unit_test(test_ros_conversions mvpc_ros)
   mvpc_unit_test(test_trajectory_follower mvpc_control mvpc_sim)
   mvpc_unit_test(test_fleet_simulator mvpc_sim)
+  # --- report tests ---
+  mvpc_unit_test(test_run_report mvpc_eval)
+  mvpc_unit_test(test_rmse_report_tool mvpc_ros mvpc_eval)
+  add_dependencies(test_rmse_report_tool rmse_report)  # runs the tool itself
 
   # rostest: the closed loop in simulation
   find_package(rostest REQUIRED)

@@ -1,0 +1,486 @@
+// rmse_report RUN.bag [--out DIR] [--actual pose|ground_truth] [--from T] [--to T]
+//             [--scenario FILE] [--no-plots]
+// Tracking RMSE and constraint audit of a recorded run (launch/record.launch), without a
+// roscore: reads every robot's plan, pose and ground_truth, the latched /scenario and
+// /run_epoch with the rosbag API, and writes into DIR (default: <bag stem>_report next to
+// the bag) summary.md (a table to paste into a paper), summary.json, robot_<id>.csv time
+// series, robot_<id>_desired.tum / _actual.tum (TUM format, the bag's clock, for evo),
+// pairs.csv, and PNG plots through scripts/plot_report when matplotlib is there.
+// A bag whose recording was killed mid-write is reindexed (a copy, with `rosbag reindex`)
+// and reported on as far as it goes, with a warning.
+#include <geometry_msgs/PoseStamped.h>
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <std_msgs/String.h>
+#include <std_msgs/Time.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include "cli.h"
+#include "mvpc_testbed/eval/run_report.h"
+#include "mvpc_testbed/scenario/scenario_loader.h"
+#include "plan_conversions.h"
+#include "pose_conversions.h"
+
+using namespace mvpc;
+namespace fs = std::filesystem;
+
+namespace {
+
+void usage(std::ostream& out) {
+  out << "usage: rmse_report RUN.bag [--out DIR] [--actual pose|ground_truth] [--from T] [--to T]\n"
+         "                   [--scenario FILE] [--no-plots]\n"
+         "Tracking RMSE (desired from the plan in force at every actual pose) and constraint\n"
+         "audit of a recorded run. T: seconds after the run's epoch. --scenario: for a bag\n"
+         "without /scenario (it replaces the bag's). Writes DIR (default <bag stem>_report\n"
+         "next to the bag): summary.md, summary.json, robot_<id>.csv, robot_<id>_desired.tum,\n"
+         "robot_<id>_actual.tum, pairs.csv and PNG plots.\n";
+}
+
+void warn(const std::string& what) { std::cerr << "rmse_report: warning: " << what << "\n"; }
+
+std::string quoted(const std::string& arg) {
+  std::string q = "'";
+  for (char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+// What the bag holds, as far as it could be read.
+struct BagContents {
+  eval::RunRecording recording;
+  bool has_epoch = false;
+  std::string scenario_text, scenario_header;  // /scenario: its first line apart
+  double first_stamp = 0.0, last_stamp = 0.0;  // s, the bag's clock, of messages read
+  long messages = 0;
+  std::vector<std::string> warnings;
+};
+
+// Opens `file` for reading; a bag that cannot be opened as it is (an unindexed or cut-off
+// recording) is reindexed into `scratch` and that copy is opened.
+void openBag(const std::string& file, const fs::path& scratch, rosbag::Bag* bag,
+             std::vector<std::string>* warnings) {
+  try {
+    bag->open(file, rosbag::bagmode::Read);
+    return;
+  } catch (const rosbag::BagUnindexedException&) {
+    warnings->push_back(file + " is not indexed (the recording was stopped without closing "
+                        "the bag?): reading a reindexed copy");
+  } catch (const rosbag::BagException& e) {
+    warnings->push_back(file + " cannot be read as it is (" + e.what() +
+                        "; cut off mid-write?): reading a reindexed copy");
+  }
+  fs::create_directories(scratch);
+  const std::string command = "/usr/bin/rosbag reindex -q --output-dir " + quoted(scratch.string()) +
+                              " " + quoted(file) + " > " + quoted((scratch / "reindex.log").string()) +
+                              " 2>&1";
+  const int status = std::system(command.c_str());
+  const fs::path copy = scratch / fs::path(file).filename();
+  if (status != 0 || !fs::exists(copy)) {
+    std::ifstream log(scratch / "reindex.log");
+    const std::string why((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+    throw std::runtime_error("rosbag reindex of a copy of " + file + " failed: " + why);
+  }
+  bag->open(copy.string(), rosbag::bagmode::Read);
+}
+
+void addPose(const rosbag::MessageInstance& m, std::vector<eval::TimedPose>* out, long* rejected) {
+  const auto msg = m.instantiate<geometry_msgs::PoseStamped>();
+  ros_adapters::PlanarPose pose;
+  std::string error;
+  if (!msg || !ros_adapters::fromPoseMsg(*msg, &pose, &error)) {
+    ++*rejected;
+    return;
+  }
+  out->push_back({msg->header.stamp.toSec(), pose});
+}
+
+BagContents readBag(const std::string& file, const fs::path& scratch) {
+  BagContents bag_contents;
+  rosbag::Bag bag;
+  openBag(file, scratch, &bag, &bag_contents.warnings);
+  const std::regex robot_topic("/robot_([0-9]+)/(pose|plan|ground_truth)");
+  std::map<std::string, long> rejected;  // by topic
+  double last_read = 0.0;
+  try {
+    rosbag::View view(bag);
+    for (const rosbag::MessageInstance& m : view) {
+      const std::string& topic = m.getTopic();
+      last_read = m.getTime().toSec();
+      if (bag_contents.messages++ == 0) bag_contents.first_stamp = last_read;
+      bag_contents.last_stamp = last_read;
+      std::smatch match;
+      if (topic == "/scenario") {
+        const auto msg = m.instantiate<std_msgs::String>();
+        if (msg && bag_contents.scenario_text.empty()) {
+          const std::string& text = msg->data;
+          bag_contents.scenario_header = text.substr(0, text.find('\n'));
+          bag_contents.scenario_text = text;
+        }
+      } else if (topic == "/run_epoch") {
+        const auto msg = m.instantiate<std_msgs::Time>();
+        if (msg && !msg->data.isZero() && !bag_contents.has_epoch) {
+          bag_contents.recording.epoch = msg->data.toSec();
+          bag_contents.has_epoch = true;
+        }
+      } else if (std::regex_match(topic, match, robot_topic)) {
+        const int id = std::stoi(match[1]);
+        eval::RobotRecording& robot = bag_contents.recording.robots[id];
+        if (match[2] == "pose") {
+          addPose(m, &robot.pose, &rejected[topic]);
+        } else if (match[2] == "ground_truth") {
+          addPose(m, &robot.ground_truth, &rejected[topic]);
+        } else {
+          const auto msg = m.instantiate<mvpc_testbed::RobotPlan>();
+          eval::TimedPlan plan;
+          std::string error;
+          if (!msg || msg->robot_id != id || !ros_adapters::fromMsg(*msg, &plan.plan, &error)) {
+            ++rejected[topic];
+            continue;
+          }
+          plan.effective = msg->header.stamp.toSec();
+          robot.plans.push_back(plan);
+        }
+      }
+    }
+  } catch (const std::exception& e) {  // rosbag::BagException and the message decoders'
+    char line[160];
+    std::snprintf(line, sizeof line, "reading stopped after %ld messages (bag time %.3f s): ",
+                  bag_contents.messages, last_read);
+    bag_contents.warnings.push_back(line + std::string(e.what()) + "; reporting on what was read");
+  }
+  for (const auto& [topic, n] : rejected)
+    if (n > 0)
+      bag_contents.warnings.push_back(std::to_string(n) + " message(s) on " + topic +
+                                      " rejected (wrong type or invalid)");
+  return bag_contents;
+}
+
+// The scenario the run used: --scenario, else the bag's /scenario with the eta_d it
+// announces (derived from the radio model at run time).
+scenario::Scenario runScenario(const tools::CommandLine& args, const std::string& bag_file,
+                               const BagContents& bag, std::vector<std::string>* warnings) {
+  if (args.has("--scenario")) {
+    if (!bag.scenario_text.empty())
+      warnings->push_back("using --scenario " + args.value("--scenario") +
+                          " instead of the bag's /scenario (" + bag.scenario_header + ")");
+    return scenario::loadScenario(args.value("--scenario"));
+  }
+  if (bag.scenario_text.empty())
+    throw std::runtime_error(bag_file + " has no /scenario message: give --scenario FILE");
+  scenario::Scenario sc = scenario::parseScenario(bag.scenario_text, bag_file + " /scenario");
+  const std::regex header("# scenario (.*); eta_d: ([-+0-9.eE]+) m");
+  std::smatch match;
+  if (std::regex_match(bag.scenario_header, match, header)) {
+    double eta_d = 0.0;
+    if (tools::parseDouble(match[2], &eta_d) && std::abs(eta_d - sc.planner.eta_d) > 1e-6) {
+      warnings->push_back("the bag's /scenario announces eta_d " + match[2].str() +
+                          " m, its text gives " + std::to_string(sc.planner.eta_d) +
+                          " m: using the announced one");
+      sc.planner.eta_d = eta_d;
+    }
+    sc.source = match[1];
+  }
+  return sc;
+}
+
+// Without /run_epoch (cut off before it?): a plan of step k takes effect at t0 + k dt.
+void settleEpoch(BagContents* bag, std::vector<std::string>* warnings) {
+  if (bag->has_epoch) return;
+  double epoch = std::numeric_limits<double>::infinity();
+  for (const auto& [id, robot] : bag->recording.robots)
+    for (const eval::TimedPlan& p : robot.plans)
+      epoch = std::min(epoch, p.effective - p.plan.step * p.plan.dt);
+  if (std::isfinite(epoch)) {
+    warnings->push_back("no /run_epoch in the bag: epoch taken from the plans' stamps and steps");
+  } else {
+    epoch = bag->first_stamp;
+    warnings->push_back("no /run_epoch and no plans in the bag: times counted from the first message");
+  }
+  bag->recording.epoch = epoch;
+}
+
+// ---- output ----------------------------------------------------------------------
+
+std::string number(double v, const char* format = "%.9g") {
+  if (!std::isfinite(v)) return "null";
+  char text[64];
+  std::snprintf(text, sizeof text, format, v);
+  return text;
+}
+// Summary fields: -1 means "none".
+std::string optional(double v, const char* format = "%.9g") { return v < 0.0 ? "null" : number(v, format); }
+std::string cell(double v, const char* format) { return v < 0.0 ? "—" : number(v, format); }
+
+std::string jsonString(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += std::string("\\") + c;
+    else if (c == '\n') out += "\\n";
+    else if (static_cast<unsigned char>(c) < 0x20) out += ' ';
+    else out += c;
+  }
+  return out + "\"";
+}
+
+constexpr double kDegrees = 180.0 / M_PI;
+double degrees(double rad) { return rad < 0.0 ? rad : rad * kDegrees; }
+
+void writeRobotFiles(const fs::path& dir, const eval::RobotReport& r, double epoch) {
+  const std::string stem = "robot_" + std::to_string(r.robot_id);
+  std::ofstream csv(dir / (stem + ".csv"));
+  csv << "t,step,desired_x,desired_y,desired_yaw,actual_x,actual_y,actual_yaw,desired_u,actual_u,"
+         "error,along,cross,heading_error,planned_speed,actual_speed\n";
+  std::ofstream desired(dir / (stem + "_desired.tum")), actual(dir / (stem + "_actual.tum"));
+  char line[512];
+  const auto tum = [&line, epoch](std::ofstream& out, double t, const path::PlanarPose& p) {
+    std::snprintf(line, sizeof line, "%.9f %.6f %.6f 0 0 0 %.9f %.9f\n", t + epoch, p.x, p.y,
+                  std::sin(0.5 * p.yaw), std::cos(0.5 * p.yaw));
+    out << line;
+  };
+  for (const eval::TrackingSample& s : r.samples) {
+    std::snprintf(line, sizeof line,
+                  "%.6f,%ld,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f\n",
+                  s.t, s.step, s.desired.x, s.desired.y, s.desired.yaw, s.actual.x, s.actual.y,
+                  s.actual.yaw, s.desired_u, s.actual_u, s.error, s.along, s.cross, s.heading,
+                  s.planned_speed, s.actual_speed);
+    csv << line;
+    tum(desired, s.t, s.desired);
+    tum(actual, s.t, s.actual);
+  }
+}
+
+void writePairs(const fs::path& dir, const eval::PairDistances& pairs) {
+  std::ofstream csv(dir / "pairs.csv");
+  csv << "t";
+  for (const auto& [a, b] : pairs.pairs) csv << ",d_" << a << "_" << b;
+  csv << "\n";
+  char value[32];
+  for (size_t n = 0; n < pairs.t.size(); ++n) {
+    std::snprintf(value, sizeof value, "%.4f", pairs.t[n]);
+    csv << value;
+    for (double d : pairs.distance[n]) {
+      std::snprintf(value, sizeof value, ",%.6f", d);
+      csv << value;
+    }
+    csv << "\n";
+  }
+}
+
+struct RunInfo {
+  std::string bag;
+  std::string actual;  // pose | ground_truth
+  double epoch = 0.0;
+  double first = 0.0, last = 0.0;  // s after the epoch: the actual poses read
+};
+
+void writeJson(const fs::path& dir, const scenario::Scenario& sc, const eval::RunReport& report,
+               const RunInfo& info) {
+  std::ofstream out(dir / "summary.json");
+  const scenario::PlannerSettings& p = sc.planner;
+  out << "{\n  \"bag\": " << jsonString(info.bag) << ",\n  \"scenario\": " << jsonString(sc.name)
+      << ",\n  \"actual\": " << jsonString(info.actual) << ",\n  \"epoch\": " << number(info.epoch)
+      << ",\n  \"actual_from\": " << number(info.first) << ",\n  \"actual_to\": " << number(info.last)
+      << ",\n  \"dt\": " << number(p.dt) << ",\n  \"d_safe\": " << number(p.d_safe)
+      << ",\n  \"eta_d\": " << number(p.eta_d) << ",\n  \"n_conn\": " << p.n_conn
+      << ",\n  \"arena\": {\"width\": " << number(sc.arena.width)
+      << ", \"height\": " << number(sc.arena.height) << "},\n  \"robots\": [";
+  for (size_t i = 0; i < report.robots.size(); ++i) {
+    const eval::RobotReport& r = report.robots[i];
+    const scenario::Robot& robot = sc.robot(r.robot_id);
+    out << (i ? "," : "") << "\n    {\"id\": " << r.robot_id << ", \"samples\": " << r.samples.size()
+        << ", \"arrival\": " << optional(r.arrival)
+        << ", \"position_rmse\": " << optional(r.position.rms)
+        << ", \"position_max\": " << optional(r.position.max)
+        << ", \"along_rmse\": " << optional(r.along.rms)
+        << ", \"cross_rmse\": " << optional(r.cross.rms)
+        << ", \"heading_rmse_deg\": " << optional(degrees(r.heading.rms))
+        << ", \"localisation_rmse\": " << optional(r.localisation_position.rms)
+        << ", \"localisation_heading_rmse_deg\": " << optional(degrees(r.localisation_heading.rms))
+        << ", \"localisation_samples\": " << r.localisation_position.samples
+        << ", \"plans\": " << r.plans << ", \"fallbacks\": " << r.fallbacks
+        << ",\n     \"rmse_by_step\": {";
+    bool first = true;
+    for (const auto& [step, e] : r.position_by_step) {
+      out << (first ? "" : ", ") << "\"" << step << "\": " << number(e.rms);
+      first = false;
+    }
+    // The whole path every 2 cm, for the plots.
+    out << "},\n     \"loop\": " << (robot.loop ? "true" : "false") << ", \"path\": [";
+    const double length = robot.path.length();
+    const int n = std::max(2, static_cast<int>(std::ceil(length / 0.02)) + 1);
+    for (int k = 0; k < n; ++k) {
+      const Eigen::Vector2d q = robot.path.position(length * k / (n - 1));
+      out << (k ? ", " : "") << "[" << number(q.x(), "%.4f") << ", " << number(q.y(), "%.4f") << "]";
+    }
+    out << "]}";
+  }
+  const eval::RunAudit& a = report.audit;
+  out << "\n  ],\n  \"audit\": {\"audited\": " << (a.audited ? "true" : "false");
+  if (a.audited) {
+    out << ", \"from\": " << number(a.from) << ", \"to\": " << number(a.to)
+        << ", \"min_pair_distance\": " << number(a.measured.min_pair_distance)
+        << ", \"closest_pair\": [" << a.measured.closest_a << ", " << a.measured.closest_b
+        << "], \"closest_time\": " << number(a.measured.closest_time)
+        << ", \"time_short\": " << number(a.time_short) << ", \"time_short_by_robot\": {";
+    bool first = true;
+    for (const auto& [id, t] : a.time_short_by_robot) {
+      out << (first ? "" : ", ") << "\"" << id << "\": " << number(t);
+      first = false;
+    }
+    out << "}, \"step_instants\": " << a.measured.step_instants
+        << ", \"step_instants_short\": " << a.measured.connectivity_violations
+        << ", \"worst_link_gap\": " << number(a.worst_link_gap);
+  }
+  out << ", \"plans\": " << a.plans << ", \"fallbacks\": " << a.fallbacks << "},\n  \"warnings\": [";
+  for (size_t i = 0; i < report.warnings.size(); ++i)
+    out << (i ? ", " : "") << jsonString(report.warnings[i]);
+  out << "]\n}\n";
+}
+
+std::string markdown(const scenario::Scenario& sc, const eval::RunReport& report, const RunInfo& info) {
+  std::ostringstream md;
+  const scenario::PlannerSettings& p = sc.planner;
+  md << "# Run report: " << sc.name << " (" << fs::path(info.bag).filename().string() << ")\n\n"
+     << "Actual trajectory: `" << info.actual << "`; desired: the plan in force at each actual "
+     << "pose. Times in s after the run's epoch; actual poses from " << number(info.first, "%.2f")
+     << " to " << number(info.last, "%.2f") << " s.\n\n"
+     << "| robot | arrival (s) | position RMSE (m) | max (m) | along-track RMSE (m) "
+        "| cross-track RMSE (m) | heading RMSE (°) | localisation RMSE (m) |\n"
+     << "|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const eval::RobotReport& r : report.robots)
+    md << "| " << r.robot_id << " | " << cell(r.arrival, "%.1f") << " | "
+       << cell(r.position.rms, "%.4f") << " | " << cell(r.position.max, "%.4f") << " | "
+       << cell(r.along.rms, "%.4f") << " | " << cell(r.cross.rms, "%.4f") << " | "
+       << cell(degrees(r.heading.rms), "%.2f") << " | "
+       << cell(r.localisation_position.rms, "%.4f") << " |\n";
+  md << "\n";
+  const eval::RunAudit& a = report.audit;
+  if (a.audited) {
+    const double span = a.to - a.from;
+    char line[400];
+    std::snprintf(line, sizeof line,
+                  "- Minimum pairwise distance %.4f m (robots %d and %d at t = %.2f s); d_safe %.3f m: %s.\n",
+                  a.measured.min_pair_distance, a.measured.closest_a, a.measured.closest_b,
+                  a.measured.closest_time, p.d_safe,
+                  a.measured.min_pair_distance >= p.d_safe ? "held" : "VIOLATED");
+    md << line;
+    std::snprintf(line, sizeof line,
+                  "- Connectivity (n_conn %d within eta_d %.3f m): a robot short for %.2f s of "
+                  "%.2f s; %d (robot, step instant) shortfalls over %d step instants; "
+                  "%s %.4f m.\n",
+                  p.n_conn, p.eta_d, a.time_short, span, a.measured.connectivity_violations,
+                  a.measured.step_instants,
+                  a.worst_link_gap > 0.0 ? "worst link beyond range by" : "closest to range:",
+                  std::abs(a.worst_link_gap));
+    md << line;
+  } else {
+    md << "- No constraint audit (fewer than two robots with actual poses over a common interval).\n";
+  }
+  md << "- Fallbacks (previous plan kept, 4.18): " << a.fallbacks << " of " << a.plans << " plans.\n";
+  if (!report.warnings.empty()) {
+    md << "\nWarnings:\n\n";
+    for (const std::string& w : report.warnings) md << "- " << w << "\n";
+  }
+  return md.str();
+}
+
+// Runs scripts/plot_report on DIR when Debian's python has matplotlib; a note otherwise.
+void plot(const fs::path& dir, std::vector<std::string>* warnings) {
+  const std::string script = MVPC_PLOT_SCRIPT;
+  if (!fs::exists(script)) {
+    warnings->push_back("no plots: " + script + " is missing");
+    return;
+  }
+  if (std::system("/usr/bin/python3 -c 'import matplotlib' > /dev/null 2>&1") != 0) {
+    std::cerr << "rmse_report: note: no plots: /usr/bin/python3 cannot import matplotlib "
+                 "(apt-get install python3-matplotlib)\n";
+    return;
+  }
+  const std::string command = "/usr/bin/python3 " + quoted(script) + " " + quoted(dir.string()) + " >&2";
+  if (std::system(command.c_str()) != 0) warnings->push_back("plot_report failed: see its messages above");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  tools::CommandLine args;
+  std::string error;
+  const bool parsed = tools::parseCommandLine(
+      argc, argv, {"--out", "--actual", "--from", "--to", "--scenario"}, {"--no-plots"}, &args, &error);
+  if (const int status = tools::commandLineExit(parsed, args, error, usage); status >= 0) return status;
+  if (args.positional.size() != 1) {
+    usage(std::cerr);
+    return 2;
+  }
+  eval::ReportSettings settings;
+  const std::string actual = args.value("--actual", "pose");
+  if (actual != "pose" && actual != "ground_truth") {
+    std::cerr << "error: --actual expects pose or ground_truth, got '" << actual << "'\n";
+    return 2;
+  }
+  settings.actual = actual == "pose" ? eval::ActualSource::kPose : eval::ActualSource::kGroundTruth;
+  for (const auto& [name, value] : {std::pair{"--from", &settings.from}, std::pair{"--to", &settings.to}}) {
+    if (args.has(name) && !tools::parseDouble(args.value(name), value)) {
+      std::cerr << "error: " << name << " expects seconds after the epoch, got '" << args.value(name) << "'\n";
+      return 2;
+    }
+  }
+  if (settings.to <= settings.from) {
+    std::cerr << "error: --to must be later than --from\n";
+    return 2;
+  }
+  const std::string bag_file = args.positional.front();
+  const fs::path bag_path = fs::absolute(bag_file);
+  const fs::path dir = args.has("--out") ? fs::path(args.value("--out"))
+                                         : bag_path.parent_path() / (bag_path.stem().string() + "_report");
+  const fs::path scratch = fs::temp_directory_path() / ("rmse_report_" + std::to_string(getpid()));
+  try {
+    if (!fs::exists(bag_file)) throw std::runtime_error(bag_file + ": no such file");
+    BagContents bag = readBag(bag_file, scratch);
+    fs::remove_all(scratch);
+    std::vector<std::string> warnings = bag.warnings;
+    const scenario::Scenario sc = runScenario(args, bag_file, bag, &warnings);
+    settleEpoch(&bag, &warnings);
+    eval::RunReport report = eval::makeRunReport(sc, bag.recording, settings);
+    warnings.insert(warnings.end(), report.warnings.begin(), report.warnings.end());
+    RunInfo info{bag_file, actual, bag.recording.epoch,
+                 std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+    for (const eval::RobotReport& r : report.robots) {
+      if (r.samples.empty()) continue;
+      info.first = std::min(info.first, r.samples.front().t);
+      info.last = std::max(info.last, r.samples.back().t);
+    }
+    if (!std::isfinite(info.first))
+      throw std::runtime_error(bag_file + ": no robot has " + actual + " samples under a plan");
+    fs::create_directories(dir);
+    for (const eval::RobotReport& r : report.robots) writeRobotFiles(dir, r, info.epoch);
+    writePairs(dir, report.audit.pair_distances);
+    const auto writeSummaries = [&]() {
+      report.warnings = warnings;
+      writeJson(dir, sc, report, info);
+      std::ofstream(dir / "summary.md") << markdown(sc, report, info);
+    };
+    writeSummaries();  // the plots read summary.json
+    if (!args.flag("--no-plots")) {
+      const size_t before = warnings.size();
+      plot(dir, &warnings);
+      if (warnings.size() != before) writeSummaries();
+    }
+    for (const std::string& w : warnings) warn(w);
+    std::cout << markdown(sc, report, info) << "\nreport: " << fs::absolute(dir).string() << "\n";
+  } catch (const std::exception& e) {
+    fs::remove_all(scratch);
+    std::cerr << "rmse_report: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,306 @@
+// rmse_report on bags written here with the rosbag API (no roscore): an intact bag gives
+// the offsets put into it (worked out by hand) and the core's own numbers; a copy cut off
+// at 60 % of its size is reported on as far as it goes, with a warning.
+#include <gtest/gtest.h>
+#include <rosbag/bag.h>
+#include <std_msgs/String.h>
+#include <std_msgs/Time.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "mvpc_testbed/eval/run_report.h"
+#include "mvpc_testbed/scenario/scenario_loader.h"
+#include "plan_conversions.h"
+#include "pose_conversions.h"
+
+namespace fs = std::filesystem;
+using Eigen::Vector2d;
+using mvpc::path::PlanarPose;
+
+namespace {
+
+const std::string kScenarioFile = MVPC_SOURCE_DIR "/config/scenarios/two_robots_crossing.yaml";
+constexpr double kEpoch = 10.0;    // s, bag clock
+constexpr double kSeconds = 20.0;  // s of run after the epoch
+constexpr double kPoseRate = 30.0, kTruthRate = 50.0;  // Hz
+
+// The synthetic run on two_robots_crossing.yaml (straight diagonal paths, dt 1 s, H 10):
+// robot 1 is planned at 0.1 m/s from its start (u = 0.1 t; the plan of step k starts at
+// u = 0.1 k; step 3's is marked a fallback), and its pose is the desired point 3 cm to the
+// left of the path. Robot 2 is planned at rest at its start and its pose is 2 cm ahead
+// along its path. Ground truth is the desired point itself.
+struct SyntheticRun {
+  mvpc::scenario::Scenario scenario = mvpc::scenario::loadScenario(kScenarioFile);
+  mvpc::eval::RunRecording recording;
+
+  Vector2d desired(int id, double t) const {
+    const auto& path = scenario.robot(id).path;
+    return path.position(id == 1 ? 0.1 * std::max(0.0, t) : 0.0);
+  }
+  PlanarPose pose(int id, double t) const {
+    const auto& path = scenario.robot(id).path;
+    const double u = id == 1 ? 0.1 * std::max(0.0, t) : 0.0;
+    const Vector2d tangent = path.tangent(u);
+    const Vector2d offset = id == 1 ? Vector2d(0.03 * Vector2d(-tangent.y(), tangent.x()))
+                                    : Vector2d(0.02 * tangent);
+    const Vector2d p = path.position(u) + offset;
+    return {p.x(), p.y(), path.heading(u)};
+  }
+  mvpc::planner::RobotPlan plan(int id, long step) const {
+    mvpc::planner::RobotPlan plan;
+    plan.robot_id = id;
+    plan.step = step;
+    plan.dt = 1.0;
+    plan.start_u = id == 1 ? 0.1 * step : 0.0;
+    plan.start_s = id == 1 ? 0.1 : 0.0;
+    plan.speeds.assign(10, id == 1 ? 0.1 : 0.0);
+    plan.links.assign(10, {id == 1 ? 2 : 1});
+    plan.fallback = id == 1 && step == 3;
+    plan.stats.path = plan.fallback ? mvpc::planner::SolvePath::kFallback
+                                    : mvpc::planner::SolvePath::kFixedLinks;
+    mvpc::planner::integrate(scenario.robot(id).path, &plan);
+    return plan;
+  }
+
+  // Messages in time order, so that a cut-off copy holds a prefix of the run.
+  void write(const std::string& file, uint32_t chunk_bytes) {
+    rosbag::Bag bag(file, rosbag::bagmode::Write);
+    bag.setChunkThreshold(chunk_bytes);
+    const ros::Time start(kEpoch - 1.0);
+    std_msgs::String text;
+    text.data = "# scenario " + kScenarioFile + "; eta_d: 3 m\n" + scenario.text;
+    bag.write("/scenario", start, text);
+    std_msgs::Time epoch;
+    epoch.data = ros::Time(kEpoch);
+    bag.write("/run_epoch", start, epoch);
+    recording.epoch = kEpoch;
+    long next_plan = 0, next_pose = 0, next_truth = 0;
+    for (;;) {
+      const double t_plan = next_plan, t_pose = next_pose / kPoseRate - 1.0,
+                   t_truth = next_truth / kTruthRate - 1.0;
+      const double t = std::min({t_plan, t_pose, t_truth});
+      if (t > kSeconds + 1e-9) break;
+      const ros::Time stamp(kEpoch + t);
+      for (int id : {1, 2}) {
+        const std::string ns = "/robot_" + std::to_string(id) + "/";
+        auto& rec = recording.robots[id];
+        if (t == t_plan) {
+          const auto p = plan(id, next_plan);
+          bag.write(ns + "plan", stamp, mvpc::ros_adapters::toMsg(p, stamp));
+          rec.plans.push_back({stamp.toSec(), p});
+        }
+        if (t == t_pose) {
+          bag.write(ns + "pose", stamp, mvpc::ros_adapters::toPoseMsg(pose(id, t), stamp));
+          rec.pose.push_back({stamp.toSec(), pose(id, t)});
+        }
+        if (t == t_truth) {
+          const Vector2d p = desired(id, t);
+          const PlanarPose truth{p.x(), p.y(), pose(id, t).yaw};
+          bag.write(ns + "ground_truth", stamp, mvpc::ros_adapters::toPoseMsg(truth, stamp));
+          rec.ground_truth.push_back({stamp.toSec(), truth});
+        }
+      }
+      next_plan += t == t_plan;
+      next_pose += t == t_pose;
+      next_truth += t == t_truth;
+    }
+    bag.close();
+  }
+};
+
+struct ToolRun {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+ToolRun runTool(const std::string& arguments, const fs::path& logs) {
+  const std::string tool =
+      (fs::canonical("/proc/self/exe").parent_path() / "rmse_report").string();
+  const std::string command = tool + " " + arguments + " > " + (logs / "out.txt").string() +
+                              " 2> " + (logs / "err.txt").string();
+  ToolRun run;
+  const int raw = std::system(command.c_str());
+  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  run.out = slurp(logs / "out.txt");
+  run.err = slurp(logs / "err.txt");
+  return run;
+}
+
+// The number after "key": in summary.json, in the robot's entry when robot > 0.
+double jsonValue(const std::string& json, const std::string& key, int robot = 0) {
+  size_t at = 0;
+  if (robot > 0) {
+    at = json.find("{\"id\": " + std::to_string(robot) + ",");
+    if (at == std::string::npos) return NAN;
+  }
+  at = json.find("\"" + key + "\": ", at);
+  if (at == std::string::npos) return NAN;
+  return std::strtod(json.c_str() + at + key.size() + 4, nullptr);
+}
+
+class RmseReportTool : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("test_rmse_report_" + std::to_string(getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+}  // namespace
+
+TEST_F(RmseReportTool, IntactBagGivesTheOffsetsAndTheCoresNumbers) {
+  SyntheticRun run;
+  const fs::path bag = dir_ / "run.bag";
+  run.write(bag.string(), 768 * 1024);
+  const ToolRun tool = runTool(bag.string() + " --no-plots", dir_);
+  ASSERT_EQ(tool.status, 0) << tool.err;
+  EXPECT_EQ(tool.err.find("warning"), std::string::npos) << tool.err;
+  const fs::path out = dir_ / "run_report";  // the default: next to the bag
+  EXPECT_NE(tool.out.find("report: " + out.string()), std::string::npos) << tool.out;
+  const std::string json = slurp(out / "summary.json");
+  // By hand: robot 1 is 3 cm left of its desired point at every pose (all cross-track),
+  // robot 2 2 cm ahead (along-track desired - actual = -0.02); both poses are that far
+  // from the ground truth. Poses at 30 Hz over [0, 20] s under a plan: 601 each.
+  EXPECT_NEAR(jsonValue(json, "position_rmse", 1), 0.03, 1e-6);
+  EXPECT_NEAR(jsonValue(json, "cross_rmse", 1), 0.03, 1e-6);
+  EXPECT_NEAR(jsonValue(json, "along_rmse", 1), 0.0, 1e-6);
+  EXPECT_NEAR(jsonValue(json, "position_rmse", 2), 0.02, 1e-6);
+  EXPECT_NEAR(jsonValue(json, "along_rmse", 2), 0.02, 1e-6);
+  EXPECT_NEAR(jsonValue(json, "localisation_rmse", 1), 0.03, 1e-6);
+  EXPECT_NEAR(jsonValue(json, "localisation_rmse", 2), 0.02, 1e-6);
+  EXPECT_EQ(jsonValue(json, "samples", 1), 601);
+  EXPECT_EQ(jsonValue(json, "fallbacks", 1), 1);
+  EXPECT_EQ(jsonValue(json, "plans"), 42);  // 21 steps (0..20) for each robot
+  // Robot 2's point (2.5, 0.5) + 0.02 (-1, 1)/sqrt2 from robot 1's line, shifted 3 cm to
+  // its left (y = x + 0.06/sqrt2): |2.485858 - 0.514142 + 0.042426| / sqrt2 = 1.424214 m,
+  // at robot 1's u = 2/sqrt2 = 1.414214, t = 14.14 s.
+  EXPECT_NEAR(jsonValue(json, "min_pair_distance"), 1.424214, 1e-5);
+  EXPECT_NEAR(jsonValue(json, "closest_time"), 14.14, 0.02);
+  EXPECT_EQ(jsonValue(json, "step_instants_short"), 0);
+
+  // The core on the recording the test wrote gives the same figures.
+  const auto core = mvpc::eval::makeRunReport(run.scenario, run.recording);
+  for (const auto& r : core.robots) {
+    EXPECT_NEAR(jsonValue(json, "position_rmse", r.robot_id), r.position.rms, 1e-8);
+    EXPECT_NEAR(jsonValue(json, "position_max", r.robot_id), r.position.max, 1e-8);
+    EXPECT_NEAR(jsonValue(json, "along_rmse", r.robot_id), r.along.rms, 1e-8);
+    EXPECT_NEAR(jsonValue(json, "cross_rmse", r.robot_id), r.cross.rms, 1e-8);
+    EXPECT_NEAR(jsonValue(json, "heading_rmse_deg", r.robot_id), r.heading.rms * 180 / M_PI, 1e-6);
+    EXPECT_NEAR(jsonValue(json, "localisation_rmse", r.robot_id), r.localisation_position.rms, 1e-8);
+  }
+  EXPECT_NEAR(jsonValue(json, "min_pair_distance"), core.audit.measured.min_pair_distance, 1e-8);
+
+  // Files: one CSV row and one TUM line per sample; the table in summary.md.
+  for (int id : {1, 2}) {
+    const std::string stem = "robot_" + std::to_string(id);
+    const auto lines = [](const std::string& text) {
+      return std::count(text.begin(), text.end(), '\n');
+    };
+    EXPECT_EQ(lines(slurp(out / (stem + ".csv"))), 602);
+    EXPECT_EQ(lines(slurp(out / (stem + "_desired.tum"))), 601);
+    EXPECT_EQ(lines(slurp(out / (stem + "_actual.tum"))), 601);
+  }
+  const std::string md = slurp(out / "summary.md");
+  EXPECT_NE(md.find("| 1 | — | 0.0300 | 0.0300 | 0.0000 | 0.0300 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 2 | — | 0.0200 | 0.0200 | 0.0200 | 0.0000 |"), std::string::npos) << md;
+  EXPECT_NE(tool.out.find("| 1 | — | 0.0300"), std::string::npos);  // the table is printed
+  EXPECT_GT(fs::file_size(out / "pairs.csv"), 0u);
+
+  // Against the ground truth instead, the robots track exactly.
+  const ToolRun truth = runTool(bag.string() + " --actual ground_truth --no-plots --out " +
+                                (dir_ / "truth").string(), dir_);
+  ASSERT_EQ(truth.status, 0) << truth.err;
+  const std::string truth_json = slurp(dir_ / "truth" / "summary.json");
+  EXPECT_NEAR(jsonValue(truth_json, "position_rmse", 1), 0.0, 1e-6);
+  EXPECT_NEAR(jsonValue(truth_json, "position_rmse", 2), 0.0, 1e-6);
+}
+
+TEST_F(RmseReportTool, TruncatedBagIsReportedAsFarAsItGoes) {
+  SyntheticRun run;
+  const fs::path bag = dir_ / "run.bag", cut = dir_ / "cut.bag";
+  run.write(bag.string(), 16 * 1024);  // small chunks, as a long recording has many
+  const auto size = fs::file_size(bag);
+  {
+    std::ifstream in(bag, std::ios::binary);
+    std::string bytes(static_cast<size_t>(0.6 * size), '\0');
+    in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    std::ofstream(cut, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  }
+  const ToolRun tool = runTool(cut.string() + " --no-plots", dir_);
+  ASSERT_EQ(tool.status, 0) << tool.err;
+  EXPECT_NE(tool.err.find("warning"), std::string::npos) << tool.err;
+  EXPECT_NE(tool.err.find("reindexed copy"), std::string::npos) << tool.err;
+  const fs::path out = dir_ / "cut_report";
+  const std::string json = slurp(out / "summary.json");
+  // Messages were written in time order: the surviving part covers a prefix of the
+  // 21 s, roughly 60 % of it, less the chunk that was cut through.
+  const double covered = jsonValue(json, "actual_to");
+  EXPECT_GT(covered, 5.0) << json;
+  EXPECT_LT(covered, 0.7 * (kSeconds + 1.0)) << json;
+  EXPECT_NEAR(jsonValue(json, "position_rmse", 1), 0.03, 1e-6);
+  EXPECT_NEAR(jsonValue(json, "position_rmse", 2), 0.02, 1e-6);
+  const std::string md = slurp(out / "summary.md");
+  EXPECT_NE(md.find("| 1 | — | 0.0300"), std::string::npos) << md;
+  EXPECT_NE(md.find("Warnings:"), std::string::npos) << md;
+  EXPECT_TRUE(fs::exists(cut));  // the original is left as it was
+  EXPECT_EQ(fs::file_size(cut), static_cast<uintmax_t>(0.6 * size));
+}
+
+TEST_F(RmseReportTool, BagWithoutScenarioNeedsTheOption) {
+  SyntheticRun run;
+  const fs::path bag = dir_ / "bare.bag";
+  {
+    rosbag::Bag b(bag.string(), rosbag::bagmode::Write);
+    for (int n = 0; n <= 30; ++n) {
+      const ros::Time stamp(kEpoch + 0.1 * n);
+      if (n % 10 == 0)
+        b.write("/robot_1/plan", stamp, mvpc::ros_adapters::toMsg(run.plan(1, n / 10), stamp));
+      b.write("/robot_1/pose", stamp, mvpc::ros_adapters::toPoseMsg(run.pose(1, 0.1 * n), stamp));
+    }
+  }
+  const ToolRun refused = runTool(bag.string() + " --no-plots", dir_);
+  EXPECT_EQ(refused.status, 1);
+  EXPECT_NE(refused.err.find("has no /scenario message: give --scenario FILE"), std::string::npos)
+      << refused.err;
+  const ToolRun given = runTool(bag.string() + " --no-plots --scenario " + kScenarioFile, dir_);
+  ASSERT_EQ(given.status, 0) << given.err;
+  // No /run_epoch: taken from the plans (step k at t0 + k); robot 2 has nothing.
+  EXPECT_NE(given.err.find("no /run_epoch"), std::string::npos) << given.err;
+  const std::string json = slurp(dir_ / "bare_report" / "summary.json");
+  EXPECT_NEAR(jsonValue(json, "epoch"), kEpoch, 1e-9);
+  EXPECT_NEAR(jsonValue(json, "position_rmse", 1), 0.03, 1e-6);
+}
+
+TEST_F(RmseReportTool, PlotsWhenMatplotlibIsThere) {
+  if (std::system("/usr/bin/python3 -c 'import matplotlib' > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "python3-matplotlib is not installed";
+  SyntheticRun run;
+  const fs::path bag = dir_ / "run.bag";
+  run.write(bag.string(), 768 * 1024);
+  const ToolRun tool = runTool(bag.string() + " --out " + (dir_ / "out").string(), dir_);
+  ASSERT_EQ(tool.status, 0) << tool.err;
+  EXPECT_EQ(tool.err.find("warning"), std::string::npos) << tool.err;
+  for (const char* png : {"paths.png", "speeds.png", "errors.png", "pair_distances.png"}) {
+    ASSERT_TRUE(fs::exists(dir_ / "out" / png)) << png << "\n" << tool.err;
+    EXPECT_GT(fs::file_size(dir_ / "out" / png), 1000u) << png;
+  }
+}
