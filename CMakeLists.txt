@@ -30,6 +30,7 @@ generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES mvpc_path mvpc_comm mvpc_scenario mvpc_planner mvpc_eval mvpc_sim mvpc_control
+    mvpc_localisation mvpc_sim_camera
   CATKIN_DEPENDS message_runtime roscpp std_msgs geometry_msgs
 )
 
@@ -177,11 +178,14 @@ add_executable(bench_localiser bench/localiser.cpp)
 target_link_libraries(bench_localiser PRIVATE mvpc_sim_camera mvpc_eval)
 mvpc_strict(bench_localiser)
 
-install(TARGETS mvpc_path mvpc_comm mvpc_scenario mvpc_planner mvpc_eval
+install(TARGETS mvpc_path mvpc_comm mvpc_scenario mvpc_planner mvpc_eval mvpc_control mvpc_sim
+  mvpc_localisation mvpc_sim_camera mvpc_ros mvpc_ros_camera
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/mvpc_testbed/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config launch calibration DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+catkin_install_python(PROGRAMS scripts/spawn_robot_nodes
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # ---------------------------------------------------------------------------
 # Tests: gtest units (no roscore) and rostest integration tests, all via run_tests.
@@ -224,6 +228,16 @@ if(CATKIN_ENABLE_TESTING)
   mvpc_unit_test(test_run_report mvpc_eval)
   mvpc_unit_test(test_rmse_report_tool mvpc_ros mvpc_eval)
   add_dependencies(test_rmse_report_tool rmse_report)  # runs the tool itself
+
+  # Every launch file parses and names nodes that exist (roslaunch-check).
+  find_package(roslaunch REQUIRED)
+  set(MVPC_EXAMPLE_SCENARIO ${PROJECT_SOURCE_DIR}/config/scenarios/five_robots.yaml)
+  foreach(launch sim demo record replay camera)
+    roslaunch_add_file_check(launch/${launch}.launch)
+  endforeach()
+  roslaunch_add_file_check(launch/planner.launch scenario:=${MVPC_EXAMPLE_SCENARIO})
+  roslaunch_add_file_check(launch/testbed.launch scenario:=${MVPC_EXAMPLE_SCENARIO})
+  roslaunch_add_file_check(launch/follower.launch robot_id:=1)
 
   # rostest: the closed loop in simulation
   find_package(rostest REQUIRED)
