@@ -252,6 +252,16 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/integration/sim_five_robots_distributed.test DEPENDENCIES sim_run_check)
   add_rostest(test/integration/sim_five_robots_localiser.test DEPENDENCIES sim_run_check)
 
+  # rostest: a recorded run reported on by rmse_report.
+  catkin_add_executable_with_gtest(record_report_check test/integration/record_report_check.cpp
+    EXCLUDE_FROM_ALL)
+  target_link_libraries(record_report_check mvpc_ros)
+  mvpc_strict(record_report_check)
+  set_target_properties(record_report_check PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+  add_dependencies(tests record_report_check rmse_report)
+  add_rostest(test/integration/record_report.test DEPENDENCIES record_report_check rmse_report)
+
   # rostest: replay of recorded (rendered) footage; the bag is made at build time.
   set(MVPC_REPLAY_BAG ${CMAKE_BINARY_DIR}/test_data/replay_five_robots.bag)
   add_custom_command(OUTPUT ${MVPC_REPLAY_BAG}

@@ -264,8 +264,14 @@ RunReport makeRunReport(const scenario::Scenario& scenario, const RunRecording& 
     std::stable_sort(plans.begin(), plans.end(),
                      [](const TimedPlan& a, const TimedPlan& b) { return a.effective < b.effective; });
     r.plans = static_cast<int>(plans.size());
-    r.fallbacks = static_cast<int>(std::count_if(
-        plans.begin(), plans.end(), [](const TimedPlan& p) { return isFallback(p.plan); }));
+    for (const TimedPlan& p : plans) {
+      r.fallbacks += isFallback(p.plan);
+      const double lateness = p.received - (p.effective + recording.epoch);
+      if (lateness > 0.0) {  // false for NaN (not known)
+        ++r.late_plans;
+        r.max_lateness = std::max(r.max_lateness, lateness);
+      }
+    }
     const std::vector<TimedPose> pose = cleaned(rec.pose, recording.epoch);
     const std::vector<TimedPose> truth = cleaned(rec.ground_truth, recording.epoch);
     actual[robot.id] = settings.actual == ActualSource::kPose ? pose : truth;
@@ -279,6 +285,8 @@ RunReport makeRunReport(const scenario::Scenario& scenario, const RunRecording& 
     localisationError(pose, truth, settings, &r);
     report.audit.plans += r.plans;
     report.audit.fallbacks += r.fallbacks;
+    report.audit.late_plans += r.late_plans;
+    report.audit.max_lateness = std::max(report.audit.max_lateness, r.max_lateness);
     report.robots.push_back(std::move(r));
   }
   auditRun(scenario, actual, settings, &report);

@@ -95,9 +95,13 @@ std::map<int, double> loadSpeedBiasParam(const ros::NodeHandle& nh,
     }
     if (used == 0 || used != name.size())
       throw ParameterError("parameter " + entry + ": key must be a robot id");
-    if (!scenario.hasRobot(id))
-      throw ParameterError("parameter " + entry + ": robot " + name + " is not in scenario " +
-                           scenario.source);
+    if (!scenario.hasRobot(id)) {
+      // One settings file serves every scenario: a bias for a robot this scenario does
+      // not have is not an error, but it is said.
+      ROS_WARN("parameter %s: robot %s is not in scenario %s; ignored", entry.c_str(),
+               name.c_str(), scenario.source.c_str());
+      continue;
+    }
     double factor = 0.0;
     if (value.getType() == XmlRpc::XmlRpcValue::TypeDouble)
       factor = static_cast<double>(value);

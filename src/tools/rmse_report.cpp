@@ -21,6 +21,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -58,19 +59,19 @@ std::string quoted(const std::string& arg) {
 struct BagContents {
   eval::RunRecording recording;
   bool has_epoch = false;
+  bool reindexed = false;  // read from a reindexed copy: the run may be cut short
   std::string scenario_text, scenario_header;  // /scenario: its first line apart
-  double first_stamp = 0.0, last_stamp = 0.0;  // s, the bag's clock, of messages read
-  long messages = 0;
+  double first_stamp = 0.0;  // s, the bag's clock: the first message read
+  long messages = 0;         // read on the topics used
   std::vector<std::string> warnings;
 };
 
 // Opens `file` for reading; a bag that cannot be opened as it is (an unindexed or cut-off
 // recording) is reindexed into `scratch` and that copy is opened.
-void openBag(const std::string& file, const fs::path& scratch, rosbag::Bag* bag,
-             std::vector<std::string>* warnings) {
+std::unique_ptr<rosbag::Bag> openBag(const std::string& file, const fs::path& scratch,
+                                     bool* reindexed, std::vector<std::string>* warnings) {
   try {
-    bag->open(file, rosbag::bagmode::Read);
-    return;
+    return std::make_unique<rosbag::Bag>(file, rosbag::bagmode::Read);
   } catch (const rosbag::BagUnindexedException&) {
     warnings->push_back(file + " is not indexed (the recording was stopped without closing "
                         "the bag?): reading a reindexed copy");
@@ -78,6 +79,7 @@ void openBag(const std::string& file, const fs::path& scratch, rosbag::Bag* bag,
     warnings->push_back(file + " cannot be read as it is (" + e.what() +
                         "; cut off mid-write?): reading a reindexed copy");
   }
+  *reindexed = true;
   fs::create_directories(scratch);
   const std::string command = "/usr/bin/rosbag reindex -q --output-dir " + quoted(scratch.string()) +
                               " " + quoted(file) + " > " + quoted((scratch / "reindex.log").string()) +
@@ -89,7 +91,7 @@ void openBag(const std::string& file, const fs::path& scratch, rosbag::Bag* bag,
     const std::string why((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
     throw std::runtime_error("rosbag reindex of a copy of " + file + " failed: " + why);
   }
-  bag->open(copy.string(), rosbag::bagmode::Read);
+  return std::make_unique<rosbag::Bag>(copy.string(), rosbag::bagmode::Read);
 }
 
 void addPose(const rosbag::MessageInstance& m, std::vector<eval::TimedPose>* out, long* rejected) {
@@ -105,18 +107,21 @@ void addPose(const rosbag::MessageInstance& m, std::vector<eval::TimedPose>* out
 
 BagContents readBag(const std::string& file, const fs::path& scratch) {
   BagContents bag_contents;
-  rosbag::Bag bag;
-  openBag(file, scratch, &bag, &bag_contents.warnings);
+  const std::unique_ptr<rosbag::Bag> bag =
+      openBag(file, scratch, &bag_contents.reindexed, &bag_contents.warnings);
   const std::regex robot_topic("/robot_([0-9]+)/(pose|plan|ground_truth)");
   std::map<std::string, long> rejected;  // by topic
   double last_read = 0.0;
   try {
-    rosbag::View view(bag);
+    // Only the topics used: a bag with camera frames need not be decoded.
+    rosbag::View view(*bag, [&robot_topic](const rosbag::ConnectionInfo* c) {
+      return c->topic == "/scenario" || c->topic == "/run_epoch" ||
+             std::regex_match(c->topic, robot_topic);
+    });
     for (const rosbag::MessageInstance& m : view) {
       const std::string& topic = m.getTopic();
       last_read = m.getTime().toSec();
       if (bag_contents.messages++ == 0) bag_contents.first_stamp = last_read;
-      bag_contents.last_stamp = last_read;
       std::smatch match;
       if (topic == "/scenario") {
         const auto msg = m.instantiate<std_msgs::String>();
@@ -147,6 +152,7 @@ BagContents readBag(const std::string& file, const fs::path& scratch) {
             continue;
           }
           plan.effective = msg->header.stamp.toSec();
+          plan.received = m.getTime().toSec();
           robot.plans.push_back(plan);
         }
       }
@@ -181,7 +187,9 @@ scenario::Scenario runScenario(const tools::CommandLine& args, const std::string
   std::smatch match;
   if (std::regex_match(bag.scenario_header, match, header)) {
     double eta_d = 0.0;
-    if (tools::parseDouble(match[2], &eta_d) && std::abs(eta_d - sc.planner.eta_d) > 1e-6) {
+    // The header is printed to 6 significant digits.
+    if (tools::parseDouble(match[2], &eta_d) &&
+        std::abs(eta_d - sc.planner.eta_d) > 1e-5 * std::max(1.0, std::abs(eta_d))) {
       warnings->push_back("the bag's /scenario announces eta_d " + match[2].str() +
                           " m, its text gives " + std::to_string(sc.planner.eta_d) +
                           " m: using the announced one");
@@ -307,6 +315,7 @@ void writeJson(const fs::path& dir, const scenario::Scenario& sc, const eval::Ru
         << ", \"localisation_heading_rmse_deg\": " << optional(degrees(r.localisation_heading.rms))
         << ", \"localisation_samples\": " << r.localisation_position.samples
         << ", \"plans\": " << r.plans << ", \"fallbacks\": " << r.fallbacks
+        << ", \"late_plans\": " << r.late_plans << ", \"max_lateness\": " << number(r.max_lateness)
         << ",\n     \"rmse_by_step\": {";
     bool first = true;
     for (const auto& [step, e] : r.position_by_step) {
@@ -340,7 +349,9 @@ void writeJson(const fs::path& dir, const scenario::Scenario& sc, const eval::Ru
         << ", \"step_instants_short\": " << a.measured.connectivity_violations
         << ", \"worst_link_gap\": " << number(a.worst_link_gap);
   }
-  out << ", \"plans\": " << a.plans << ", \"fallbacks\": " << a.fallbacks << "},\n  \"warnings\": [";
+  out << ", \"plans\": " << a.plans << ", \"fallbacks\": " << a.fallbacks
+      << ", \"late_plans\": " << a.late_plans << ", \"max_lateness\": " << number(a.max_lateness)
+      << "},\n  \"warnings\": [";
   for (size_t i = 0; i < report.warnings.size(); ++i)
     out << (i ? ", " : "") << jsonString(report.warnings[i]);
   out << "]\n}\n";
@@ -374,18 +385,20 @@ std::string markdown(const scenario::Scenario& sc, const eval::RunReport& report
                   a.measured.min_pair_distance >= p.d_safe ? "held" : "VIOLATED");
     md << line;
     std::snprintf(line, sizeof line,
-                  "- Connectivity (n_conn %d within eta_d %.3f m): a robot short for %.2f s of "
-                  "%.2f s; %d (robot, step instant) shortfalls over %d step instants; "
-                  "%s %.4f m.\n",
+                  "- Connectivity (n_conn %d within eta_d %.3f m): some robot with fewer for "
+                  "%.2f s of %.2f s; %d (robot, step instant) shortfalls over %d step instants; "
+                  "the farthest neighbour a robot needed was %.4f m %s eta_d.\n",
                   p.n_conn, p.eta_d, a.time_short, span, a.measured.connectivity_violations,
-                  a.measured.step_instants,
-                  a.worst_link_gap > 0.0 ? "worst link beyond range by" : "closest to range:",
-                  std::abs(a.worst_link_gap));
+                  a.measured.step_instants, std::abs(a.worst_link_gap),
+                  a.worst_link_gap > 0.0 ? "beyond" : "inside");
     md << line;
   } else {
     md << "- No constraint audit (fewer than two robots with actual poses over a common interval).\n";
   }
   md << "- Fallbacks (previous plan kept, 4.18): " << a.fallbacks << " of " << a.plans << " plans.\n";
+  if (a.late_plans > 0)
+    md << "- Late plans (recorded after their stamp, so the follower kept the previous one for a "
+          "while): " << a.late_plans << ", up to " << number(a.max_lateness, "%.3f") << " s late.\n";
   if (!report.warnings.empty()) {
     md << "\nWarnings:\n\n";
     for (const std::string& w : report.warnings) md << "- " << w << "\n";
@@ -440,8 +453,13 @@ int main(int argc, char** argv) {
   }
   const std::string bag_file = args.positional.front();
   const fs::path bag_path = fs::absolute(bag_file);
+  // A recording killed mid-write is still named RUN.bag.active.
+  std::string stem = bag_path.filename().string();
+  for (const std::string suffix : {".active", ".bag"})
+    if (stem.size() > suffix.size() && stem.compare(stem.size() - suffix.size(), suffix.size(), suffix) == 0)
+      stem.resize(stem.size() - suffix.size());
   const fs::path dir = args.has("--out") ? fs::path(args.value("--out"))
-                                         : bag_path.parent_path() / (bag_path.stem().string() + "_report");
+                                         : bag_path.parent_path() / (stem + "_report");
   const fs::path scratch = fs::temp_directory_path() / ("rmse_report_" + std::to_string(getpid()));
   try {
     if (!fs::exists(bag_file)) throw std::runtime_error(bag_file + ": no such file");
@@ -461,6 +479,12 @@ int main(int argc, char** argv) {
     }
     if (!std::isfinite(info.first))
       throw std::runtime_error(bag_file + ": no robot has " + actual + " samples under a plan");
+    if (bag.reindexed) {
+      char line[200];
+      std::snprintf(line, sizeof line, "the report covers the part of the run that survived: "
+                    "%ld messages, actual poses up to %.2f s after the epoch", bag.messages, info.last);
+      warnings.push_back(line);
+    }
     fs::create_directories(dir);
     for (const eval::RobotReport& r : report.robots) writeRobotFiles(dir, r, info.epoch);
     writePairs(dir, report.audit.pair_distances);

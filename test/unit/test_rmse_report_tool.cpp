@@ -94,7 +94,7 @@ struct SyntheticRun {
         if (t == t_plan) {
           const auto p = plan(id, next_plan);
           bag.write(ns + "plan", stamp, mvpc::ros_adapters::toMsg(p, stamp));
-          rec.plans.push_back({stamp.toSec(), p});
+          rec.plans.push_back({stamp.toSec(), stamp.toSec(), p});
         }
         if (t == t_pose) {
           bag.write(ns + "pose", stamp, mvpc::ros_adapters::toPoseMsg(pose(id, t), stamp));
@@ -140,11 +140,12 @@ ToolRun runTool(const std::string& arguments, const fs::path& logs) {
   return run;
 }
 
-// The number after "key": in summary.json, in the robot's entry when robot > 0.
+// The number after "key": in summary.json: in the robot's entry when robot > 0, in the
+// audit when robot < 0, else the first.
 double jsonValue(const std::string& json, const std::string& key, int robot = 0) {
   size_t at = 0;
-  if (robot > 0) {
-    at = json.find("{\"id\": " + std::to_string(robot) + ",");
+  if (robot != 0) {
+    at = json.find(robot > 0 ? "{\"id\": " + std::to_string(robot) + "," : "\"audit\": {");
     if (at == std::string::npos) return NAN;
   }
   at = json.find("\"" + key + "\": ", at);
@@ -189,7 +190,8 @@ TEST_F(RmseReportTool, IntactBagGivesTheOffsetsAndTheCoresNumbers) {
   EXPECT_NEAR(jsonValue(json, "localisation_rmse", 2), 0.02, 1e-6);
   EXPECT_EQ(jsonValue(json, "samples", 1), 601);
   EXPECT_EQ(jsonValue(json, "fallbacks", 1), 1);
-  EXPECT_EQ(jsonValue(json, "plans"), 42);  // 21 steps (0..20) for each robot
+  EXPECT_EQ(jsonValue(json, "fallbacks", -1), 1);
+  EXPECT_EQ(jsonValue(json, "plans", -1), 42);  // 21 steps (0..20) for each robot
   // Robot 2's point (2.5, 0.5) + 0.02 (-1, 1)/sqrt2 from robot 1's line, shifted 3 cm to
   // its left (y = x + 0.06/sqrt2): |2.485858 - 0.514142 + 0.042426| / sqrt2 = 1.424214 m,
   // at robot 1's u = 2/sqrt2 = 1.414214, t = 14.14 s.

@@ -276,7 +276,7 @@ TEST(RunReport, ConstraintAuditFromActualPoses) {
   // t > 9.582576: 0.834849 s, both robots; worst gap sqrt(1.16) - 1 = 0.077033 at t = 0, 10.
   // Step instants t = 0..10 (11): at 0 and 10 both robots are short: 4 shortfalls.
   // Fallbacks: robot 1's resting plan (at goal, not a fallback), robot 2's fresh, fallback,
-  // fresh plans: 1 of 4.
+  // fresh plans: 1 of 4. One plan recorded 0.25 s after its stamp.
   const Robot r1 = robotOn(1, {{0, 0}, {4, 0}});
   const Robot r2 = robotOn(2, {{-1, 0.4}, {3, 0.4}});
   RunRecording rec;
@@ -288,6 +288,9 @@ TEST(RunReport, ConstraintAuditFromActualPoses) {
   rec.robots[2].plans = {planOf(r2, 0, 0.0, 0.0, 0.2, std::vector<double>(10, 0.2)),
                          planOf(r2, 1, 1.0, 0.2, 0.2, std::vector<double>(10, 0.2)),
                          planOf(r2, 2, 2.0, 0.4, 0.2, std::vector<double>(10, 0.2))};
+  // Received: step 0 half a second early, step 1 0.25 s after its stamp, step 2 unknown.
+  rec.robots[2].plans[0].received = kEpoch - 0.5;
+  rec.robots[2].plans[1].received = kEpoch + 1.25;
   rec.robots[2].plans[1].plan.fallback = true;
   rec.robots[2].plans[1].plan.stats.path = mvpc::planner::SolvePath::kFallback;
   for (int n = 0; n <= 200; ++n) {
@@ -312,6 +315,8 @@ TEST(RunReport, ConstraintAuditFromActualPoses) {
   EXPECT_EQ(a.plans, 4);
   EXPECT_EQ(a.fallbacks, 1);
   EXPECT_EQ(report.robots.at(1).fallbacks, 1);
+  EXPECT_EQ(a.late_plans, 1);
+  EXPECT_NEAR(a.max_lateness, 0.25, 1e-9);
   ASSERT_EQ(a.pair_distances.pairs.size(), 1u);
   EXPECT_EQ(a.pair_distances.t.size(), 10001u);
   EXPECT_NEAR(a.pair_distances.distance.at(5000).at(0), 0.4, 1e-9);

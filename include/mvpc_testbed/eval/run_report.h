@@ -26,6 +26,9 @@ struct TimedPose {
 
 struct TimedPlan {
   double effective = 0.0;  // s on the run's clock: the plan's header.stamp
+  // s on the run's clock when it was recorded (NaN: unknown). A plan received after its
+  // stamp was not in force for the follower from its stamp on (a planner running late).
+  double received = std::numeric_limits<double>::quiet_NaN();
   planner::RobotPlan plan;
 };
 
@@ -66,6 +69,7 @@ struct TrackingSample {
   path::PlanarPose actual;
   double desired_u = 0.0;         // m along the path (unwrapped on a loop)
   double actual_u = 0.0;          // m: projection of the actual position onto the path
+                                  // (within [0, U] on an open path; unwrapped on a loop)
   double planned_speed = 0.0;     // m/s, the plan's speed at t
   double actual_speed = 0.0;      // m/s, over speed_window around t
   double error = 0.0;             // m, |actual - desired| in the plane
@@ -89,6 +93,8 @@ struct RobotReport {
   double arrival = -1.0;  // s after the epoch; -1: not seen at rest at its goal (or a loop)
   int plans = 0;          // plans recorded (all, not only those in the window)
   int fallbacks = 0;      // of them, the previous plan shifted (4.18)
+  int late_plans = 0;     // of them, received after their stamp
+  double max_lateness = 0.0;  // s, the latest of those
   // Pose against interpolated ground truth, at the pose times in the window; samples = 0
   // when either is missing.
   ErrorSummary localisation_position, localisation_heading;
@@ -110,7 +116,8 @@ struct RunAudit {
   std::map<int, double> time_short_by_robot;  // s
   // Largest excess over eta_d of a robot's n_conn-th nearest neighbour (< 0: never short).
   double worst_link_gap = 0.0;
-  int plans = 0, fallbacks = 0;  // over every robot
+  int plans = 0, fallbacks = 0, late_plans = 0;  // over every robot
+  double max_lateness = 0.0;                     // s
   PairDistances pair_distances;
 };
 
