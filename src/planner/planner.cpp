@@ -171,7 +171,8 @@ struct RobotSolver::Impl {
     opt.SetNumericValue("bound_frac", 1e-4);
     opt.SetNumericValue("mu_init", 1e-2);
     opt.SetStringValue("honor_original_bounds", "yes");
-    const Ipopt::ApplicationReturnStatus status = app->Initialize();
+    // Every option is set here: no ipopt.opt from the working directory may change them.
+    const Ipopt::ApplicationReturnStatus status = app->Initialize("");
     assert(status == Ipopt::Solve_Succeeded);
     (void)status;
   }
@@ -796,7 +797,7 @@ std::string RobotSolver::checkDerivatives(const PlanRequest& rq, bool relaxed) {
   app->Options()->SetStringValue("output_file", log);
   app->Options()->SetIntegerValue("file_print_level", 4);
   app->Options()->SetStringValue("sb", "yes");
-  app->Initialize();
+  app->Initialize("");
   Ipopt::SmartPtr<SpeedProfileNlp> nlp = new SpeedProfileNlp(im.spec);
   app->OptimizeTNLP(GetRawPtr(nlp));
   app = nullptr;  // closes the output file
