@@ -75,7 +75,7 @@ mvpc_strict(mvpc_dense_kkt)
 add_dependencies(mvpc_planner mvpc_dense_kkt)
 install(TARGETS mvpc_dense_kkt LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 
-add_library(mvpc_eval src/eval/audit.cpp src/eval/measured_run.cpp src/eval/run_report.cpp)
+add_library(mvpc_eval src/eval/audit.cpp src/eval/measured_run.cpp src/eval/safety.cpp src/eval/run_report.cpp)
 target_include_directories(mvpc_eval PUBLIC include)
 target_link_libraries(mvpc_eval PUBLIC mvpc_scenario mvpc_planner)
 mvpc_strict(mvpc_eval)
@@ -144,6 +144,7 @@ mvpc_node(planner_node)
 mvpc_node(run_monitor_node)
 mvpc_node(camera_node mvpc_ros_camera)
 mvpc_node(localiser_node mvpc_ros_camera)
+mvpc_node(safety_monitor_node)
 
 # ---------------------------------------------------------------------------
 # Command-line tools (no roscore needed).
@@ -251,6 +252,15 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/integration/sim_five_robots.test DEPENDENCIES sim_run_check)
   add_rostest(test/integration/sim_five_robots_distributed.test DEPENDENCIES sim_run_check)
   add_rostest(test/integration/sim_five_robots_localiser.test DEPENDENCIES sim_run_check)
+
+  # rostest: the emergency stop.
+  catkin_add_executable_with_gtest(estop_check test/integration/estop_check.cpp EXCLUDE_FROM_ALL)
+  target_link_libraries(estop_check mvpc_ros)
+  mvpc_strict(estop_check)
+  set_target_properties(estop_check PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+  add_dependencies(tests estop_check)
+  add_rostest(test/integration/estop.test DEPENDENCIES estop_check)
 
   # rostest: a recorded run reported on by rmse_report.
   catkin_add_executable_with_gtest(record_report_check test/integration/record_report_check.cpp

@@ -39,6 +39,8 @@
     <param name="mode" value="centralised"/>
     <param name="auto_start" value="true"/>
   </node>
+  <node pkg="mvpc_testbed" type="safety_monitor_node" name="safety_monitor" output="screen"/>
+
   <node pkg="mvpc_testbed" type="spawn_robot_nodes" name="robots" required="true"
         output="screen">
     <param name="follower_settings" value="$(arg follower_settings)"/>

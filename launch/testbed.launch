@@ -36,6 +36,8 @@
     <param name="mode" value="centralised"/>
   </node>
 
+  <node pkg="mvpc_testbed" type="safety_monitor_node" name="safety_monitor" output="screen"/>
+
   <node pkg="mvpc_testbed" type="spawn_robot_nodes" name="robots" required="true" output="screen">
     <param name="follower_settings" value="$(arg follower_settings)"/>
     <param name="planner_settings" value="$(arg planner_settings)"/>

@@ -25,6 +25,7 @@ const char* toString(FollowerStatus status) {
     case FollowerStatus::kPoseStale: return "pose stale";
     case FollowerStatus::kPoseInvalid: return "pose invalid (not finite)";
     case FollowerStatus::kAtGoal: return "at goal";
+    case FollowerStatus::kEstop: return "emergency stop";
   }
   return "?";
 }
@@ -148,6 +149,7 @@ FollowerOutput TrajectoryFollower::update(double now) {
     out.reference_u = u_d;
     out.reference_s = s_d;
   }
+  if (estop_) return stop(FollowerStatus::kEstop, out);
   if (has_pose_ && !pose_valid_) return stop(FollowerStatus::kPoseInvalid, out);
   if (plan == nullptr) return stop(FollowerStatus::kNoPlan, out);
   if (now > in_force_since_ + plan->horizon() * plan->dt)

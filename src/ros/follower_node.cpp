@@ -15,6 +15,7 @@
 #include <geometry_msgs/Twist.h>
 #include <ros/param.h>
 #include <ros/ros.h>
+#include <std_msgs/Bool.h>
 
 #include <algorithm>
 #include <cstring>
@@ -107,6 +108,9 @@ class FollowerNode {
     pose_sub_ = nh.subscribe(ns + "pose", 1, &FollowerNode::onPose, this,
                              ros::TransportHints().tcpNoDelay());
     plan_sub_ = nh.subscribe(ns + "plan", 10, &FollowerNode::onPlan, this);
+    // Latched: a follower started while the stop is engaged holds from its first tick.
+    estop_sub_ = nh.subscribe("/estop", 1, &FollowerNode::onEstop, this,
+                              ros::TransportHints().tcpNoDelay());
     timer_ = nh.createTimer(ros::Duration(1.0 / s.rate), &FollowerNode::onTimer, this);
     ROS_INFO("follower robot %d: %s at %.0f Hz, pose timeout %.3f s, v_max %.3f m/s, "
              "w_max %.3f rad/s",
@@ -134,6 +138,16 @@ class FollowerNode {
         !follower_.addPlan(plan, msg.header.stamp.toSec(), &error))
       ROS_WARN_THROTTLE(kWarnPeriod, "follower robot %d: plan (step %ld) rejected: %s",
                         robot_id_, static_cast<long>(msg.step), error.c_str());
+  }
+
+  void onEstop(const std_msgs::Bool& msg) {
+    if (msg.data == follower_.estop()) return;
+    follower_.setEstop(msg.data);
+    if (msg.data)
+      ROS_WARN("follower robot %d: emergency stop engaged: holding at zero", robot_id_);
+    else
+      ROS_INFO("follower robot %d: emergency stop released: tracking again", robot_id_);
+    tick(ros::Time::now());  // the zero goes out now, not at the next tick
   }
 
   void onTimer(const ros::TimerEvent&) {
@@ -179,13 +193,16 @@ class FollowerNode {
       case FollowerStatus::kPoseInvalid:
         ROS_WARN_THROTTLE(kWarnPeriod, "follower robot %d: %s: stopped", robot_id_, why);
         break;
+      case FollowerStatus::kEstop:
+        ROS_WARN_THROTTLE(kWarnPeriod, "follower robot %d: %s: stopped", robot_id_, why);
+        break;
     }
   }
 
   int robot_id_;
   control::TrajectoryFollower follower_;
   ros::Publisher cmd_pub_, reference_pub_;
-  ros::Subscriber pose_sub_, plan_sub_;
+  ros::Subscriber pose_sub_, plan_sub_, estop_sub_;
   ros::Timer timer_;
   ros::Time last_tick_;
 };

@@ -15,6 +15,7 @@
 // or in distributed mode by the node of the first robot in the priority order (the leader);
 // the other nodes start from the leader's /run_epoch.
 #include <ros/ros.h>
+#include <std_msgs/Bool.h>
 #include <std_msgs/Empty.h>
 #include <std_msgs/String.h>
 #include <std_msgs/Time.h>
@@ -126,6 +127,14 @@ class PlannerNode {
         if (epoch_.isZero() && !m->data.isZero()) begin(m->data);
       });
     }
+    // While the emergency stop holds the robots, they do not follow their plans: the next
+    // plans start from rest where they stand, so that a release resumes from the truth.
+    estop_sub_ = nh.subscribe<std_msgs::Bool>("/estop", 1, [this](const std_msgs::BoolConstPtr& m) {
+      if (m->data != estop_)
+        ROS_WARN("planner_node: emergency stop %s", m->data ? "engaged: planning from rest"
+                                                             : "released");
+      estop_ = m->data;
+    });
     nh_ = nh;
     ROS_INFO("planner_node: %s%s, scenario %s: %zu robots, dt %.3f s, H %d, n_conn %d, "
              "eta_d %.3f m; %s",
@@ -258,7 +267,7 @@ class PlannerNode {
         ROS_WARN_THROTTLE(2.0, "planner_node: robot %d: pose %.2f s old; predicting from it",
                           id, (ros::Time::now() - m.stamp).toSec());
       const auto plan = planner_.plans().find(id);
-      const bool has_plan = plan != planner_.plans().end();
+      const bool has_plan = plan != planner_.plans().end() && !estop_;
       start[id] = planner::predictStart(
           *m.robot, has_plan ? &plan->second : nullptr,
           has_plan ? stepTime(plan->second.step).toSec() : 0.0, m.progress.u(),
@@ -366,7 +375,8 @@ class PlannerNode {
   std::vector<ros::Subscriber> pose_subs_, plan_subs_;
   std::map<int, ros::Publisher> plan_pubs_;
   ros::Publisher epoch_pub_, scenario_pub_;
-  ros::Subscriber start_sub_, epoch_sub_;
+  ros::Subscriber start_sub_, epoch_sub_, estop_sub_;
+  bool estop_ = false;
   ros::WallTimer arm_timer_, epoch_wait_;
   ros::Timer round_timer_, deadline_timer_;
   ros::Time pending_epoch_;  // heard before /clock ran

@@ -80,3 +80,17 @@ TEST(RmsError, ConstantOffsetGivesItsLength) {
   EXPECT_NEAR(rmsError(reference, actual), 0.05, 1e-9);  // |(0.03, 0.04)|
   EXPECT_EQ(rmsError({}, actual), -1.0);
 }
+
+// ---------------------------------------------------------------------------
+#include "mvpc_testbed/eval/safety.h"
+
+TEST(ClosestPair, FindsThePairAndHandlesTooFewRobots) {
+  // Three robots: 1-2 are 5 m apart, 1-3 are 3 m (3-4-5 triangle), 2-3 are 4 m.
+  const auto p = mvpc::eval::closestPair({{1, {0, 0}}, {2, {4, 3}}, {3, {0, 3}}});
+  EXPECT_EQ(p.a, 1);
+  EXPECT_EQ(p.b, 3);
+  EXPECT_DOUBLE_EQ(p.distance, 3.0);
+  const auto none = mvpc::eval::closestPair({{7, {1, 1}}});
+  EXPECT_EQ(none.a, -1);
+  EXPECT_TRUE(std::isinf(none.distance));
+}

@@ -351,6 +351,26 @@ TEST(TrajectoryFollower, RejectsNonFinitePose) {
   EXPECT_EQ(follower.update(1.0).status, FollowerStatus::kTracking);
 }
 
+// The emergency stop holds the command at exactly zero whatever else holds, and tracking
+// resumes once it is released.
+TEST(TrajectoryFollower, EmergencyStopHoldsZeroUntilReleased) {
+  const Robot robot = straightRobot(3.0);
+  TrajectoryFollower follower(robot, FollowerSettings());
+  addPlan(&follower, makePlan(robot.path, 0.0, 0.1, {0.1, 0.1, 0.1}), 0.0);
+  follower.setPose({0.1, 0.0, 0.0}, 1.0);
+  EXPECT_GT(follower.update(1.0).v, 0.0);
+  follower.setEstop(true);
+  const FollowerOutput stopped = follower.update(1.0);
+  expectStopped(stopped, FollowerStatus::kEstop);
+  EXPECT_TRUE(stopped.has_reference);  // the reference is still reported
+  follower.setPose({0.1, 0.0, 0.0}, 1.5);
+  expectStopped(follower.update(1.5), FollowerStatus::kEstop);
+  follower.setEstop(false);
+  const FollowerOutput resumed = follower.update(1.5);
+  EXPECT_EQ(resumed.status, FollowerStatus::kTracking);
+  EXPECT_GT(resumed.v, 0.0);
+}
+
 // Reference at rest at the path end and the robot within 2 cm of the goal: stop. 5 cm
 // short: keep tracking (v = kp e_a = 2 * 0.05 = 0.1).
 TEST(TrajectoryFollower, StopsAtGoal) {

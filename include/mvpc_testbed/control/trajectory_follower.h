@@ -62,6 +62,7 @@ enum class FollowerStatus {
   kPoseStale,    // the latest pose is older than pose_timeout
   kPoseInvalid,  // the latest pose was not finite (rejected)
   kAtGoal,       // reference at rest at the path end and the robot within goal_tolerance
+  kEstop,        // the emergency stop is engaged: held at zero until it is released
 };
 const char* toString(FollowerStatus status);
 
@@ -92,6 +93,11 @@ class TrajectoryFollower {
   // follower stops until a finite one arrives.
   void setPose(const path::PlanarPose& pose, double stamp);
 
+  // The emergency stop: while engaged every tick commands exactly zero, before anything
+  // else is looked at; released, tracking resumes with the feedback reset.
+  void setEstop(bool engaged) { estop_ = engaged; }
+  bool estop() const { return estop_; }
+
   // One control tick at time `now`.
   FollowerOutput update(double now);
 
@@ -116,6 +122,7 @@ class TrajectoryFollower {
   // Effective time of the plan in force (plans_.begin()); -infinity before the first.
   double in_force_since_ = -std::numeric_limits<double>::infinity();
 
+  bool estop_ = false;
   bool has_pose_ = false, pose_valid_ = false;
   path::PlanarPose pose_;
   double pose_stamp_ = 0.0;
