@@ -28,6 +28,7 @@
   <node pkg="mvpc_testbed" type="localiser_node" name="localiser" required="true" output="screen">
     <param name="settings_file" value="$(arg localiser_settings)"/>
     <param name="cameras_file" value="$(arg cameras)"/>
+    <param name="reference_tags_file" value="$(find mvpc_testbed)/calibration/arena_tags.yaml"/>
   </node>
 
   <node if="$(eval mode == 'centralised')" pkg="mvpc_testbed" type="planner_node"

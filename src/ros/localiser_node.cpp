@@ -9,13 +9,15 @@
 // reference) and settings_file (config/localiser.yaml: detector, tracking, fusion,
 // lost_after) — the files localise_frames reads too, so both run the same — and
 // queue_size (frames queued per camera; 1, the default, always takes the newest frame;
-// a replay that must drop no frame sets it large).
+// a replay that must drop no frame sets it large), and reference_tags_file (optional:
+// the arena's fixed tags, not warned of as unknown).
 #include <geometry_msgs/TransformStamped.h>
 #include <ros/ros.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 
 #include <map>
+#include <set>
 #include <memory>
 
 #include "camera_conversions.h"
@@ -33,6 +35,16 @@ std::string requiredFile(const ros::NodeHandle& pnh, const std::string& name) {
   return file;
 }
 
+// ~reference_tags_file (optional, e.g. calibration/arena_tags.yaml): the arena's fixed
+// calibration tags, which the cameras see without them belonging to a robot.
+std::set<int> referenceTagIds(const ros::NodeHandle& pnh) {
+  std::set<int> ids;
+  const std::string file = pnh.param<std::string>("reference_tags_file", "");
+  if (!file.empty())
+    for (const scenario::TagMount& tag : localisation::loadArenaTags(file).tags) ids.insert(tag.id);
+  return ids;
+}
+
 class LocaliserNode {
  public:
   LocaliserNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
@@ -40,6 +52,7 @@ class LocaliserNode {
         cameras_(localisation::loadCameraList(requiredFile(pnh, "cameras_file"))),
         config_(localisation::loadLocaliserConfig(requiredFile(pnh, "settings_file"))),
         queue_size_(static_cast<int>(loadBoundedParam(pnh, "queue_size", 1, 1, 100000))),
+        reference_tags_(referenceTagIds(pnh)),
         localiser_(scenario_, localisation::loadCameraModels(cameras_), config_.detector,
                    config_.tracking, config_.fusion) {
     std::vector<geometry_msgs::TransformStamped> optical;
@@ -123,9 +136,12 @@ class LocaliserNode {
     localisation::FrameStats stats;
     const std::vector<localisation::LocalisedRobot> robots =
         localiser_.processFrame(static_cast<int>(c), grey, stamp.toSec(), &stats);
-    if (!stats.unknown.empty())
+    for (int tag : stats.unknown) {
+      if (reference_tags_.count(tag)) continue;  // the arena's fixed calibration tags
       ROS_WARN_THROTTLE(5.0, "localiser_node: camera %s: tag %d belongs to no robot of the scenario",
-                        camera.name.c_str(), stats.unknown.front());
+                        camera.name.c_str(), tag);
+      break;
+    }
     std::vector<geometry_msgs::TransformStamped> transforms;
     for (const localisation::LocalisedRobot& robot : robots) {
       const geometry_msgs::PoseStamped msg = toPoseMsg(robot.pose.base_link, stamp);
@@ -158,6 +174,7 @@ class LocaliserNode {
   std::vector<localisation::CameraConfig> cameras_;
   localisation::LocaliserConfig config_;
   int queue_size_;
+  std::set<int> reference_tags_;  // fixed arena tags: seen, expected, not warned of
   localisation::RobotLocaliser localiser_;
   std::vector<ros::Subscriber> image_subs_;
   std::map<int, ros::Publisher> pose_pubs_;
