@@ -921,6 +921,12 @@ RobotPlan SequentialPlanner::planRobot(int id, long step, const RobotState& star
     }
     others.push_back(std::move(nb));
   }
+  if (frozen(id)) {
+    RobotPlan held = restingPlan(r.path, id, step, settings.dt, h, start.u, 0.0, r.limits.a_min);
+    held.fallback = false;
+    held.stats.path = SolvePath::kFrozen;
+    return held;
+  }
   if (atGoal(id, start)) return holdAtGoal(r, step, others);
   PlanRequest rq;
   rq.robot = &r;
@@ -936,6 +942,11 @@ RobotPlan SequentialPlanner::planRobot(int id, long step, const RobotState& star
   RobotPlan plan = solver_.solve(rq);
   plan.step = step;
   return plan;
+}
+
+void SequentialPlanner::setFrozen(int robot_id, bool frozen) {
+  assert(scenario_.hasRobot(robot_id));
+  if (frozen) frozen_.insert(robot_id); else frozen_.erase(robot_id);
 }
 
 void SequentialPlanner::recordPlan(const RobotPlan& plan) {

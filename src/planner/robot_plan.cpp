@@ -13,6 +13,7 @@ const char* toString(SolvePath path) {
     case SolvePath::kNearestLinks: return "nearest-links";
     case SolvePath::kBranchAndBound: return "branch-and-bound";
     case SolvePath::kFallback: return "fallback";
+    case SolvePath::kFrozen: return "frozen";
   }
   return "?";
 }

@@ -70,7 +70,7 @@ bool fromMsg(const mvpc_testbed::RobotPlan& msg, planner::RobotPlan* plan, std::
   for (planner::SolvePath path :
        {planner::SolvePath::kAtGoal, planner::SolvePath::kFixedLinks,
         planner::SolvePath::kNearestLinks, planner::SolvePath::kBranchAndBound,
-        planner::SolvePath::kFallback})
+        planner::SolvePath::kFallback, planner::SolvePath::kFrozen})
     if (msg.solve_path == planner::toString(path)) plan->stats.path = path;
   plan->stats.wall_ms = msg.solve_ms;
   plan->stats.nlp_solves = msg.nlp_solves;

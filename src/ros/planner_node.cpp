@@ -256,21 +256,28 @@ class PlannerNode {
     });
   }
 
-  // Start states at the instant step `step` takes effect.
-  std::map<int, planner::RobotState> startStates(long step) const {
+  // Start states at the instant step `step` takes effect. A robot whose pose is stale
+  // (or that was never seen) is frozen: held at rest where it was last seen, so the
+  // others plan around it; it thaws when a fresh pose arrives.
+  std::map<int, planner::RobotState> startStates(long step) {
     const ros::Time at = stepTime(step);
     std::map<int, planner::RobotState> start;
     for (const auto& [id, m] : robots_) {
-      if (m.stamp.isZero())
-        ROS_WARN_THROTTLE(2.0, "planner_node: robot %d: no pose yet; taking it at its start", id);
-      else if ((ros::Time::now() - m.stamp).toSec() > settings_.pose_timeout)
-        ROS_WARN_THROTTLE(2.0, "planner_node: robot %d: pose %.2f s old; predicting from it",
-                          id, (ros::Time::now() - m.stamp).toSec());
+      const bool stale =
+          m.stamp.isZero() || (ros::Time::now() - m.stamp).toSec() > settings_.pose_timeout;
+      if (stale != planner_.frozen(id)) {
+        if (stale)
+          ROS_WARN("planner_node: robot %d: %s: frozen where last seen", id,
+                   m.stamp.isZero() ? "no pose yet" : "pose stale");
+        else
+          ROS_INFO("planner_node: robot %d: fresh pose again: planned again", id);
+        planner_.setFrozen(id, stale);
+      }
       const auto plan = planner_.plans().find(id);
-      const bool has_plan = plan != planner_.plans().end() && !estop_;
+      const bool follows_plan = plan != planner_.plans().end() && !estop_ && !stale;
       start[id] = planner::predictStart(
-          *m.robot, has_plan ? &plan->second : nullptr,
-          has_plan ? stepTime(plan->second.step).toSec() : 0.0, m.progress.u(),
+          *m.robot, follows_plan ? &plan->second : nullptr,
+          follows_plan ? stepTime(plan->second.step).toSec() : 0.0, m.progress.u(),
           m.stamp.toSec(), at.toSec(), settings_.goal_tolerance);
     }
     return start;

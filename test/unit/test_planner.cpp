@@ -876,3 +876,42 @@ TEST(Connectivity, BranchAndBoundFromTheRootKeepsConnectivity) {
   EXPECT_GT(bb_plans, 10);
   EXPECT_GT(nodes, 10);  // real branch-and-bound, not only steps the must-links cover
 }
+
+// ---- A robot whose pose is stale is frozen: held where last seen, planned around ----------
+
+// Robot 2 of two_robots_crossing is frozen at u = 1.0, at (2.5 - 1/sqrt2, 0.5 + 1/sqrt2) =
+// (1.793, 1.207): 0.41 m from robot 1's diagonal path y = x, less than d_safe = 0.5, so
+// robot 1 cannot pass it. Executing robot 1's plans exactly for 25 steps: robot 2's plans
+// stay at rest at u = 1.0 and say so, and robot 1 never comes within d_safe of it.
+TEST(Frozen, AStaleRobotIsHeldAndPlannedAround) {
+  const scenario::Scenario sc =
+      scenario::loadScenario(kSource + "/config/scenarios/two_robots_crossing.yaml");
+  planner::SequentialPlanner planner(sc, planner::PlannerOptions());
+  planner.setFrozen(2, true);
+  ASSERT_TRUE(planner.frozen(2));
+  const Eigen::Vector2d frozen_at = sc.robot(2).path.position(1.0);
+  const double dt = sc.planner.dt;
+  std::map<int, planner::RobotState> state = {{1, {0.0, 0.0}}, {2, {1.0, 0.0}}};
+  double closest = std::numeric_limits<double>::infinity(), progress = 0.0;
+  for (long step = 0; step < 25; ++step) {
+    planner.plan(step, state);
+    const planner::RobotPlan& held = planner.plan(2);
+    EXPECT_EQ(held.stats.path, planner::SolvePath::kFrozen);
+    for (int k = 0; k < held.horizon(); ++k) {
+      EXPECT_EQ(held.speeds[k], 0.0);
+      EXPECT_DOUBLE_EQ(held.arc_lengths[k], 1.0);
+    }
+    const planner::RobotPlan& p1 = planner.plan(1);
+    for (int j = 0; j <= 10; ++j) {  // robot 1's executed first step, sub-sampled
+      double u = 0.0, s = 0.0;
+      p1.stateAt(dt * j / 10.0, &u, &s);
+      closest = std::min(closest, (sc.robot(1).path.position(u) - frozen_at).norm());
+    }
+    state[1] = {p1.arc_lengths.front(), p1.speeds.front()};
+    progress = state[1].u;
+  }
+  EXPECT_GE(closest, sc.planner.d_safe - 1e-6);
+  EXPECT_GT(progress, 0.3) << "robot 1 should still drive up to the obstacle";
+  planner.setFrozen(2, false);
+  EXPECT_FALSE(planner.frozen(2));
+}

@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <random>
+#include <set>
 #include <vector>
 
 #include "mvpc_testbed/planner/robot_plan.h"
@@ -140,6 +141,11 @@ class SequentialPlanner {
   // Makes `plan` its robot's latest (another node's plan, or the own one once published).
   void recordPlan(const RobotPlan& plan);
 
+  // A robot whose pose is stale is frozen: it is not solved for but held at rest at its
+  // start state's u (where it was last seen), so the others plan around it.
+  void setFrozen(int robot_id, bool frozen);
+  bool frozen(int robot_id) const { return frozen_.count(robot_id) > 0; }
+
   const std::map<int, RobotPlan>& plans() const { return plans_; }
   const RobotPlan& plan(int robot_id) const { return plans_.at(robot_id); }
   bool atGoal(int robot_id, const RobotState& state) const;
@@ -159,6 +165,7 @@ class SequentialPlanner {
   std::map<int, TurnRateCap> caps_;
   std::map<int, std::vector<ConflictZone>> zones_;
   std::map<int, RobotPlan> plans_;
+  std::set<int> frozen_;
   RobotSolver solver_;
 };
 

@@ -18,6 +18,7 @@ enum class SolvePath {
   kNearestLinks,   // second try: choices re-fixed to nearest neighbours, one NLP
   kBranchAndBound, // NLP-based branch-and-bound over the choices
   kFallback,       // previous plan shifted by one step, at rest at its end (4.18)
+  kFrozen,         // its pose is stale: held where last seen, an obstacle to the others
 };
 const char* toString(SolvePath path);
 
