@@ -253,14 +253,15 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/integration/sim_five_robots_distributed.test DEPENDENCIES sim_run_check)
   add_rostest(test/integration/sim_five_robots_localiser.test DEPENDENCIES sim_run_check)
 
-  # rostest: the emergency stop.
-  catkin_add_executable_with_gtest(estop_check test/integration/estop_check.cpp EXCLUDE_FROM_ALL)
-  target_link_libraries(estop_check mvpc_ros)
-  mvpc_strict(estop_check)
-  set_target_properties(estop_check PROPERTIES
+  # rostests: the emergency stop and injected faults.
+  catkin_add_executable_with_gtest(fault_check test/integration/fault_check.cpp EXCLUDE_FROM_ALL)
+  target_link_libraries(fault_check mvpc_ros)
+  mvpc_strict(fault_check)
+  set_target_properties(fault_check PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
-  add_dependencies(tests estop_check)
-  add_rostest(test/integration/estop.test DEPENDENCIES estop_check)
+  add_dependencies(tests fault_check)
+  add_rostest(test/integration/estop.test DEPENDENCIES fault_check)
+  add_rostest(test/integration/fault_tag_hidden.test DEPENDENCIES fault_check)
 
   # rostest: a recorded run reported on by rmse_report.
   catkin_add_executable_with_gtest(record_report_check test/integration/record_report_check.cpp

@@ -17,6 +17,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <set>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -188,6 +189,12 @@ class SimNode {
       io.blocked = nh.subscribe<std_msgs::Bool>(
           prefix + "/sim/blocked", 1,
           [this, id](const std_msgs::Bool::ConstPtr& msg) { onBlocked(id, msg->data); });
+      io.tag_hidden = nh.subscribe<std_msgs::Bool>(
+          prefix + "/sim/tag_hidden", 1, [this, id](const std_msgs::Bool::ConstPtr& msg) {
+            std::lock_guard<std::mutex> lock(mutex_);
+            if (msg->data) hidden_tags_.insert(id); else hidden_tags_.erase(id);
+            ROS_INFO("robot_%d: tag %s the cameras", id, msg->data ? "hidden from" : "shown to");
+          });
     }
     for (const localisation::CameraConfig& camera : settings.cameras)
       cameras_.push_back(std::make_unique<SimCameraPublisher>(nh, camera, settings.render,
@@ -212,7 +219,7 @@ class SimNode {
   struct RobotIo {
     std::string ground_truth_frame, base_link_frame;
     ros::Publisher ground_truth, pose;
-    ros::Subscriber cmd_vel, blocked;
+    ros::Subscriber cmd_vel, blocked, tag_hidden;
     bool moving_command = false;  // the last command was not a stop: its age is watched
     double command_time = 0.0;    // s of sim elapsed time it arrived
     Clock::time_point last_warning;  // wall time, throttles this robot's warnings
@@ -326,8 +333,11 @@ class SimNode {
       }
       for (size_t c = 0; c < cameras_.size(); ++c) {
         if (now < camera_due[c]) continue;
-        if (views.empty())
-          for (const auto& [id, pose] : poses) views.push_back({id, pose, mounts_.at(id)});
+        if (views.empty()) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          for (const auto& [id, pose] : poses)
+            views.push_back({id, pose, mounts_.at(id), hidden_tags_.count(id) == 0});
+        }
         cameras_[c]->submit(views, ros::Time(settings_.start_time + poses_at));
         camera_due[c] = nextDue(camera_due[c], cameras_[c]->period(), now);
       }
@@ -356,6 +366,7 @@ class SimNode {
   double elapsed_ = 0.0;        // sim s since start the simulator has been advanced to
   std::map<int, RobotIo> robots_;
   std::map<int, scenario::TagMount> mounts_;
+  std::set<int> hidden_tags_;  // robots whose tag the cameras do not see (guarded by mutex_)
   std::vector<std::unique_ptr<SimCameraPublisher>> cameras_;
   ros::Publisher clock_;
   tf2_ros::TransformBroadcaster tf_;

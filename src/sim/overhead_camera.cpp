@@ -487,7 +487,8 @@ cv::Mat OverheadCameraRenderer::render(const std::vector<RobotView>& robots, uns
   for (const RobotView& robot : robots) changed.push_back(m.drawBody(canvas, robot));
   // Lower tags first, so a higher one covers it where they overlap in the image.
   std::vector<const RobotView*> by_height;
-  for (const RobotView& robot : robots) by_height.push_back(&robot);
+  for (const RobotView& robot : robots)
+    if (robot.tag_visible) by_height.push_back(&robot);
   std::stable_sort(by_height.begin(), by_height.end(), [](const RobotView* a, const RobotView* b) {
     return a->mount.height < b->mount.height;
   });
@@ -520,7 +521,7 @@ cv::Mat OverheadCameraRenderer::render(const std::vector<RobotView>& robots, uns
     truth->clear();
     for (const RobotView& robot : robots) {
       TagTruth tag;
-      if (m.truthOf(robot.mount.id, robot.robot_id, robot.mount.size,
+      if (robot.tag_visible && m.truthOf(robot.mount.id, robot.robot_id, robot.mount.size,
                     arenaFromTag(robot.pose, robot.mount), &tag))
         truth->push_back(tag);
     }

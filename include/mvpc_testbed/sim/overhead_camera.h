@@ -68,6 +68,7 @@ struct RobotView {
   int robot_id = -1;
   path::PlanarPose pose;     // base_link in the arena frame
   scenario::TagMount mount;  // tag id, size (black square edge), height, planar pose on the robot
+  bool tag_visible = true;   // false: the body is drawn, the tag is not (covered; fault tests)
 };
 
 // Where a rendered tag is in the image. Corners in AprilTag's order (see TagDetection):
