@@ -262,6 +262,7 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(tests fault_check)
   add_rostest(test/integration/estop.test DEPENDENCIES fault_check)
   add_rostest(test/integration/fault_tag_hidden.test DEPENDENCIES fault_check)
+  add_rostest(test/integration/fault_blocked.test DEPENDENCIES fault_check)
 
   # rostest: a recorded run reported on by rmse_report.
   catkin_add_executable_with_gtest(record_report_check test/integration/record_report_check.cpp

@@ -1,7 +1,9 @@
 // rostest checker of a fault on a running simulation (estop.test, fault_tag_hidden.test).
 // At ~fault_at s after the epoch the fault starts, for ~hold s:
 //   estop       /estop (latched std_msgs/Bool) engaged for every robot;
-//   tag_hidden  robot ~robot's tag hidden from the cameras (its pose goes stale).
+//   tag_hidden  robot ~robot's tag hidden from the cameras (its pose goes stale);
+//   blocked     robot ~robot commanded but not moving (wheels slip): nothing stops, and
+//               only the safety of the others and the completion are asserted.
 // From ground truth and the followers' commands, for every affected robot:
 //   - cmd_vel exactly zero within one control period of /estop, or within the pose
 //     timeout plus one control period of the robot's last pose (plus the sim clock's
@@ -46,7 +48,7 @@ TEST(Fault, AffectedRobotsStopAndTheRunCompletesOnceItClears) {
   ros::NodeHandle nh, pnh("~");
   const scenario::Scenario sc = ros_adapters::loadScenarioParam(pnh);
   const std::string fault = pnh.param<std::string>("fault", "estop");
-  ASSERT_TRUE(fault == "estop" || fault == "tag_hidden") << fault;
+  ASSERT_TRUE(fault == "estop" || fault == "tag_hidden" || fault == "blocked") << fault;
   const int faulty = pnh.param("robot", sc.robots.front().id);
   const double fault_at = pnh.param("fault_at", 8.0);
   const double hold = pnh.param("hold", 4.0);
@@ -75,9 +77,10 @@ TEST(Fault, AffectedRobotsStopAndTheRunCompletesOnceItClears) {
           truth[id].add(m->header.stamp.toSec(), {m->pose.position.x, m->pose.position.y});
         }));
   }
-  // The fault's switch: latched /estop, or the simulator's tag cover for one robot.
-  const std::string topic =
-      fault == "estop" ? "/estop" : "/robot_" + std::to_string(faulty) + "/sim/tag_hidden";
+  // The fault's switch: latched /estop, or the simulator's tag cover or brake for one robot.
+  const std::string topic = fault == "estop" ? "/estop"
+                            : "/robot_" + std::to_string(faulty) +
+                                  (fault == "blocked" ? "/sim/blocked" : "/sim/tag_hidden");
   ros::Publisher fault_switch = nh.advertise<std_msgs::Bool>(topic, 1, true);
 
   ASSERT_TRUE(spinUntil([&] { return monitor.started() && monitor.sinceEpoch() >= fault_at; }, 60.0));
@@ -88,7 +91,7 @@ TEST(Fault, AffectedRobotsStopAndTheRunCompletesOnceItClears) {
   ASSERT_TRUE(spinUntil([&] { return ros::Time::now().toSec() >= t_fault + hold; }, 3 * hold));
 
   for (const scenario::Robot& r : sc.robots) {
-    if (fault != "estop" && r.id != faulty) continue;
+    if (fault == "blocked" || (fault != "estop" && r.id != faulty)) continue;
     // From when the robot had to stop: the stop itself, or its last pose.
     const double since = fault == "estop" ? t_fault : last_pose.at(r.id);
     const double allowed = fault == "estop" ? control_period
