@@ -17,7 +17,7 @@ endif()
 # ROS is used by the nodes in src/ros only; the core libraries never include it.
 find_package(catkin REQUIRED COMPONENTS
   roscpp std_msgs geometry_msgs sensor_msgs rosgraph_msgs tf2 tf2_ros tf2_geometry_msgs
-  cv_bridge rosbag message_generation)
+  cv_bridge rosbag topic_tools message_generation)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -145,6 +145,7 @@ mvpc_node(run_monitor_node)
 mvpc_node(camera_node mvpc_ros_camera)
 mvpc_node(localiser_node mvpc_ros_camera)
 mvpc_node(safety_monitor_node)
+mvpc_node(link_relay_node mvpc_sim)
 
 # ---------------------------------------------------------------------------
 # Command-line tools (no roscore needed).
@@ -225,6 +226,7 @@ if(CATKIN_ENABLE_TESTING)
   mvpc_unit_test(test_ros_conversions mvpc_ros)
   mvpc_unit_test(test_trajectory_follower mvpc_control mvpc_sim)
   mvpc_unit_test(test_fleet_simulator mvpc_sim)
+  mvpc_unit_test(test_link_fault mvpc_sim)
   # --- report tests ---
   mvpc_unit_test(test_run_report mvpc_eval)
   mvpc_unit_test(test_rmse_report_tool mvpc_ros mvpc_eval)
@@ -263,6 +265,9 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/integration/estop.test DEPENDENCIES fault_check)
   add_rostest(test/integration/fault_tag_hidden.test DEPENDENCIES fault_check)
   add_rostest(test/integration/fault_blocked.test DEPENDENCIES fault_check)
+  add_rostest(test/integration/fault_camera_dropped.test DEPENDENCIES fault_check)
+  add_rostest(test/integration/fault_planner_killed.test DEPENDENCIES fault_check)
+  add_rostest(test/integration/fault_links_degraded.test DEPENDENCIES fault_check link_relay_node)
 
   # rostest: a recorded run reported on by rmse_report.
   catkin_add_executable_with_gtest(record_report_check test/integration/record_report_check.cpp

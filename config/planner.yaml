@@ -4,5 +4,7 @@ start_tolerance: 0.10    # m: a robot this close to its path start is ready
 projection_window: 0.3   # m either side of the last progress searched for the next pose
 goal_tolerance: 0.02     # m and m/s: this near the goal at rest counts as arrived
 wait_budget: 0.6         # x dt: distributed mode waits this long for earlier plans
+plan_lifetime: 2.5       # x dt: a plan expires (its follower stops) this long after it
+                         # takes effect: two rounds may be missed, not three
 robot_time_budget: 0.25  # s: all NLPs of one robot in one round
 max_cpu_time: 0.1        # s: one Ipopt solve

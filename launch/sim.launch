@@ -4,7 +4,10 @@
      sim_node (robots, /clock) -> pose -> planner_node(s) -> plan -> follower_node per
      robot -> cmd_vel -> sim_node. The run starts as soon as every robot is at its start.
      localiser:=true closes the loop through the cameras instead of the simulator's truth:
-     sim_node renders the cameras of `cameras` -> localiser_node -> robot_<id>/pose. -->
+     sim_node renders the cameras of `cameras` -> localiser_node -> robot_<id>/pose.
+     Fault injection (the fault_*.test rostests): planner_respawn:=true restarts a planner
+     that dies (it resumes the run) instead of ending the launch; link_relays:=true routes
+     every plan and cmd_vel through link_relay_node, degraded on /sim/links_degraded. -->
 <launch>
   <arg name="scenario" default="$(find mvpc_testbed)/config/scenarios/five_robots.yaml"/>
   <arg name="mode" default="centralised"/>
@@ -16,6 +19,8 @@
   <arg name="localiser" default="false"/>
   <arg name="cameras" default="$(find mvpc_testbed)/config/sim_cameras.yaml"/>
   <arg name="localiser_settings" default="$(find mvpc_testbed)/config/localiser.yaml"/>
+  <arg name="planner_respawn" default="false"/>
+  <arg name="link_relays" default="false"/>
 
   <param name="use_sim_time" value="true"/>
   <param name="scenario_file" value="$(arg scenario)"/>
@@ -34,7 +39,8 @@
   </node>
 
   <node if="$(eval mode == 'centralised')" pkg="mvpc_testbed" type="planner_node"
-        name="planner" required="true" output="screen">
+        name="planner" required="$(eval not planner_respawn)" respawn="$(arg planner_respawn)"
+        respawn_delay="5" output="screen">
     <rosparam file="$(arg planner_settings)" command="load"/>
     <param name="mode" value="centralised"/>
     <param name="auto_start" value="true"/>
@@ -47,6 +53,7 @@
     <param name="planner_settings" value="$(arg planner_settings)"/>
     <param name="mode" value="$(arg mode)"/>
     <param name="planner_auto_start" value="true"/>
+    <param name="link_relays" value="$(arg link_relays)"/>
   </node>
 
   <arg name="bag_dir" default="$(env HOME)/.ros"/>

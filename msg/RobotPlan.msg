@@ -6,6 +6,10 @@
 Header header
 int32 robot_id            # the scenario's id, never a list position
 int64 step                # RH step t
+# After this instant the follower no longer acts on the plan and stops: the planner promises
+# a newer plan by then, so a plan it failed to replace (planner dead or cut off) is not
+# driven to the end of its horizon. In (header.stamp, header.stamp + H dt].
+time expires
 float64 dt                # s
 float64 start_u           # m along the path at header.stamp (unwrapped for loops)
 float64 start_s           # m/s then

@@ -21,6 +21,7 @@ const char* toString(FollowerStatus status) {
     case FollowerStatus::kTracking: return "tracking";
     case FollowerStatus::kNoPlan: return "no plan";
     case FollowerStatus::kPlanStale: return "plan stale (past its horizon)";
+    case FollowerStatus::kPlanExpired: return "plan expired (not replaced in time)";
     case FollowerStatus::kNoPose: return "no pose";
     case FollowerStatus::kPoseStale: return "pose stale";
     case FollowerStatus::kPoseInvalid: return "pose invalid (not finite)";
@@ -152,8 +153,9 @@ FollowerOutput TrajectoryFollower::update(double now) {
   if (estop_) return stop(FollowerStatus::kEstop, out);
   if (has_pose_ && !pose_valid_) return stop(FollowerStatus::kPoseInvalid, out);
   if (plan == nullptr) return stop(FollowerStatus::kNoPlan, out);
-  if (now > in_force_since_ + plan->horizon() * plan->dt)
-    return stop(FollowerStatus::kPlanStale, out);
+  const double horizon_end = in_force_since_ + plan->horizon() * plan->dt;
+  if (now > horizon_end) return stop(FollowerStatus::kPlanStale, out);
+  if (now > in_force_since_ + plan->lifetime) return stop(FollowerStatus::kPlanExpired, out);
   if (!has_pose_) return stop(FollowerStatus::kNoPose, out);
   if (now - pose_stamp_ > settings_.pose_timeout) return stop(FollowerStatus::kPoseStale, out);
 

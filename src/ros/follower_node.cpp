@@ -184,6 +184,9 @@ class FollowerNode {
       case FollowerStatus::kPlanStale:
         ROS_WARN_THROTTLE(kWarnPeriod, "follower robot %d: %s: stopped", robot_id_, why);
         break;
+      case FollowerStatus::kPlanExpired:
+        ROS_WARN_THROTTLE(kWarnPeriod, "follower robot %d: %s: stopped", robot_id_, why);
+        break;
       case FollowerStatus::kNoPose:
         ROS_WARN_THROTTLE(kWarnPeriod, "follower robot %d: %s: stopped", robot_id_, why);
         break;

@@ -1,5 +1,6 @@
 #include "plan_conversions.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace mvpc::ros_adapters {
@@ -10,6 +11,7 @@ mvpc_testbed::RobotPlan toMsg(const planner::RobotPlan& plan, const ros::Time& s
   msg.header.frame_id = "arena";
   msg.robot_id = plan.robot_id;
   msg.step = plan.step;
+  msg.expires = stamp + ros::Duration(std::min(plan.lifetime, plan.horizon() * plan.dt));
   msg.dt = plan.dt;
   msg.start_u = plan.start_u;
   msg.start_s = plan.start_s;
@@ -46,6 +48,7 @@ bool fromMsg(const mvpc_testbed::RobotPlan& msg, planner::RobotPlan* plan, std::
                 std::to_string(msg.points.size()) + " points, " +
                 std::to_string(msg.links.size()) + " link sets");
   if (!std::isfinite(msg.dt) || msg.dt <= 0.0) return fail("dt must be finite and > 0");
+  if (msg.expires <= msg.header.stamp) return fail("expires is not after header.stamp");
   if (!std::isfinite(msg.start_u) || !std::isfinite(msg.start_s) || msg.start_s < 0.0)
     return fail("start state not finite or negative speed");
   for (size_t k = 0; k < h; ++k) {
@@ -66,6 +69,8 @@ bool fromMsg(const mvpc_testbed::RobotPlan& msg, planner::RobotPlan* plan, std::
   plan->links.assign(h, {});
   for (size_t k = 0; k < msg.links.size(); ++k) plan->links[k] = msg.links[k].robot_ids;
   plan->fallback = msg.fallback;
+  // In doubles: ros::Time's difference throws beyond a 32-bit Duration (fuzz_plan_message).
+  plan->lifetime = msg.expires.toSec() - msg.header.stamp.toSec();
   plan->stats = {};
   for (planner::SolvePath path :
        {planner::SolvePath::kAtGoal, planner::SolvePath::kFixedLinks,

@@ -11,11 +11,13 @@
 
 namespace mvpc::ros_adapters {
 
-// stamp: the instant the plan takes effect (run epoch + step * dt).
+// stamp: the instant the plan takes effect (run epoch + step * dt); it expires at stamp +
+// its lifetime, or at its horizon's end if that is sooner.
 mvpc_testbed::RobotPlan toMsg(const planner::RobotPlan& plan, const ros::Time& stamp);
 
 // False (and *error says why) when the message is not a usable plan: sizes that differ,
-// non-finite or negative speeds, dt <= 0, an empty horizon, a zero stamp.
+// non-finite or negative speeds, dt <= 0, an empty horizon, a zero stamp, an expiry not
+// after the stamp.
 bool fromMsg(const mvpc_testbed::RobotPlan& msg, planner::RobotPlan* plan, std::string* error);
 
 }  // namespace mvpc::ros_adapters

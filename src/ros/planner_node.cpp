@@ -14,6 +14,12 @@
 // (std_msgs/Time) and the scenario on /scenario (std_msgs/String) by the centralised node,
 // or in distributed mode by the node of the first robot in the priority order (the leader);
 // the other nodes start from the leader's /run_epoch.
+//
+// Plans expire ~plan_lifetime x dt after they take effect: a follower whose planner is
+// gone stops then rather than drive out the whole horizon. The leader also keeps the epoch
+// on the parameter server (/run_epoch), so that a planner restarted mid-run resumes it:
+// once every robot has a fresh pose on its path (not all of them at their starts) it plans
+// from rest where they stand, for the next step of the same epoch.
 #include <ros/ros.h>
 #include <std_msgs/Bool.h>
 #include <std_msgs/Empty.h>
@@ -35,6 +41,9 @@
 namespace mvpc::ros_adapters {
 namespace {
 
+// The run's epoch (s) on the parameter server: it outlives the node that set it.
+constexpr const char* kEpochParam = "/run_epoch";
+
 struct PlannerNodeSettings {
   bool distributed = false;       // ~mode: centralised | distributed
   int robot_id = -1;              // ~robot_id: the robot a distributed node plans
@@ -44,6 +53,7 @@ struct PlannerNodeSettings {
   double projection_window = 0.3; // m either side of the last progress along the path
   double goal_tolerance = 0.02;   // m and m/s: this near the goal at rest counts as there
   double wait_budget = 0.6;       // x dt: distributed wait for earlier robots' plans
+  double plan_lifetime = 2.5;     // x dt: a plan expires this long after it takes effect
   planner::PlannerOptions options;  // ~robot_time_budget, ~max_cpu_time
 };
 
@@ -63,6 +73,9 @@ PlannerNodeSettings loadSettings(const ros::NodeHandle& pnh, const scenario::Sce
       loadBoundedParam(pnh, "projection_window", s.projection_window, 0.01, 5.0);
   s.goal_tolerance = loadBoundedParam(pnh, "goal_tolerance", s.goal_tolerance, 1e-4, 0.2);
   s.wait_budget = loadBoundedParam(pnh, "wait_budget", s.wait_budget, 0.05, 0.95);
+  // At least one step, or every plan would expire before the next replaces it.
+  s.plan_lifetime = loadBoundedParam(pnh, "plan_lifetime", s.plan_lifetime, 1.0,
+                                     static_cast<double>(sc.planner.horizon));
   // The whole round must fit in one dt; one robot's solve in a share of it.
   s.options.robot_time_budget = loadBoundedParam(pnh, "robot_time_budget",
                                                  s.options.robot_time_budget, 1e-3, dt);
@@ -185,47 +198,68 @@ class PlannerNode {
     if (pending_step_ >= 0) tryPlanOwn();
   }
 
-  // Armed once every robot has a fresh pose near its path start.
-  bool armed(std::string* waiting_for) const {
+  // Armed once every robot has a fresh pose near its path start (a new run) or, when the
+  // parameter server holds the epoch of a run already under way, near its path (resuming
+  // it after a restart). *resume says which.
+  bool armed(std::string* waiting_for, bool* resume) const {
     const ros::Time now = ros::Time::now();
+    double epoch = 0.0;
+    const bool run_under_way = ros::param::get(kEpochParam, epoch) && epoch > 0.0 &&
+                               epoch < now.toSec();
+    bool all_at_start = true;
     for (const auto& [id, m] : robots_) {
       if (m.stamp.isZero() || (now - m.stamp).toSec() > settings_.pose_timeout) {
         *waiting_for = "a fresh pose of robot " + std::to_string(id);
         return false;
       }
-      const double d = (m.position - m.robot->start()).norm();
-      if (d > settings_.start_tolerance) {
+      const double from_start = (m.position - m.robot->start()).norm();
+      const double off = run_under_way ? m.progress.offPath() : from_start;
+      if (off > settings_.start_tolerance) {
         std::ostringstream why;
-        why << "robot " << id << " at its start (" << d << " m away, tolerance "
-            << settings_.start_tolerance << " m)";
+        why << "robot " << id << (run_under_way ? " on its path (" : " at its start (") << off
+            << " m away, tolerance " << settings_.start_tolerance << " m)";
         *waiting_for = why.str();
         return false;
       }
+      all_at_start = all_at_start && from_start <= settings_.start_tolerance;
     }
+    *resume = run_under_way && !all_at_start;
     return true;
   }
 
   void tryStart() {
     if (!epoch_.isZero() || ros::Time::now().isZero()) return;  // started, or no /clock yet
     std::string waiting_for;
-    if (!armed(&waiting_for)) {
+    bool resume = false;
+    if (!armed(&waiting_for, &resume)) {
       ROS_INFO_THROTTLE(5.0, "planner_node: not armed: waiting for %s", waiting_for.c_str());
       return;
     }
     if (!settings_.auto_start && !start_requested_) {
-      ROS_INFO_THROTTLE(5.0, "planner_node: armed; waiting for /start");
+      ROS_INFO_THROTTLE(5.0, "planner_node: armed%s; waiting for /start",
+                        resume ? " to resume the run under way" : "");
       return;
     }
     arm_timer_.stop();
-    const ros::Time t0 = ros::Time::now() + ros::Duration(dt());
-    std_msgs::Time epoch;
-    epoch.data = t0;
-    epoch_pub_.publish(epoch);
+    ros::Time t0 = ros::Time::now() + ros::Duration(dt());
+    if (resume) {
+      double epoch = 0.0;
+      ros::param::get(kEpochParam, epoch);
+      t0.fromSec(epoch);
+      ROS_WARN("planner_node: resuming the run of epoch %.3f s from where the robots stand",
+               epoch);
+    } else {
+      ros::param::set(kEpochParam, t0.toSec());
+    }
+    std_msgs::Time msg;
+    msg.data = t0;
+    epoch_pub_.publish(msg);
     begin(t0);
   }
 
-  // Step 0 is planned at once; then a round every dt in phase with the epoch: the one
-  // for step k starts at t0 + (k-1) dt, whenever this node joined.
+  // The first step is planned at once (step 0, or on joining or resuming a run under way
+  // the next step); then a round every dt in phase with the epoch: the one for step k
+  // starts at t0 + (k-1) dt.
   void begin(const ros::Time& t0) {
     if (ros::Time::now().isZero()) {  // a follower node may hear the epoch before /clock
       pending_epoch_ = t0;
@@ -238,18 +272,19 @@ class PlannerNode {
       return;
     }
     epoch_ = t0;
-    ROS_INFO("planner_node: run epoch t0 = %.3f s; first plans take effect then", t0.toSec());
-    planStep(0);
-    const ros::Duration to_epoch = t0 - ros::Time::now();
-    if (to_epoch <= ros::Duration(0.0)) {
-      startRounds();
-    } else {
-      round_timer_ = nh_.createTimer(to_epoch, [this](const ros::TimerEvent&) { startRounds(); }, true);
-    }
+    const long first =
+        std::max(0L, std::lround(std::floor((ros::Time::now() - epoch_).toSec() / dt())) + 1);
+    ROS_INFO("planner_node: run epoch t0 = %.3f s; planning from step %ld (t0 + %.1f s)",
+             t0.toSec(), first, first * dt());
+    planStep(first);
+    // The round of step first + 1 starts when step `first` takes effect.
+    const ros::Duration to_next = stepTime(first) - ros::Time::now();
+    round_timer_ = nh_.createTimer(std::max(to_next, ros::Duration(1e-3)),
+                                   [this](const ros::TimerEvent&) { startRounds(); }, true);
   }
 
   void startRounds() {
-    const long next = std::lround(std::floor((ros::Time::now() - epoch_).toSec() / dt())) + 1;
+    const long next = std::lround(std::floor((ros::Time::now() - epoch_).toSec() / dt() + 1e-6)) + 1;
     planStep(next);
     round_timer_ = nh_.createTimer(ros::Duration(dt()), [this](const ros::TimerEvent& e) {
       planStep(std::lround((e.current_expected - epoch_).toSec() / dt()) + 1);
@@ -351,7 +386,9 @@ class PlannerNode {
     if (ros::Time::now() > stamp)
       ROS_WARN_THROTTLE(2.0, "planner_node: robot %d's plan for step %ld is %.3f s late",
                         plan.robot_id, plan.step, (ros::Time::now() - stamp).toSec());
-    plan_pubs_.at(plan.robot_id).publish(toMsg(plan, stamp));
+    planner::RobotPlan expiring = plan;
+    expiring.lifetime = settings_.plan_lifetime * dt();
+    plan_pubs_.at(plan.robot_id).publish(toMsg(expiring, stamp));
   }
 
   void reportRound(long step, double wall_ms, int fallbacks) {

@@ -30,6 +30,13 @@ SimCameraPublisher::SimCameraPublisher(ros::NodeHandle& nh,
   const std::string ns = "/" + settings.name + "/";
   image_pub_ = nh.advertise<sensor_msgs::Image>(ns + "image_raw", 2);
   info_pub_ = nh.advertise<sensor_msgs::CameraInfo>(ns + "camera_info", 2);
+  frames_dropped_sub_ = nh.subscribe<std_msgs::Bool>(
+      ns + "sim/frames_dropped", 1, [this](const std_msgs::Bool::ConstPtr& msg) {
+        if (msg->data == frames_dropped_) return;
+        frames_dropped_ = msg->data;
+        ROS_WARN("sim_node: camera %s: frames %s", settings_.name.c_str(),
+                 msg->data ? "dropped (fault injected)" : "published again");
+      });
   thread_ = std::thread([this] { run(); });
   ROS_INFO("sim_node: camera %s %dx%d at %.1f Hz (sim) from %s and %s", settings.name.c_str(),
            intrinsics.width, intrinsics.height, settings.rate, settings.intrinsics_file.c_str(),
@@ -66,6 +73,7 @@ void SimCameraPublisher::run() {
       pending_.reset();
       dropped = dropped_;
     }
+    if (frames_dropped_) continue;
     const cv::Mat frame = renderer_->render(shot.robots, ++frames_);
     std_msgs::Header header;
     header.stamp = shot.stamp;

@@ -2,9 +2,12 @@
 // the camera's frame rate (sim time) and publishes <camera>/image_raw (mono8) and
 // <camera>/camera_info, stamped with the instant of the poses it shows. Rendering runs on
 // its own thread; when it is slower than the camera, frames are dropped, never queued.
+// Fault injection: while <camera>/sim/frames_dropped (std_msgs/Bool, latched by the test)
+// is true, no frame is published, as when a camera or its link fails.
 #pragma once
 
 #include <ros/ros.h>
+#include <std_msgs/Bool.h>
 
 #include <atomic>
 #include <condition_variable>
@@ -45,6 +48,8 @@ class SimCameraPublisher {
   localisation::CameraConfig settings_;
   std::unique_ptr<sim::OverheadCameraRenderer> renderer_;
   ros::Publisher image_pub_, info_pub_;
+  std::atomic<bool> frames_dropped_{false};
+  ros::Subscriber frames_dropped_sub_;  // after the flag it sets: unsubscribed first
   std::mutex mutex_;
   std::condition_variable wake_;
   std::optional<Snapshot> pending_;

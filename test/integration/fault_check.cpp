@@ -1,13 +1,20 @@
-// rostest checker of a fault on a running simulation (estop.test, fault_tag_hidden.test).
+// rostest checker of a fault on a running simulation (estop.test, fault_*.test).
 // At ~fault_at s after the epoch the fault starts, for ~hold s:
-//   estop       /estop (latched std_msgs/Bool) engaged for every robot;
-//   tag_hidden  robot ~robot's tag hidden from the cameras (its pose goes stale);
-//   blocked     robot ~robot commanded but not moving (wheels slip): nothing stops, and
-//               only the safety of the others and the completion are asserted.
+//   estop           /estop (latched std_msgs/Bool) engaged for every robot;
+//   tag_hidden      robot ~robot's tag hidden from the cameras (its pose goes stale);
+//   camera_dropped  camera ~camera's frames dropped (every robot it sees goes stale);
+//   planner_killed  the planner node ~planner_node killed with SIGKILL (roslaunch respawns
+//                   it): the plans expire; the fault lasts until its first new plans take
+//                   effect, not ~hold;
+//   blocked         robot ~robot commanded but not moving (wheels slip);
+//   links_degraded  latency and loss on every plan and cmd_vel link (the link relays);
+//                   for these two nothing stops, and only the safety and the completion
+//                   are asserted.
 // From ground truth and the followers' commands, for every affected robot:
-//   - cmd_vel exactly zero within one control period of /estop, or within the pose
-//     timeout plus one control period of the robot's last pose (plus the sim clock's
-//     5 ms resolution, with which the test measures), and zero while the fault lasts;
+//   - cmd_vel exactly zero within one control period of /estop, within the pose timeout
+//     plus one control period of the robot's last pose, or within one control period of
+//     its last plan's expiry (plus the sim clock's 5 ms resolution, with which the test
+//     measures), and zero from then until the fault ends;
 //   - the true speed under 1 cm/s from the braking time from s_max at the robot's
 //     deceleration limit plus 0.2 s after that;
 // then the fault clears and the run completes: every robot at its goal, and over the
@@ -15,11 +22,18 @@
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/Twist.h>
 #include <gtest/gtest.h>
+#include <ros/master.h>
+#include <ros/network.h>
+#include <xmlrpcpp/XmlRpcClient.h>
+#include <signal.h>
 #include <std_msgs/Bool.h>
 
 #include <algorithm>
 #include <cstdio>
+#include <limits>
+#include <set>
 
+#include "mvpc_testbed/RobotPlan.h"
 #include "node_params.h"
 #include "run_monitor.h"
 
@@ -44,11 +58,29 @@ bool spinUntil(const Done& done, double wall_limit) {
   return ros::ok();
 }
 
+// The process id of a running node, from its XML-RPC server (0: not found).
+int nodePid(const std::string& node) {
+  XmlRpc::XmlRpcValue args, result, payload;
+  args[0] = ros::this_node::getName();
+  args[1] = node;
+  if (!ros::master::execute("lookupNode", args, result, payload, false)) return 0;
+  std::string host;
+  uint32_t port = 0;
+  if (!ros::network::splitURI(static_cast<std::string>(payload), host, port)) return 0;
+  XmlRpc::XmlRpcClient client(host.c_str(), static_cast<int>(port), "/");
+  XmlRpc::XmlRpcValue pid_args, pid_result;
+  pid_args[0] = ros::this_node::getName();
+  if (!client.execute("getPid", pid_args, pid_result) || pid_result.size() < 3) return 0;
+  return static_cast<int>(pid_result[2]);
+}
+
 TEST(Fault, AffectedRobotsStopAndTheRunCompletesOnceItClears) {
   ros::NodeHandle nh, pnh("~");
   const scenario::Scenario sc = ros_adapters::loadScenarioParam(pnh);
   const std::string fault = pnh.param<std::string>("fault", "estop");
-  ASSERT_TRUE(fault == "estop" || fault == "tag_hidden" || fault == "blocked") << fault;
+  const std::set<std::string> kFaults = {"estop",   "tag_hidden",    "camera_dropped",
+                                         "blocked", "planner_killed", "links_degraded"};
+  ASSERT_TRUE(kFaults.count(fault)) << fault;
   const int faulty = pnh.param("robot", sc.robots.front().id);
   const double fault_at = pnh.param("fault_at", 8.0);
   const double hold = pnh.param("hold", 4.0);
@@ -56,11 +88,16 @@ TEST(Fault, AffectedRobotsStopAndTheRunCompletesOnceItClears) {
   const double pose_timeout = pnh.param("pose_timeout", 0.25);
   const double clock_resolution = 0.005;  // s, sim_node's /clock period
   const double safety_tolerance = pnh.param("safety_tolerance", 0.05);
+  const std::string planner_node = pnh.param<std::string>("planner_node", "/planner");
   ros_adapters::RunMonitor monitor(nh, sc, ros_adapters::RunMonitorSettings());
 
   std::map<int, std::vector<Command>> commands;
   std::map<int, eval::PositionTrack> truth;
   std::map<int, double> last_pose;  // sim s of each robot's latest measured pose
+  // Each robot's plans: the latest expiry heard, and the stamp of the first plan heard
+  // after `plans_since` (a restarted planner's).
+  std::map<int, double> last_expiry, first_new_plan;
+  double plans_since = std::numeric_limits<double>::infinity();
   std::vector<ros::Subscriber> subs;
   for (const scenario::Robot& r : sc.robots) {
     const std::string ns = "/robot_" + std::to_string(r.id) + "/";
@@ -76,50 +113,99 @@ TEST(Fault, AffectedRobotsStopAndTheRunCompletesOnceItClears) {
         ns + "ground_truth", 100, [&truth, id = r.id](const geometry_msgs::PoseStampedConstPtr& m) {
           truth[id].add(m->header.stamp.toSec(), {m->pose.position.x, m->pose.position.y});
         }));
+    subs.push_back(nh.subscribe<mvpc_testbed::RobotPlan>(
+        ns + "plan", 10, [&, id = r.id](const mvpc_testbed::RobotPlanConstPtr& m) {
+          if (ros::Time::now().toSec() > plans_since) {
+            first_new_plan.emplace(id, m->header.stamp.toSec());
+          } else {
+            last_expiry[id] = std::max(last_expiry[id], m->expires.toSec());
+          }
+        }));
   }
-  // The fault's switch: latched /estop, or the simulator's tag cover or brake for one robot.
-  const std::string topic = fault == "estop" ? "/estop"
-                            : "/robot_" + std::to_string(faulty) +
-                                  (fault == "blocked" ? "/sim/blocked" : "/sim/tag_hidden");
-  ros::Publisher fault_switch = nh.advertise<std_msgs::Bool>(topic, 1, true);
+  // The fault's switch: latched /estop, the simulator's tag cover, brake or camera shutter,
+  // or the link relays' degradation; the planner is killed instead.
+  const std::string camera = pnh.param<std::string>("camera", "overhead");
+  const std::map<std::string, std::string> switches = {
+      {"estop", "/estop"},
+      {"tag_hidden", "/robot_" + std::to_string(faulty) + "/sim/tag_hidden"},
+      {"blocked", "/robot_" + std::to_string(faulty) + "/sim/blocked"},
+      {"camera_dropped", "/" + camera + "/sim/frames_dropped"},
+      {"links_degraded", "/sim/links_degraded"}};
+  ros::Publisher fault_switch;
+  if (switches.count(fault)) fault_switch = nh.advertise<std_msgs::Bool>(switches.at(fault), 1, true);
 
   ASSERT_TRUE(spinUntil([&] { return monitor.started() && monitor.sinceEpoch() >= fault_at; }, 60.0));
-  std_msgs::Bool on;
-  on.data = true;
   const double t_fault = ros::Time::now().toSec();
-  fault_switch.publish(on);
-  ASSERT_TRUE(spinUntil([&] { return ros::Time::now().toSec() >= t_fault + hold; }, 3 * hold));
+  if (fault == "planner_killed") {
+    const int pid = nodePid(planner_node);
+    ASSERT_GT(pid, 0) << "no pid for " << planner_node;
+    plans_since = t_fault;
+    ASSERT_EQ(::kill(pid, SIGKILL), 0) << "kill " << pid;
+    std::printf("planner %s (pid %d) killed at epoch + %.2f s\n", planner_node.c_str(), pid,
+                monitor.sinceEpoch());
+    // The fault lasts until the respawned planner's plans take effect.
+    ASSERT_TRUE(spinUntil([&] {
+      if (first_new_plan.size() < sc.robots.size()) return false;
+      for (const auto& [id, stamp] : first_new_plan)
+        if (ros::Time::now().toSec() < stamp) return false;
+      return true;
+    }, 60.0)) << "the restarted planner's plans did not arrive for every robot";
+  } else {
+    std_msgs::Bool on;
+    on.data = true;
+    fault_switch.publish(on);
+    ASSERT_TRUE(spinUntil([&] { return ros::Time::now().toSec() >= t_fault + hold; }, 3 * hold));
+  }
 
+  const bool stops_all = fault == "estop" || fault == "camera_dropped" || fault == "planner_killed";
   for (const scenario::Robot& r : sc.robots) {
-    if (fault == "blocked" || (fault != "estop" && r.id != faulty)) continue;
-    // From when the robot had to stop: the stop itself, or its last pose.
-    const double since = fault == "estop" ? t_fault : last_pose.at(r.id);
-    const double allowed = fault == "estop" ? control_period
-                                            : pose_timeout + control_period + clock_resolution;
-    ASSERT_LT(since, t_fault + hold) << "robot " << r.id << ": poses kept coming";
+    if (!stops_all && !(fault == "tag_hidden" && r.id == faulty)) continue;
+    // From when the robot had to stop: the stop itself, its last pose, or its plan's end;
+    // until the fault ended for it.
+    double since = t_fault, allowed = control_period, until = t_fault + hold;
+    std::string cause = "/estop";
+    if (fault == "tag_hidden" || fault == "camera_dropped") {
+      since = last_pose.at(r.id);
+      allowed = pose_timeout + control_period + clock_resolution;
+      cause = "its last pose";
+    } else if (fault == "planner_killed") {
+      since = last_expiry.at(r.id);
+      allowed = control_period + clock_resolution;
+      until = first_new_plan.at(r.id);
+      cause = "its last plan's expiry";
+    }
+    ASSERT_LT(since, until) << "robot " << r.id << ": " << cause << " is not before the fault ended";
+    // The stop: the first command of the last run of zeros before the fault ended (a
+    // robot waiting on its plan also commands zero now and then, before the fault).
     const auto& cmds = commands[r.id];
-    const auto first_zero = std::find_if(cmds.begin(), cmds.end(), [&](const Command& c) {
-      return c.t >= since && c.v == 0.0 && c.w == 0.0;
-    });
-    ASSERT_NE(first_zero, cmds.end()) << "robot " << r.id << ": no zero command";
-    std::printf("robot %d (%s): first zero cmd_vel %.4f s after %s (allowed %.4f s)\n", r.id,
-                fault.c_str(), first_zero->t - since,
-                fault == "estop" ? "/estop" : "its last pose", allowed);
-    EXPECT_LE(first_zero->t - since, allowed) << "robot " << r.id;
-    for (auto c = first_zero; c != cmds.end() && c->t <= t_fault + hold; ++c)
-      EXPECT_TRUE(c->v == 0.0 && c->w == 0.0) << "robot " << r.id << " commanded at " << c->t;
-    const double speed_deadline = first_zero->t + r.limits.s_max / -r.limits.a_min + 0.2;
-    // True speed over 0.1 s windows from the deadline to the end of the hold.
+    auto stop = cmds.end();
+    for (auto c = cmds.begin(); c != cmds.end() && c->t < until; ++c) {
+      const bool zero = c->v == 0.0 && c->w == 0.0;
+      if (!zero) stop = cmds.end();
+      else if (stop == cmds.end()) stop = c;
+    }
+    ASSERT_NE(stop, cmds.end()) << "robot " << r.id << ": still commanded when the fault ended";
+    const double stopped_after = std::max(0.0, stop->t - since);
+    std::printf("robot %d (%s): cmd_vel zero from %.4f s after %s until the fault ended "
+                "(allowed %.4f s)\n", r.id, fault.c_str(), stopped_after, cause.c_str(), allowed);
+    EXPECT_LE(stopped_after, allowed) << "robot " << r.id << ": commanded until " << stop->t;
+    const double speed_deadline =
+        std::max(stop->t, since) + r.limits.s_max / -r.limits.a_min + 0.2;
+    // True speed over 0.1 s windows from the deadline to the end of the fault.
     const eval::PositionTrack& track = truth.at(r.id);
-    for (double t = speed_deadline; t + 0.1 <= std::min(t_fault + hold, track.back()); t += 0.05) {
+    int windows = 0;
+    for (double t = speed_deadline; t + 0.1 <= std::min(until, track.back()); t += 0.05, ++windows) {
       const double speed = (track.at(t + 0.1) - track.at(t)).norm() / 0.1;
       EXPECT_LT(speed, 0.01) << "robot " << r.id << " at fault + " << t - t_fault << " s";
     }
+    EXPECT_GT(windows, 0) << "robot " << r.id << ": the fault ended before it had to be still";
   }
 
-  std_msgs::Bool off;
-  off.data = false;
-  fault_switch.publish(off);
+  if (fault_switch) {
+    std_msgs::Bool off;
+    off.data = false;
+    fault_switch.publish(off);
+  }
   ASSERT_TRUE(spinUntil([&] { return monitor.allArrived(); }, 120.0))
       << monitor.arrivedCount() << " of " << sc.robots.size() << " robots arrived after the fault";
   const ros_adapters::RunSummary summary = monitor.summarise();

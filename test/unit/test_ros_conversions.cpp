@@ -52,6 +52,22 @@ TEST(PlanConversions, RoundTripKeepsEveryField) {
   EXPECT_DOUBLE_EQ(back.points[2].x(), 1.2);
   EXPECT_EQ(back.stats.path, SolvePath::kBranchAndBound);
   EXPECT_EQ(back.stats.bb_nodes, 3);
+  // No lifetime given: the plan expires at its horizon's end, 3 x 0.5 s after 106 s.
+  EXPECT_EQ(msg.expires, ros::Time(107.5));
+  EXPECT_DOUBLE_EQ(back.lifetime, 1.5);
+}
+
+TEST(PlanConversions, ExpiryIsTheLifetimeOrTheHorizonIfSooner) {
+  RobotPlan plan = threeStepPlan();
+  plan.lifetime = 1.25;
+  auto msg = toMsg(plan, ros::Time(106.0));
+  EXPECT_EQ(msg.expires, ros::Time(107.25));
+  RobotPlan back;
+  std::string error;
+  ASSERT_TRUE(fromMsg(msg, &back, &error)) << error;
+  EXPECT_DOUBLE_EQ(back.lifetime, 1.25);
+  plan.lifetime = 60.0;  // longer than the 1.5 s horizon
+  EXPECT_EQ(toMsg(plan, ros::Time(106.0)).expires, ros::Time(107.5));
 }
 
 TEST(PlanConversions, RefusesMalformedPlans) {
@@ -70,6 +86,9 @@ TEST(PlanConversions, RefusesMalformedPlans) {
        "mis-sized"},
       {"short links", [](mvpc_testbed::RobotPlan* m) { m->links.pop_back(); }, "mis-sized"},
       {"zero dt", [](mvpc_testbed::RobotPlan* m) { m->dt = 0.0; }, "dt"},
+      {"no expiry", [](mvpc_testbed::RobotPlan* m) { m->expires = ros::Time(); }, "expires"},
+      {"expires at its stamp", [](mvpc_testbed::RobotPlan* m) { m->expires = m->header.stamp; },
+       "expires"},
       {"negative speed", [](mvpc_testbed::RobotPlan* m) { m->speeds[1] = -0.1; }, "step 2"},
       {"infinite point", [](mvpc_testbed::RobotPlan* m) {
          m->points[0].y = std::numeric_limits<double>::infinity(); }, "step 1"},
@@ -88,6 +107,17 @@ TEST(PlanConversions, RefusesMalformedPlans) {
   std::string error;
   EXPECT_FALSE(fromMsg(msg, &out, &error));
   EXPECT_NE(error.find("start state"), std::string::npos) << error;
+}
+
+// Found by fuzz/fuzz_plan_message: an expiry more than 2^31 s after the stamp made the
+// lifetime's ros::Duration throw out of fromMsg (and so out of the follower's callback).
+TEST(PlanConversions, FarExpiryDoesNotThrow) {
+  auto msg = toMsg(threeStepPlan(), ros::Time(1.0));
+  msg.expires = ros::Time(4000000000u, 0);
+  RobotPlan out;
+  std::string error;
+  ASSERT_TRUE(fromMsg(msg, &out, &error)) << error;
+  EXPECT_DOUBLE_EQ(out.lifetime, 3999999999.0);
 }
 
 // ---------------------------------------------------------------------------

@@ -333,6 +333,25 @@ TEST(TrajectoryFollower, StopsWithoutFreshPlanOrPose) {
   expectStopped(follower.update(3.26), FollowerStatus::kPoseStale);
 }
 
+// A plan past its lifetime stops the robot although its horizon has not ended; a newer
+// plan resumes tracking.
+TEST(TrajectoryFollower, StopsOnAnExpiredPlan) {
+  const Robot robot = straightRobot(3.0);
+  TrajectoryFollower follower(robot, FollowerSettings());
+  RobotPlan plan = makePlan(robot.path, 0.0, 0.1, {0.1, 0.1, 0.1, 0.1});
+  plan.lifetime = 2.5;  // of a 4 s horizon
+  addPlan(&follower, plan, 0.0);
+  follower.setPose({0.249, 0.0, 0.0}, 2.49);
+  EXPECT_EQ(follower.update(2.49).status, FollowerStatus::kTracking);
+  follower.setPose({0.251, 0.0, 0.0}, 2.51);
+  const FollowerOutput expired = follower.update(2.51);
+  expectStopped(expired, FollowerStatus::kPlanExpired);
+  EXPECT_STREQ(toString(expired.status), "plan expired (not replaced in time)");
+  addPlan(&follower, makePlan(robot.path, 0.25, 0.1, {0.1, 0.1, 0.1, 0.1}), 2.52);
+  follower.setPose({0.252, 0.0, 0.0}, 2.52);
+  EXPECT_EQ(follower.update(2.52).status, FollowerStatus::kTracking);
+}
+
 // A non-finite pose is refused: zero command saying why, until a finite one arrives.
 TEST(TrajectoryFollower, RejectsNonFinitePose) {
   const Robot robot = straightRobot(3.0);
@@ -349,6 +368,23 @@ TEST(TrajectoryFollower, RejectsNonFinitePose) {
   }
   follower.setPose({0.1, 0.0, 0.0}, 1.0);
   EXPECT_EQ(follower.update(1.0).status, FollowerStatus::kTracking);
+}
+
+// Found by fuzz/fuzz_pose_message: a plan of a tiny (but positive, so accepted) dt ticked
+// long after it took effect counted its steps in an int, which overflowed (undefined; in
+// practice a negative index into the plan). Past its horizon the plan holds its end.
+TEST(TrajectoryFollower, PlanTickedFarPastItsHorizonStops) {
+  const Robot robot = straightRobot(3.0);
+  TrajectoryFollower follower(robot, FollowerSettings());
+  const RobotPlan plan = makePlan(robot.path, 0.0, 0.1, {0.1, 0.1, 0.1}, 1e-6);
+  const double later = 3000.0;  // s: 3e9 steps of 1 us, beyond an int
+  double u = 0.0, s = 0.0;
+  plan.stateAt(later, &u, &s);
+  EXPECT_DOUBLE_EQ(u, plan.arc_lengths.back());
+  EXPECT_EQ(s, 0.0);
+  addPlan(&follower, plan, 0.0);
+  follower.setPose(poseOnPath(robot.path, 0.1), later);
+  expectStopped(follower.update(later), FollowerStatus::kPlanStale);
 }
 
 // The emergency stop holds the command at exactly zero whatever else holds, and tracking

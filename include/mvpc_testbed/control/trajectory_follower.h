@@ -58,6 +58,7 @@ enum class FollowerStatus {
   kTracking,     // following the plan in force
   kNoPlan,       // no plan has taken effect yet
   kPlanStale,    // the plan in force is past its horizon and was not replaced
+  kPlanExpired,  // the plan in force is past its lifetime (RobotPlan::lifetime)
   kNoPose,       // no pose received yet
   kPoseStale,    // the latest pose is older than pose_timeout
   kPoseInvalid,  // the latest pose was not finite (rejected)

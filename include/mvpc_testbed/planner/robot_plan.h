@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,9 @@ struct RobotPlan {
   // links[k-1]: ids of the robots this plan counts on at step k (its C_j(k) = 1).
   std::vector<std::vector<int>> links;
   bool fallback = false;  // true: not a fresh solve (4.18) — also true for the first plan
+  // s after the plan takes effect: a follower acts on it no longer (the planner replaces
+  // it every dt, so an older plan means the planner is gone). Infinite: its horizon.
+  double lifetime = std::numeric_limits<double>::infinity();
   SolveStats stats;
 
   int horizon() const { return static_cast<int>(speeds.size()); }

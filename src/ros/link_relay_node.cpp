@@ -1,0 +1,131 @@
+// link_relay_node: fault injection on the network. Relays topics (any message type) from
+// one name to another; while /sim/links_degraded (std_msgs/Bool, latched by a test) is true
+// each message is delayed by ~latency plus up to ~jitter and lost with probability ~loss
+// (sim::LinkFault); otherwise it passes at once. spawn_robot_nodes starts one, with
+// ~link_relays, between the planner and each follower (plan) and between each follower and
+// the robot (cmd_vel).
+//   ~links     list of [from, to] topic pairs (required)
+//   ~latency   s, default 0.15     ~jitter  s, default 0.05
+//   ~loss      [0, 0.9], default 0.2       ~seed  default 1
+#include <ros/ros.h>
+#include <std_msgs/Bool.h>
+#include <topic_tools/shape_shifter.h>
+
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mvpc_testbed/sim/link_fault.h"
+#include "node_params.h"
+
+namespace mvpc::ros_adapters {
+namespace {
+
+using Message = topic_tools::ShapeShifter::ConstPtr;
+
+struct LinkPair {
+  std::string from, to;
+};
+
+std::vector<LinkPair> loadLinks(const ros::NodeHandle& pnh) {
+  XmlRpc::XmlRpcValue list;
+  const std::string name = pnh.resolveName("links");
+  if (!pnh.getParam("links", list) || list.getType() != XmlRpc::XmlRpcValue::TypeArray ||
+      list.size() == 0)
+    throw ParameterError("parameter " + name + " must be a non-empty list of [from, to] topics");
+  std::vector<LinkPair> links;
+  for (int i = 0; i < list.size(); ++i) {
+    XmlRpc::XmlRpcValue& pair = list[i];
+    if (pair.getType() != XmlRpc::XmlRpcValue::TypeArray || pair.size() != 2 ||
+        pair[0].getType() != XmlRpc::XmlRpcValue::TypeString ||
+        pair[1].getType() != XmlRpc::XmlRpcValue::TypeString)
+      throw ParameterError("parameter " + name + "[" + std::to_string(i) +
+                           "] must be [from, to], two topic names");
+    links.push_back({static_cast<std::string>(pair[0]), static_cast<std::string>(pair[1])});
+    if (links.back().from == links.back().to)
+      throw ParameterError("parameter " + name + "[" + std::to_string(i) + "]: from and to are both " +
+                           links.back().from);
+  }
+  return links;
+}
+
+class LinkRelayNode {
+ public:
+  LinkRelayNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : nh_(nh) {
+    sim::LinkFaultSettings fault;
+    fault.latency = loadBoundedParam(pnh, "latency", 0.15, 0.0, 10.0);
+    fault.jitter = loadBoundedParam(pnh, "jitter", 0.05, 0.0, 10.0);
+    fault.loss = loadBoundedParam(pnh, "loss", 0.2, 0.0, 0.9);
+    fault.seed = static_cast<unsigned>(loadBoundedParam(pnh, "seed", 1, 0, 1e9));
+    for (const LinkPair& pair : loadLinks(pnh)) {
+      // Each link its own seed, so that two links do not lose the same messages.
+      ++fault.seed;
+      links_.push_back(std::make_unique<Link>(pair, fault));
+      Link* link = links_.back().get();
+      link->sub = nh.subscribe<topic_tools::ShapeShifter>(
+          pair.from, 10, [this, link](const Message& m) { onMessage(link, m); },
+          ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
+    }
+    switch_sub_ = nh.subscribe<std_msgs::Bool>("/sim/links_degraded", 1,
+                                               [this](const std_msgs::BoolConstPtr& m) {
+      if (m->data == degraded_) return;
+      degraded_ = m->data;
+      if (degraded_) {
+        ROS_WARN("link_relay: links degraded (fault injected): latency, jitter and loss on");
+      } else {
+        ROS_WARN("link_relay: links restored; messages in flight delivered now");
+        for (auto& link : links_)
+          for (const Message& msg : link->fault.deliver(std::numeric_limits<double>::infinity()))
+            forward(link.get(), msg);
+      }
+    });
+    timer_ = nh.createTimer(ros::Duration(0.002), [this](const ros::TimerEvent&) {
+      const double now = ros::Time::now().toSec();
+      for (auto& link : links_)
+        for (const Message& msg : link->fault.deliver(now)) forward(link.get(), msg);
+    });
+    ROS_INFO("link_relay: %zu links; degraded on /sim/links_degraded: latency %.3f s, jitter "
+             "%.3f s, loss %.2f", links_.size(), fault.latency, fault.jitter, fault.loss);
+  }
+
+ private:
+  struct Link {
+    Link(const LinkPair& p, const sim::LinkFaultSettings& s) : pair(p), fault(s) {}
+    LinkPair pair;
+    sim::LinkFault<Message> fault;
+    ros::Subscriber sub;
+    ros::Publisher pub;  // advertised with the first message's type
+    long lost = 0;
+  };
+
+  void onMessage(Link* link, const Message& msg) {
+    if (!degraded_) {
+      forward(link, msg);
+    } else if (!link->fault.send(msg, ros::Time::now().toSec())) {
+      ++link->lost;
+      ROS_INFO_THROTTLE(5.0, "link_relay: %s: %ld messages lost so far", link->pair.from.c_str(),
+                        link->lost);
+    }
+  }
+
+  void forward(Link* link, const Message& msg) {
+    // Latched, so that the first message is not lost while subscribers connect.
+    if (!link->pub) link->pub = msg->advertise(nh_, link->pair.to, 10, true);
+    link->pub.publish(*msg);
+  }
+
+  ros::NodeHandle nh_;
+  std::vector<std::unique_ptr<Link>> links_;
+  ros::Subscriber switch_sub_;
+  ros::Timer timer_;
+  bool degraded_ = false;
+};
+
+}  // namespace
+}  // namespace mvpc::ros_adapters
+
+int main(int argc, char** argv) {
+  using namespace mvpc::ros_adapters;
+  return runNodeOf<LinkRelayNode>(argc, argv, "link_relay");
+}
