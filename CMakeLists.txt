@@ -59,7 +59,7 @@ mvpc_strict(mvpc_scenario)
 # Ipopt is linked here only: no other target sees it.
 add_library(mvpc_planner src/planner/robot_plan.cpp src/planner/turn_rate_cap.cpp
   src/planner/speed_profile_nlp.cpp src/planner/planner.cpp src/planner/offline_run.cpp
-  src/planner/live_state.cpp)
+  src/planner/live_state.cpp src/planner/ipopt_clock.cpp)
 target_include_directories(mvpc_planner PUBLIC include)
 target_link_libraries(mvpc_planner PUBLIC mvpc_scenario PRIVATE PkgConfig::IPOPT)
 mvpc_strict(mvpc_planner)

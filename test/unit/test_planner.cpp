@@ -4,14 +4,18 @@
 // audit on hand-made trajectories with analytically known distances and counts.
 // Every expected value is computed here from the formulation (DESIGN.md "The problem,
 // exactly"), never copied from the planner's output.
+#include <coin/IpUtils.hpp>
+#include <dlfcn.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "mvpc_testbed/eval/audit.h"
@@ -914,4 +918,20 @@ TEST(Frozen, AStaleRobotIsHeldAndPlannedAround) {
   EXPECT_GT(progress, 0.3) << "robot 1 should still drive up to the obstacle";
   planner.setFrozen(2, false);
   EXPECT_FALSE(planner.frozen(2));
+}
+
+// Ipopt's CpuTime() is the planner's monotonic clock (src/planner/ipopt_clock.cpp), bound
+// in place of libipopt's getrusage() one: the dynamic linker resolves the symbol to
+// libmvpc_planner, and it advances while the process sleeps, as no CPU clock would.
+TEST(IpoptClock, IpoptTimesWithTheMonotonicClock) {
+  void* bound = dlsym(RTLD_DEFAULT, "_ZN5Ipopt7CpuTimeEv");
+  ASSERT_NE(bound, nullptr);
+  Dl_info info;
+  ASSERT_NE(dladdr(bound, &info), 0);
+  EXPECT_NE(std::string(info.dli_fname).find("libmvpc_planner"), std::string::npos)
+      << "Ipopt::CpuTime bound from " << info.dli_fname;
+  const double before = Ipopt::CpuTime();
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_GE(Ipopt::CpuTime() - before, 0.05);
+  EXPECT_EQ(Ipopt::SysTime(), 0.0);
 }
