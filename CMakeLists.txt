@@ -34,9 +34,26 @@ catkin_package(
   CATKIN_DEPENDS message_runtime roscpp std_msgs geometry_msgs
 )
 
-# Warnings are errors on the project's own code only (not on gtest or ROS headers).
+# Sanitizers on the project's own targets (scripts/testbed sanitize and fuzz set it), e.g.
+# "address,undefined": every finding stops the program (no recovery), with frame pointers
+# for readable stacks. ROS, gtest and the other libraries stay uninstrumented.
+set(MVPC_SANITIZE "" CACHE STRING
+  "-fsanitize= list for the project's own targets (empty: none), e.g. address,undefined")
+# libFuzzer targets in fuzz/ (scripts/testbed fuzz; clang, with MVPC_SANITIZE naming
+# fuzzer-no-link). Never part of the normal build.
+option(MVPC_FUZZ "Build the libFuzzer targets in fuzz/" OFF)
+
+# Warnings are errors on the project's own code only (not on gtest or ROS headers). Every
+# project target passes through here, so it also carries the sanitizers when asked for.
 function(mvpc_strict target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
+  if(MVPC_SANITIZE)
+    set(sanitize -fsanitize=${MVPC_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+    # GCC's instrumented code trips -Wmaybe-uninitialized falsely (in libstdc++'s <regex>).
+    target_compile_options(${target} PRIVATE ${sanitize}
+      $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+    target_link_options(${target} PRIVATE ${sanitize})
+  endif()
 endfunction()
 
 # ---------------------------------------------------------------------------
@@ -190,6 +207,28 @@ catkin_install_python(PROGRAMS scripts/spawn_robot_nodes
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # ---------------------------------------------------------------------------
+# libFuzzer targets (scripts/testbed fuzz): the YAML loaders and the plan and pose message
+# handlers with their consumer, the trajectory follower.
+if(MVPC_FUZZ)
+  if(NOT MVPC_SANITIZE MATCHES "fuzzer-no-link")
+    message(FATAL_ERROR "MVPC_FUZZ needs MVPC_SANITIZE with fuzzer-no-link (coverage)")
+  endif()
+  function(mvpc_fuzz_target name)
+    add_executable(${name} fuzz/${name}.cpp)
+    target_link_libraries(${name} PRIVATE ${ARGN})
+    target_compile_definitions(${name} PRIVATE
+      MVPC_FUZZ_SCENARIO="${PROJECT_SOURCE_DIR}/config/scenarios/five_robots.yaml")
+    mvpc_strict(${name})
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+    set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
+  endfunction()
+  mvpc_fuzz_target(fuzz_scenario_loader mvpc_scenario)
+  mvpc_fuzz_target(fuzz_localisation_loaders mvpc_localisation)
+  mvpc_fuzz_target(fuzz_plan_message mvpc_ros mvpc_control)
+  mvpc_fuzz_target(fuzz_pose_message mvpc_ros mvpc_control)
+endif()
+
+# ---------------------------------------------------------------------------
 # Tests: gtest units (no roscore) and rostest integration tests, all via run_tests.
 if(CATKIN_ENABLE_TESTING)
   add_definitions(-DMVPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -231,6 +270,12 @@ if(CATKIN_ENABLE_TESTING)
   mvpc_unit_test(test_run_report mvpc_eval)
   mvpc_unit_test(test_rmse_report_tool mvpc_ros mvpc_eval)
   add_dependencies(test_rmse_report_tool rmse_report)  # runs the tool itself
+  # --- bad input ---
+  mvpc_unit_test(test_localiser_config mvpc_localisation)
+  set(MVPC_TOOLS describe_scenario generate_scenario plan_scenario render_footage
+    localise_frames calibrate_arena rmse_report)
+  mvpc_unit_test(test_tool_arguments)
+  add_dependencies(test_tool_arguments ${MVPC_TOOLS})  # runs every tool itself
 
   # Every launch file parses and names nodes that exist (roslaunch-check).
   find_package(roslaunch REQUIRED)

@@ -1,7 +1,9 @@
 #include "mvpc_testbed/localisation/localiser_config.h"
 
 #include <filesystem>
+#include <stdexcept>
 
+#include "mvpc_testbed/localisation/tag_family.h"
 #include "mvpc_testbed/scenario/yaml_reader.h"
 
 namespace mvpc::localisation {
@@ -18,6 +20,16 @@ double bounded(const YamlReader& in, const YAML::Node& map, const char* key,
                                              scenario::formatNumber(min) + ", " +
                                              scenario::formatNumber(max) + "]");
   return v;
+}
+
+// A count (threads, bits): a whole number, so 2.5 is refused rather than truncated.
+int boundedCount(const YamlReader& in, const YAML::Node& map, const char* key,
+                 const std::string& path, int fallback, int min, int max) {
+  const long long v = in.integer(map, key, path, fallback);
+  if (v < min || v > max)
+    in.fail(YamlReader::join(path, key), std::to_string(v) + " is outside [" +
+                                             std::to_string(min) + ", " + std::to_string(max) + "]");
+  return static_cast<int>(v);
 }
 
 }  // namespace
@@ -80,12 +92,17 @@ LocaliserConfig loadLocaliserConfig(const std::string& file) {
     in.onlyKeys(det, "detector",
                 {"family", "decimation", "blur", "threads", "refine_edges", "max_hamming"});
     c.detector.family = in.string(det, "family", "detector", c.detector.family);
+    try {
+      TagFamily known(c.detector.family);  // refused here, not when the detector starts
+    } catch (const std::invalid_argument& e) {
+      in.fail("detector.family", e.what());
+    }
     c.detector.decimation = bounded(in, det, "decimation", "detector", c.detector.decimation, 1, 8);
     c.detector.blur = bounded(in, det, "blur", "detector", c.detector.blur, -5, 5);
-    c.detector.threads = static_cast<int>(bounded(in, det, "threads", "detector", c.detector.threads, 1, 64));
+    c.detector.threads = boundedCount(in, det, "threads", "detector", c.detector.threads, 1, 64);
     c.detector.refine_edges = in.boolean(det, "refine_edges", "detector", c.detector.refine_edges);
     c.detector.max_hamming =
-        static_cast<int>(bounded(in, det, "max_hamming", "detector", c.detector.max_hamming, 0, 2));
+        boundedCount(in, det, "max_hamming", "detector", c.detector.max_hamming, 0, 2);
   }
   const YAML::Node trk = in.map(root, "tracking", "", false);
   if (trk) {
@@ -98,8 +115,7 @@ LocaliserConfig loadLocaliserConfig(const std::string& file) {
     c.tracking.max_velocity_gap =
         bounded(in, trk, "max_velocity_gap", "tracking", c.tracking.max_velocity_gap, 0, 10);
     c.tracking.max_speed = bounded(in, trk, "max_speed", "tracking", c.tracking.max_speed, 0.01, 100);
-    c.tracking.threads =
-        static_cast<int>(bounded(in, trk, "threads", "tracking", c.tracking.threads, 1, 64));
+    c.tracking.threads = boundedCount(in, trk, "threads", "tracking", c.tracking.threads, 1, 64);
   }
   const YAML::Node fus = in.map(root, "fusion", "", false);
   if (fus) {

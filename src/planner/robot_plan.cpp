@@ -25,12 +25,15 @@ void RobotPlan::stateAt(double tau, double* u, double* s) const {
     *s = start_s;
     return;
   }
-  const int k = static_cast<int>(std::floor(tau / dt));  // whole steps done
-  if (k >= h) {
+  // Whole steps done, compared as a double: a tau far beyond the horizon (a stamp from a
+  // distant future or past) would overflow an int.
+  const double steps = std::floor(tau / dt);
+  if (!(steps < h)) {
     *u = h > 0 ? arc_lengths.back() : start_u;
     *s = 0.0;
     return;
   }
+  const int k = static_cast<int>(steps);
   const double u0 = k == 0 ? start_u : arc_lengths[k - 1];
   const double s0 = k == 0 ? start_s : speeds[k - 1];
   const double s1 = speeds[k];

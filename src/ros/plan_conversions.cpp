@@ -4,6 +4,19 @@
 #include <cmath>
 
 namespace mvpc::ros_adapters {
+namespace {
+
+// Bounds far beyond any arena, far enough inside double's range that the follower's
+// integration (u0 + s f + a f^2 / 2, a = ds / dt) stays finite: finite but absurd plans
+// (speeds of 1e300 m/s, a dt of 1e-300 s) gave a NaN reference, undefined behaviour in the
+// path projection (fuzz_plan_message), or full-speed commands towards no sane point.
+constexpr double kMaxMetres = 1e6;           // |arc length|, |x|, |y|
+constexpr double kMaxSpeed = 100.0;          // m/s
+constexpr double kMinDt = 1e-3, kMaxDt = 1e3;  // s
+
+bool finiteWithin(double v, double bound) { return std::isfinite(v) && std::abs(v) <= bound; }
+
+}  // namespace
 
 mvpc_testbed::RobotPlan toMsg(const planner::RobotPlan& plan, const ros::Time& stamp) {
   mvpc_testbed::RobotPlan msg;
@@ -47,15 +60,16 @@ bool fromMsg(const mvpc_testbed::RobotPlan& msg, planner::RobotPlan* plan, std::
                 std::to_string(msg.arc_lengths.size()) + " arc lengths, " +
                 std::to_string(msg.points.size()) + " points, " +
                 std::to_string(msg.links.size()) + " link sets");
-  if (!std::isfinite(msg.dt) || msg.dt <= 0.0) return fail("dt must be finite and > 0");
+  if (!(msg.dt >= kMinDt && msg.dt <= kMaxDt)) return fail("dt must be in [0.001, 1000] s");
   if (msg.expires <= msg.header.stamp) return fail("expires is not after header.stamp");
-  if (!std::isfinite(msg.start_u) || !std::isfinite(msg.start_s) || msg.start_s < 0.0)
-    return fail("start state not finite or negative speed");
+  if (!finiteWithin(msg.start_u, kMaxMetres) || !finiteWithin(msg.start_s, kMaxSpeed) ||
+      msg.start_s < 0.0)
+    return fail("start state not finite, out of range or negative speed");
   for (size_t k = 0; k < h; ++k) {
-    if (!std::isfinite(msg.speeds[k]) || msg.speeds[k] < 0.0 ||
-        !std::isfinite(msg.arc_lengths[k]) || !std::isfinite(msg.points[k].x) ||
-        !std::isfinite(msg.points[k].y))
-      return fail("non-finite or negative value at step " + std::to_string(k + 1));
+    if (!finiteWithin(msg.speeds[k], kMaxSpeed) || msg.speeds[k] < 0.0 ||
+        !finiteWithin(msg.arc_lengths[k], kMaxMetres) ||
+        !finiteWithin(msg.points[k].x, kMaxMetres) || !finiteWithin(msg.points[k].y, kMaxMetres))
+      return fail("non-finite, out of range or negative value at step " + std::to_string(k + 1));
   }
   plan->robot_id = msg.robot_id;
   plan->step = msg.step;

@@ -3,6 +3,13 @@
 #include <cmath>
 
 namespace mvpc::ros_adapters {
+namespace {
+
+// Far beyond any arena: a finite position of 1e308 m made the follower's steering infinite
+// and, with the robot held at v = 0, its turn rate NaN (0 * inf; fuzz_plan_message).
+constexpr double kMaxMetres = 1e6;
+
+}  // namespace
 
 geometry_msgs::PoseStamped toPoseMsg(const PlanarPose& pose, const ros::Time& stamp,
                                      const std::string& frame) {
@@ -31,6 +38,12 @@ bool fromPoseMsg(const geometry_msgs::PoseStamped& msg, PlanarPose* pose, std::s
   for (double v : {p.x, p.y, p.z, q.x, q.y, q.z, q.w}) {
     if (!std::isfinite(v)) {
       *error = "non-finite value";
+      return false;
+    }
+  }
+  for (double v : {p.x, p.y, p.z}) {
+    if (std::abs(v) > kMaxMetres) {
+      *error = "position beyond 1e6 m";
       return false;
     }
   }

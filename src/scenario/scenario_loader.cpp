@@ -92,7 +92,7 @@ std::vector<Eigen::Vector2d> readWaypoints(const YamlReader& in, const YAML::Nod
 std::string robotPath(const Robot& r) { return "robots[id=" + std::to_string(r.id) + "]"; }
 
 Robot readRobot(const YamlReader& in, const YAML::Node& node, std::size_t index,
-                const Limits& defaults) {
+                const Limits& defaults, const Arena& arena) {
   std::string path = "robots[" + std::to_string(index) + "]";
   if (!node.IsMap()) in.fail(path, "expected a map of robot fields");
   Robot r;
@@ -123,6 +123,18 @@ Robot readRobot(const YamlReader& in, const YAML::Node& node, std::size_t index,
   r.limits = limits ? readLimits(in, limits, path + ".limits", defaults) : defaults;
 
   r.waypoints = readWaypoints(in, node, path);
+  // Waypoints inside the arena before the spline is built: building it costs in proportion
+  // to the path's length, so a waypoint 400 m off took a minute to refuse
+  // (fuzz_scenario_loader). The path between them is checked once it exists.
+  for (std::size_t i = 0; i < r.waypoints.size(); ++i) {
+    const Eigen::Vector2d& p = r.waypoints[i];
+    if (!(p.x() >= 0.0 && p.y() >= 0.0 && p.x() <= arena.width && p.y() <= arena.height)) {
+      in.fail(path + ".waypoints",
+              "path leaves the arena (" + formatNumber(arena.width) + " x " +
+                  formatNumber(arena.height) + " m) at waypoint " + std::to_string(i) + " (" +
+                  formatNumber(p.x()) + ", " + formatNumber(p.y()) + ")");
+    }
+  }
   r.loop = in.boolean(node, "loop", path, false);
   r.start_speed = in.number(node, "start_speed", path, 0.0);
   if (r.start_speed < 0.0 || r.start_speed > r.limits.s_max) {
@@ -248,11 +260,13 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source) 
   in.onlyKeys(arena, "arena", {"width", "height"});
   s.arena.width = in.number(arena, "width", "arena", std::nullopt);
   s.arena.height = in.number(arena, "height", "arena", std::nullopt);
-  if (!(s.arena.width > 0.0)) {
-    in.fail("arena.width", "must be > 0, got " + formatNumber(s.arena.width));
+  // An indoor testbed; the bound also keeps the paths' cost (their length) bounded.
+  constexpr double kMaxArenaSide = 100.0;  // m
+  if (!(s.arena.width > 0.0 && s.arena.width <= kMaxArenaSide)) {
+    in.fail("arena.width", "must be in (0, 100] m, got " + formatNumber(s.arena.width));
   }
-  if (!(s.arena.height > 0.0)) {
-    in.fail("arena.height", "must be > 0, got " + formatNumber(s.arena.height));
+  if (!(s.arena.height > 0.0 && s.arena.height <= kMaxArenaSide)) {
+    in.fail("arena.height", "must be in (0, 100] m, got " + formatNumber(s.arena.height));
   }
 
   s.limits = readLimits(in, in.map(root, "limits", "", true), "limits", Limits());
@@ -262,7 +276,7 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source) 
   if (!robots.IsSequence() || robots.size() == 0) in.fail("robots", "expected a non-empty list");
   std::map<int, int> tag_owner;
   for (std::size_t i = 0; i < robots.size(); ++i) {
-    Robot r = readRobot(in, robots[i], i, s.limits);
+    Robot r = readRobot(in, robots[i], i, s.limits, s.arena);
     if (s.hasRobot(r.id)) {
       in.fail("robots[" + std::to_string(i) + "].id",
               "duplicate robot id " + std::to_string(r.id) + " (ids must be unique)");

@@ -47,6 +47,10 @@ YAML::Node YamlReader::loadMap() const {
 void YamlReader::onlyKeys(const YAML::Node& map, const std::string& path,
                           std::initializer_list<const char*> allowed) const {
   for (const auto& kv : map) {
+    // A complex key (`? [a, b]`) has no name to check; as<std::string> would throw yaml-cpp's
+    // own exception past the loader (fuzz_scenario_loader).
+    if (!kv.first.IsScalar())
+      fail(path.empty() ? "(file)" : path, "a key must be a plain name, not a list or a map");
     const std::string key = kv.first.as<std::string>();
     if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) {
       std::string list;

@@ -1,6 +1,7 @@
 // Small command-line helpers shared by the tools.
 #pragma once
 
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -11,11 +12,12 @@
 
 namespace mvpc::tools {
 
-// Whole-string base-10 integer; false on anything else (empty, trailing text).
+// Whole-string base-10 integer; false on anything else (empty, trailing text, beyond long).
 inline bool parseLong(const std::string& text, long* value) {
   char* end = nullptr;
+  errno = 0;
   const long v = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0') return false;
+  if (text.empty() || *end != '\0' || errno == ERANGE) return false;
   *value = v;
   return true;
 }

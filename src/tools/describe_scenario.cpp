@@ -4,20 +4,35 @@
 #include <cstdio>
 #include <iostream>
 
+#include "cli.h"
 #include "mvpc_testbed/scenario/scenario_loader.h"
 
 using namespace mvpc::scenario;
 
+namespace {
+
+void usage(std::ostream& out) {
+  out << "usage: describe_scenario SCENARIO.yaml\n"
+         "Validates the scenario and prints robots, path lengths, curvature extremes\n"
+         "and the communication range.\n";
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  if (argc != 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
-    std::cerr << "usage: describe_scenario SCENARIO.yaml\n"
-                 "Validates the scenario and prints robots, path lengths, curvature extremes\n"
-                 "and the communication range.\n";
-    return argc == 2 ? 0 : 2;
+  mvpc::tools::CommandLine args;
+  std::string error;
+  const bool parsed = mvpc::tools::parseCommandLine(argc, argv, {}, {}, &args, &error);
+  if (const int status = mvpc::tools::commandLineExit(parsed, args, error, usage); status >= 0)
+    return status;
+  if (args.positional.size() != 1) {
+    if (args.positional.size() > 1) std::cerr << "error: more than one scenario given\n";
+    usage(std::cerr);
+    return 2;
   }
   Scenario s;
   try {
-    s = loadScenario(argv[1]);
+    s = loadScenario(args.positional.front());
   } catch (const ScenarioError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 1;

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <string>
 
 #include "cli.h"
@@ -45,7 +46,9 @@ int main(int argc, char** argv) {
     if (arg == "--out") {
       out = value;
     } else if (arg == "--robots" || arg == "--seed" || arg == "--horizon" || arg == "--n-conn") {
-      if (!mvpc::tools::parseLong(value, &number)) {
+      // Within int: a larger number must not wrap round to a small valid one.
+      if (!mvpc::tools::parseLong(value, &number) || number < std::numeric_limits<int>::min() ||
+          number > std::numeric_limits<int>::max()) {
         std::cerr << "error: " << arg << " expects an integer, got '" << value << "'\n";
         return 2;
       }

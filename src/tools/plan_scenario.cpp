@@ -81,7 +81,8 @@ int main(int argc, char** argv) {
     std::string item;
     while (std::getline(in, item, ',')) {
       long id = 0;
-      if (!parseLong(item, &id) || !sc.hasRobot(static_cast<int>(id))) {
+      // Within int first: a larger number must not wrap round to a robot's id.
+      if (!parseLong(item, &id) || id != static_cast<int>(id) || !sc.hasRobot(static_cast<int>(id))) {
         std::cerr << "error: --order: '" << item << "' is not a robot id of the scenario\n";
         return 2;
       }

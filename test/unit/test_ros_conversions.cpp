@@ -120,6 +120,32 @@ TEST(PlanConversions, FarExpiryDoesNotThrow) {
   EXPECT_DOUBLE_EQ(out.lifetime, 3999999999.0);
 }
 
+// Found by fuzz/fuzz_plan_message: finite but absurd magnitudes, which made the follower's
+// reference NaN (or drove it at full speed), are refused like non-finite ones.
+TEST(PlanConversions, RefusesAbsurdMagnitudes) {
+  const struct {
+    const char* name;
+    void (*spoil)(mvpc_testbed::RobotPlan*);
+    const char* phrase;
+  } cases[] = {
+      {"huge speed", [](mvpc_testbed::RobotPlan* m) { m->speeds[1] = 1e308; }, "step 2"},
+      {"tiny dt", [](mvpc_testbed::RobotPlan* m) { m->dt = 1e-300; }, "dt"},
+      {"huge dt", [](mvpc_testbed::RobotPlan* m) { m->dt = 1e300; }, "dt"},
+      {"huge start", [](mvpc_testbed::RobotPlan* m) { m->start_u = -1e300; }, "start state"},
+      {"huge arc length", [](mvpc_testbed::RobotPlan* m) { m->arc_lengths[2] = 1e300; },
+       "step 3"},
+      {"huge point", [](mvpc_testbed::RobotPlan* m) { m->points[0].x = 1e300; }, "step 1"},
+  };
+  for (const auto& c : cases) {
+    auto msg = toMsg(threeStepPlan(), ros::Time(106.0));
+    c.spoil(&msg);
+    RobotPlan out;
+    std::string error;
+    EXPECT_FALSE(fromMsg(msg, &out, &error)) << c.name;
+    EXPECT_NE(error.find(c.phrase), std::string::npos) << c.name << ": " << error;
+  }
+}
+
 // ---------------------------------------------------------------------------
 // Planar poses.
 #include "pose_conversions.h"
@@ -163,4 +189,19 @@ TEST(PoseConversions, RefusesBadPoses) {
   msg = toPoseMsg({1.0, 2.0, 0.5}, ros::Time());
   EXPECT_FALSE(fromPoseMsg(msg, &out, &error));
   EXPECT_NE(error.find("stamp"), std::string::npos);
+}
+
+// Found by fuzz/fuzz_plan_message: a finite position of 1e308 m gave the follower an
+// infinite steering term and a NaN turn rate; positions beyond 1e6 m are refused.
+TEST(PoseConversions, RefusesAbsurdPositions) {
+  PlanarPose out;
+  std::string error;
+  auto msg = toPoseMsg({1e308, 2.0, 0.5}, ros::Time(5.0));
+  EXPECT_FALSE(fromPoseMsg(msg, &out, &error));
+  EXPECT_NE(error.find("beyond"), std::string::npos) << error;
+  msg = toPoseMsg({1.0, 2.0, 0.5}, ros::Time(5.0));
+  msg.pose.position.z = -2e6;
+  EXPECT_FALSE(fromPoseMsg(msg, &out, &error));
+  msg = toPoseMsg({1e6, -1e6, 0.5}, ros::Time(5.0));
+  EXPECT_TRUE(fromPoseMsg(msg, &out, &error)) << error;
 }

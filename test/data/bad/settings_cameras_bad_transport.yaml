@@ -1,0 +1,6 @@
+# refused: transport is raw or compressed
+cameras:
+  - name: overhead
+    intrinsics: ../../../calibration/overhead_intrinsics.yaml
+    extrinsics: ../../../calibration/overhead_extrinsics.yaml
+    transport: jpeg

@@ -1,0 +1,2 @@
+# refused: at least one camera
+cameras: []

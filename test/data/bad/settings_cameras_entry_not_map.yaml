@@ -1,0 +1,3 @@
+# refused: each camera is a map of fields
+cameras:
+  - overhead

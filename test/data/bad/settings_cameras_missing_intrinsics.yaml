@@ -1,0 +1,4 @@
+# refused: every camera names its intrinsics file
+cameras:
+  - name: overhead
+    extrinsics: ../../../calibration/overhead_extrinsics.yaml

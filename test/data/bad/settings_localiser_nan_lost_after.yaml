@@ -1,0 +1,2 @@
+# refused: lost_after must be finite
+lost_after: .nan

@@ -1,0 +1,3 @@
+# refused: refine_edges is true or false
+detector:
+  refine_edges: sometimes

@@ -1,0 +1,2 @@
+# refused: tracking is a map of fields
+tracking: 1.0

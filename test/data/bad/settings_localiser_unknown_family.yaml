@@ -1,0 +1,3 @@
+# refused: no such AprilTag family
+detector:
+  family: tag99h99
