@@ -16,7 +16,8 @@ namespace mvpc::ros_adapters {
 mvpc_testbed::RobotPlan toMsg(const planner::RobotPlan& plan, const ros::Time& stamp);
 
 // False (and *error says why) when the message is not a usable plan: sizes that differ,
-// non-finite or negative speeds, dt <= 0, an empty horizon, a zero stamp, an expiry not
+// non-finite, negative or absurd values (dt outside [1 ms, 1000 s], speeds over 100 m/s,
+// lengths or coordinates beyond 1e6 m), an empty horizon, a zero stamp, an expiry not
 // after the stamp.
 bool fromMsg(const mvpc_testbed::RobotPlan& msg, planner::RobotPlan* plan, std::string* error);
 
