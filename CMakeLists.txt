@@ -31,7 +31,8 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES mvpc_path mvpc_comm mvpc_scenario mvpc_planner mvpc_eval mvpc_sim mvpc_control
     mvpc_localisation mvpc_sim_camera
-  CATKIN_DEPENDS message_runtime roscpp std_msgs geometry_msgs
+  CATKIN_DEPENDS message_runtime roscpp std_msgs geometry_msgs sensor_msgs rosgraph_msgs
+    topic_tools
 )
 
 # Sanitizers on the project's own targets (scripts/testbed sanitize and fuzz set it), e.g.
@@ -119,7 +120,8 @@ add_library(mvpc_localisation src/localisation/calibration.cpp
   src/localisation/tag_detector.cpp src/localisation/localiser.cpp
   src/localisation/robot_localiser.cpp src/localisation/localiser_config.cpp
   src/localisation/tag_family.cpp)
-target_include_directories(mvpc_localisation PUBLIC include ${OpenCV_INCLUDE_DIRS})
+# OpenCV's imported targets carry its include folder.
+target_include_directories(mvpc_localisation PUBLIC include)
 target_link_libraries(mvpc_localisation PUBLIC mvpc_scenario ${OpenCV_LIBS}
   PRIVATE PkgConfig::APRILTAG yaml-cpp)
 mvpc_strict(mvpc_localisation)
@@ -132,9 +134,12 @@ mvpc_strict(mvpc_control)
 
 # ---------------------------------------------------------------------------
 # ROS adapters: message conversions and node wrappers (src/ros). Nodes are thin.
+# Targets from here on see the ROS headers (and the generated messages); the core above
+# does not.
+include_directories(${catkin_INCLUDE_DIRS})
 add_library(mvpc_ros src/ros/plan_conversions.cpp src/ros/pose_conversions.cpp
   src/ros/node_params.cpp src/ros/run_monitor.cpp)
-target_include_directories(mvpc_ros PUBLIC include src/ros ${catkin_INCLUDE_DIRS})
+target_include_directories(mvpc_ros PUBLIC include src/ros)
 target_link_libraries(mvpc_ros PUBLIC mvpc_planner mvpc_eval ${catkin_LIBRARIES})
 add_dependencies(mvpc_ros ${PROJECT_NAME}_generate_messages_cpp)
 mvpc_strict(mvpc_ros)
@@ -196,6 +201,8 @@ mvpc_strict(bench_follower)
 add_executable(bench_localiser bench/localiser.cpp)
 target_link_libraries(bench_localiser PRIVATE mvpc_sim_camera mvpc_eval)
 mvpc_strict(bench_localiser)
+install(TARGETS bench_planner bench_follower bench_localiser
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(TARGETS mvpc_path mvpc_comm mvpc_scenario mvpc_planner mvpc_eval mvpc_control mvpc_sim
   mvpc_localisation mvpc_sim_camera mvpc_ros mvpc_ros_camera
@@ -203,7 +210,8 @@ install(TARGETS mvpc_path mvpc_comm mvpc_scenario mvpc_planner mvpc_eval mvpc_co
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/mvpc_testbed/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch calibration DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-catkin_install_python(PROGRAMS scripts/spawn_robot_nodes
+catkin_install_python(PROGRAMS scripts/spawn_robot_nodes scripts/plot_report scripts/soak
+  scripts/soak_monitor
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # ---------------------------------------------------------------------------

@@ -20,6 +20,7 @@
   <depend>sensor_msgs</depend>
   <depend>cv_bridge</depend>
   <depend>rosbag</depend>
+  <test_depend>roslaunch</test_depend>
   <depend>topic_tools</depend>
   <depend>rosgraph_msgs</depend>
   <depend>tf2</depend>
