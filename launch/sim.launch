@@ -32,8 +32,10 @@
     <param if="$(arg localiser)" name="publish_pose" value="false"/>
   </node>
 
+  <!-- Niced: on one PC the localiser's full-frame scans must not starve the followers'
+       control loop (a stop due at the pose timeout was 50 ms late without it). -->
   <node if="$(arg localiser)" pkg="mvpc_testbed" type="localiser_node" name="localiser"
-        required="true" output="screen">
+        required="true" output="screen" launch-prefix="nice -n 5">
     <param name="settings_file" value="$(arg localiser_settings)"/>
     <param name="cameras_file" value="$(arg cameras)"/>
   </node>
