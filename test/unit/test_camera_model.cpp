@@ -4,6 +4,8 @@
 // shipped files, a save/load round trip, and one bad file per rule).
 #include <gtest/gtest.h>
 
+#include "expect_refused.h"
+
 #include <cmath>
 #include <cstdio>
 #include <opencv2/calib3d.hpp>
@@ -228,26 +230,8 @@ TEST(Calibration, ExtrinsicsSaveLoadRoundTrip) {
   EXPECT_THROW(saveExtrinsics("/nonexistent_dir/x.yaml", e), CalibrationError);
 }
 
-namespace {
-struct BadFile {
-  const char* file;
-  const char* field;   // what the error must name
-  const char* phrase;  // and say
-};
-
-template <class Load>
-void expectRefused(const BadFile& bad, Load load) {
-  const std::string path = kSource + "/test/data/bad/" + bad.file;
-  try {
-    load(path);
-    ADD_FAILURE() << bad.file << " was accepted";
-  } catch (const CalibrationError& e) {
-    EXPECT_EQ(e.file(), path);
-    EXPECT_EQ(e.field(), bad.field) << e.what();
-    EXPECT_NE(std::string(e.what()).find(bad.phrase), std::string::npos) << e.what();
-  }
-}
-}  // namespace
+using mvpc::test::BadFile;
+using mvpc::test::expectRefused;
 
 TEST(Calibration, RefusesEachBadIntrinsicsFile) {
   const BadFile cases[] = {

@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "expect_refused.h"
 #include "mvpc_testbed/localisation/localiser_config.h"
 
 using namespace mvpc::localisation;
@@ -12,28 +13,8 @@ using namespace mvpc::localisation;
 namespace {
 const std::string kSource = MVPC_SOURCE_DIR;
 
-struct BadSettings {
-  const char* file;
-  const char* field;   // what the error must name
-  const char* phrase;  // and say
-};
-
-std::ostream& operator<<(std::ostream& out, const BadSettings& bad) { return out << bad.file; }
-
-template <class Load>
-void expectRefused(const BadSettings& bad, Load load) {
-  const std::string path = kSource + "/test/data/bad/" + bad.file;
-  try {
-    load(path);
-    ADD_FAILURE() << bad.file << " was accepted";
-  } catch (const CalibrationError& e) {
-    EXPECT_EQ(e.file(), path);
-    EXPECT_EQ(e.field(), bad.field) << e.what();
-    EXPECT_NE(std::string(e.what()).find(path + ": " + bad.field + ": "), std::string::npos)
-        << e.what();
-    EXPECT_NE(std::string(e.what()).find(bad.phrase), std::string::npos) << e.what();
-  }
-}
+using mvpc::test::expectRefused;
+using BadSettings = mvpc::test::BadFile;
 }  // namespace
 
 TEST(LocaliserConfig, ShippedSettingsLoad) {

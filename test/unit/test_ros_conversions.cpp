@@ -32,6 +32,16 @@ RobotPlan threeStepPlan() {
   return plan;
 }
 
+// threeStepPlan()'s message, spoilt, is refused with a reason containing `phrase`.
+void expectRefused(const char* name, void (*spoil)(mvpc_testbed::RobotPlan*), const char* phrase) {
+  auto msg = toMsg(threeStepPlan(), ros::Time(106.0));
+  spoil(&msg);
+  RobotPlan out;
+  std::string error;
+  EXPECT_FALSE(fromMsg(msg, &out, &error)) << name;
+  EXPECT_NE(error.find(phrase), std::string::npos) << name << ": " << error;
+}
+
 }  // namespace
 
 TEST(PlanConversions, RoundTripKeepsEveryField) {
@@ -94,12 +104,7 @@ TEST(PlanConversions, RefusesMalformedPlans) {
          m->points[0].y = std::numeric_limits<double>::infinity(); }, "step 1"},
   };
   for (const Case& c : cases) {
-    auto msg = toMsg(threeStepPlan(), ros::Time(106.0));
-    c.spoil(&msg);
-    RobotPlan out;
-    std::string error;
-    EXPECT_FALSE(fromMsg(msg, &out, &error)) << c.name;
-    EXPECT_NE(error.find(c.phrase), std::string::npos) << c.name << ": " << error;
+    expectRefused(c.name, c.spoil, c.phrase);
   }
   auto msg = toMsg(threeStepPlan(), ros::Time(106.0));
   msg.start_u = nan;
@@ -137,12 +142,7 @@ TEST(PlanConversions, RefusesAbsurdMagnitudes) {
       {"huge point", [](mvpc_testbed::RobotPlan* m) { m->points[0].x = 1e300; }, "step 1"},
   };
   for (const auto& c : cases) {
-    auto msg = toMsg(threeStepPlan(), ros::Time(106.0));
-    c.spoil(&msg);
-    RobotPlan out;
-    std::string error;
-    EXPECT_FALSE(fromMsg(msg, &out, &error)) << c.name;
-    EXPECT_NE(error.find(c.phrase), std::string::npos) << c.name << ": " << error;
+    expectRefused(c.name, c.spoil, c.phrase);
   }
 }
 
