@@ -14,7 +14,6 @@ using mvpc::fuzz::number;
 
 constexpr int kMaxHorizon = 40;
 constexpr int kMaxLinks = 4;
-constexpr int kTicks = 6;
 
 mvpc_testbed::RobotPlan decodePlan(FuzzedDataProvider& in, const mvpc::scenario::Robot& robot) {
   mvpc_testbed::RobotPlan msg;
@@ -81,18 +80,15 @@ mvpc_testbed::RobotPlan decodePlan(FuzzedDataProvider& in, const mvpc::scenario:
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  const mvpc::scenario::Scenario& sc = mvpc::fuzz::fiveRobots();
   FuzzedDataProvider in(data, size);
-  const mvpc::scenario::Robot& robot =
-      sc.robots[in.ConsumeIntegralInRange<size_t>(0, sc.robots.size() - 1)];
+  const mvpc::scenario::Robot& robot = mvpc::fuzz::anyRobot(in);
   const mvpc_testbed::RobotPlan msg = decodePlan(in, robot);
 
   mvpc::planner::RobotPlan plan;
   std::string error;
   if (!mvpc::ros_adapters::fromMsg(msg, &plan, &error)) return 0;
-  const mvpc::control::FollowerSettings settings =
-      mvpc::control::followerSettingsFor(robot.limits);
-  mvpc::control::TrajectoryFollower follower(robot, settings);
+  mvpc::control::TrajectoryFollower follower(robot,
+                                             mvpc::control::followerSettingsFor(robot.limits));
   const double effective = msg.header.stamp.toSec();
   if (!follower.addPlan(plan, effective, &error)) return 0;
 
@@ -111,9 +107,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       mvpc::ros_adapters::fromPoseMsg(mvpc::ros_adapters::toPoseMsg(measured, pose_stamp), &pose,
                                       &error))
     follower.setPose(pose, pose_stamp.toSec());
-  for (int tick = 0; tick < kTicks && in.remaining_bytes() > 0; ++tick) {
-    const double now = mvpc::fuzz::clockTime(in, effective, -0.5, span + 0.5);
-    mvpc::fuzz::checkCommand(follower.update(now), settings, now);
-  }
+  mvpc::fuzz::tickAndCheck(in, follower, effective, -0.5, span + 0.5);
   return 0;
 }

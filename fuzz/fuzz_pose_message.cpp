@@ -11,7 +11,6 @@ namespace {
 
 using mvpc::fuzz::number;
 
-constexpr int kTicks = 6;
 
 geometry_msgs::PoseStamped decodePose(FuzzedDataProvider& in) {
   geometry_msgs::PoseStamped msg;
@@ -41,17 +40,15 @@ geometry_msgs::PoseStamped decodePose(FuzzedDataProvider& in) {
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const mvpc::scenario::Scenario& sc = mvpc::fuzz::fiveRobots();
   FuzzedDataProvider in(data, size);
-  const mvpc::scenario::Robot& robot =
-      sc.robots[in.ConsumeIntegralInRange<size_t>(0, sc.robots.size() - 1)];
+  const mvpc::scenario::Robot& robot = mvpc::fuzz::anyRobot(in);
   const geometry_msgs::PoseStamped msg = decodePose(in);
 
   mvpc::path::PlanarPose pose;
   std::string error;
   if (!mvpc::ros_adapters::fromPoseMsg(msg, &pose, &error)) return 0;
 
-  const mvpc::control::FollowerSettings settings =
-      mvpc::control::followerSettingsFor(robot.limits);
-  mvpc::control::TrajectoryFollower follower(robot, settings);
+  mvpc::control::TrajectoryFollower follower(robot,
+                                             mvpc::control::followerSettingsFor(robot.limits));
   mvpc::planner::RobotPlan plan;
   plan.robot_id = robot.id;
   plan.dt = sc.planner.dt;
@@ -64,9 +61,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const double effective = stamp - in.ConsumeFloatingPointInRange(-0.5, span);
   if (!follower.addPlan(plan, effective, &error)) return 0;
   follower.setPose(pose, stamp);
-  for (int tick = 0; tick < kTicks && in.remaining_bytes() > 0; ++tick) {
-    const double now = mvpc::fuzz::clockTime(in, stamp, -0.5, 0.5);
-    mvpc::fuzz::checkCommand(follower.update(now), settings, now);
-  }
+  mvpc::fuzz::tickAndCheck(in, follower, stamp, -0.5, 0.5);
   return 0;
 }

@@ -57,6 +57,12 @@ inline const scenario::Scenario& fiveRobots() {
   return s;
 }
 
+// One of the scenario's robots, chosen by the input.
+inline const scenario::Robot& anyRobot(FuzzedDataProvider& in) {
+  const scenario::Scenario& sc = fiveRobots();
+  return sc.robots[in.ConsumeIntegralInRange<size_t>(0, sc.robots.size() - 1)];
+}
+
 // The property: abort (a crash libFuzzer reports) on a command that is not finite, beyond
 // the follower's limits (the robot's scenario limits times the feedback margin), or not
 // exactly zero while not tracking.
@@ -70,6 +76,17 @@ inline void checkCommand(const control::FollowerOutput& out, const control::Foll
     std::fprintf(stderr, "bad command at t=%.17g: v=%.17g w=%.17g (status %s, limits %g %g)\n",
                  now, out.v, out.w, control::toString(out.status), s.v_max, s.w_max);
     std::abort();
+  }
+}
+
+// A few control ticks at input-chosen times around `around` (see clockTime), each command
+// checked.
+inline void tickAndCheck(FuzzedDataProvider& in, control::TrajectoryFollower& follower,
+                         double around, double lo, double hi) {
+  constexpr int kTicks = 6;
+  for (int tick = 0; tick < kTicks && in.remaining_bytes() > 0; ++tick) {
+    const double now = clockTime(in, around, lo, hi);
+    checkCommand(follower.update(now), follower.settings(), now);
   }
 }
 
