@@ -60,9 +60,11 @@
 
   <arg name="bag_dir" default="$(env HOME)/.ros"/>
   <arg name="record_images" default="false"/>
+  <arg name="record_split_seconds" default="0"/>
   <include if="$(arg record)" file="$(find mvpc_testbed)/launch/record.launch">
     <arg name="scenario_name" value="$(eval scenario.split('/')[-1].rsplit('.', 1)[0])"/>
     <arg name="bag_dir" value="$(arg bag_dir)"/>
     <arg name="images" value="$(arg record_images)"/>
+    <arg name="split_seconds" value="$(arg record_split_seconds)"/>
   </include>
 </launch>

@@ -1,5 +1,5 @@
-// rmse_report RUN.bag [--out DIR] [--actual pose|ground_truth] [--from T] [--to T]
-//             [--scenario FILE] [--no-plots]
+// rmse_report RUN.bag [PART.bag ...] [--out DIR] [--actual pose|ground_truth] [--from T]
+//             [--to T] [--scenario FILE] [--no-plots]
 // Tracking RMSE and constraint audit of a recorded run (launch/record.launch), without a
 // roscore: reads every robot's plan, pose and ground_truth, the latched /scenario and
 // /run_epoch with the rosbag API, and writes into DIR (default: <bag stem>_report next to
@@ -7,7 +7,8 @@
 // series, robot_<id>_desired.tum / _actual.tum (TUM format, the bag's clock, for evo),
 // pairs.csv, and PNG plots through scripts/plot_report when matplotlib is there.
 // A bag whose recording was killed mid-write is reindexed (a copy, with `rosbag reindex`)
-// and reported on as far as it goes, with a warning.
+// and reported on as far as it goes, with a warning. A recording split into parts
+// (rosbag record --split: record.launch split_seconds) is reported on as one run.
 #include <geometry_msgs/PoseStamped.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
@@ -38,12 +39,13 @@ namespace fs = std::filesystem;
 namespace {
 
 void usage(std::ostream& out) {
-  out << "usage: rmse_report RUN.bag [--out DIR] [--actual pose|ground_truth] [--from T] [--to T]\n"
-         "                   [--scenario FILE] [--no-plots]\n"
+  out << "usage: rmse_report RUN.bag [PART.bag ...] [--out DIR] [--actual pose|ground_truth]\n"
+         "                   [--from T] [--to T] [--scenario FILE] [--no-plots]\n"
          "Tracking RMSE (desired from the plan in force at every actual pose) and constraint\n"
-         "audit of a recorded run. T: seconds after the run's epoch. --scenario: for a bag\n"
-         "without /scenario (it replaces the bag's). Writes DIR (default <bag stem>_report\n"
-         "next to the bag): summary.md, summary.json, robot_<id>.csv, robot_<id>_desired.tum,\n"
+         "audit of a recorded run. Several bags: the parts of one split recording, in any\n"
+         "order. T: seconds after the run's epoch. --scenario: for a bag without /scenario\n"
+         "(it replaces the bag's). Writes DIR (default <first bag's stem>_report next to it):\n"
+         "summary.md, summary.json, robot_<id>.csv, robot_<id>_desired.tum,\n"
          "robot_<id>_actual.tum, pairs.csv and PNG plots.\n";
 }
 
@@ -62,6 +64,7 @@ struct BagContents {
   bool reindexed = false;  // read from a reindexed copy: the run may be cut short
   std::string scenario_text, scenario_header;  // /scenario: its first line apart
   double first_stamp = 0.0;  // s, the bag's clock: the first message read
+  double last_stamp = 0.0;   // s, the bag's clock: the last message read
   long messages = 0;         // read on the topics used
   std::vector<std::string> warnings;
 };
@@ -122,6 +125,7 @@ BagContents readBag(const std::string& file, const fs::path& scratch) {
       const std::string& topic = m.getTopic();
       last_read = m.getTime().toSec();
       if (bag_contents.messages++ == 0) bag_contents.first_stamp = last_read;
+      bag_contents.last_stamp = last_read;
       std::smatch match;
       if (topic == "/scenario") {
         const auto msg = m.instantiate<std_msgs::String>();
@@ -168,6 +172,59 @@ BagContents readBag(const std::string& file, const fs::path& scratch) {
       bag_contents.warnings.push_back(std::to_string(n) + " message(s) on " + topic +
                                       " rejected (wrong type or invalid)");
   return bag_contents;
+}
+
+// The parts of one recording (rosbag record --split), given in any order, read as one:
+// in time order, /scenario and /run_epoch from the first part that has them (each part
+// repeats them: record --repeat-latched). Parts are ordered by their last message: the
+// repeated latched messages keep their first recording's time, so every part starts early.
+// Parts of different runs are refused.
+BagContents readRecording(const std::vector<std::string>& files, const fs::path& scratch) {
+  std::vector<std::pair<std::string, BagContents>> parts;
+  for (const std::string& file : files) {
+    if (!fs::exists(file)) throw std::runtime_error(file + ": no such file");
+    parts.emplace_back(file, readBag(file, scratch / std::to_string(parts.size())));
+  }
+  std::stable_sort(parts.begin(), parts.end(), [](const auto& a, const auto& b) {
+    return a.second.last_stamp < b.second.last_stamp;
+  });
+  BagContents run = std::move(parts.front().second);
+  const std::string& first_file = parts.front().first;
+  for (size_t n = 1; n < parts.size(); ++n) {
+    const auto& [file, part] = parts[n];
+    const auto notOneRun = [&](const std::string& what) {
+      return std::runtime_error(first_file + " and " + file + " are not parts of one recording: " +
+                                what + " differ");
+    };
+    if (!part.scenario_text.empty()) {
+      if (run.scenario_text.empty()) {
+        run.scenario_text = part.scenario_text;
+        run.scenario_header = part.scenario_header;
+      } else if (part.scenario_text != run.scenario_text) {
+        throw notOneRun("their /scenario messages");
+      }
+    }
+    if (part.has_epoch) {
+      if (!run.has_epoch) {
+        run.recording.epoch = part.recording.epoch;
+        run.has_epoch = true;
+      } else if (part.recording.epoch != run.recording.epoch) {
+        throw notOneRun("their /run_epoch messages");
+      }
+    }
+    for (const auto& [id, robot] : part.recording.robots) {
+      eval::RobotRecording& into = run.recording.robots[id];
+      into.plans.insert(into.plans.end(), robot.plans.begin(), robot.plans.end());
+      into.pose.insert(into.pose.end(), robot.pose.begin(), robot.pose.end());
+      into.ground_truth.insert(into.ground_truth.end(), robot.ground_truth.begin(),
+                               robot.ground_truth.end());
+    }
+    run.reindexed = run.reindexed || part.reindexed;
+    run.messages += part.messages;
+    run.last_stamp = part.last_stamp;
+    run.warnings.insert(run.warnings.end(), part.warnings.begin(), part.warnings.end());
+  }
+  return run;
 }
 
 // The scenario the run used: --scenario, else the bag's /scenario with the eta_d it
@@ -284,7 +341,7 @@ void writePairs(const fs::path& dir, const eval::PairDistances& pairs) {
 }
 
 struct RunInfo {
-  std::string bag;
+  std::vector<std::string> bags;  // the recording's parts, as given
   std::string actual;  // pose | ground_truth
   double epoch = 0.0;
   double first = 0.0, last = 0.0;  // s after the epoch: the actual poses read
@@ -294,7 +351,9 @@ void writeJson(const fs::path& dir, const scenario::Scenario& sc, const eval::Ru
                const RunInfo& info) {
   std::ofstream out(dir / "summary.json");
   const scenario::PlannerSettings& p = sc.planner;
-  out << "{\n  \"bag\": " << jsonString(info.bag) << ",\n  \"scenario\": " << jsonString(sc.name)
+  out << "{\n  \"bag\": " << jsonString(info.bags.front()) << ",\n  \"parts\": [";
+  for (size_t i = 0; i < info.bags.size(); ++i) out << (i ? ", " : "") << jsonString(info.bags[i]);
+  out << "],\n  \"scenario\": " << jsonString(sc.name)
       << ",\n  \"actual\": " << jsonString(info.actual) << ",\n  \"epoch\": " << number(info.epoch)
       << ",\n  \"actual_from\": " << number(info.first) << ",\n  \"actual_to\": " << number(info.last)
       << ",\n  \"dt\": " << number(p.dt) << ",\n  \"d_safe\": " << number(p.d_safe)
@@ -360,7 +419,9 @@ void writeJson(const fs::path& dir, const scenario::Scenario& sc, const eval::Ru
 std::string markdown(const scenario::Scenario& sc, const eval::RunReport& report, const RunInfo& info) {
   std::ostringstream md;
   const scenario::PlannerSettings& p = sc.planner;
-  md << "# Run report: " << sc.name << " (" << fs::path(info.bag).filename().string() << ")\n\n"
+  md << "# Run report: " << sc.name << " (" << fs::path(info.bags.front()).filename().string();
+  if (info.bags.size() > 1) md << " and " << info.bags.size() - 1 << " more part(s)";
+  md << ")\n\n"
      << "Actual trajectory: `" << info.actual << "`; desired: the plan in force at each actual "
      << "pose. Times in s after the run's epoch; actual poses from " << number(info.first, "%.2f")
      << " to " << number(info.last, "%.2f") << " s.\n\n"
@@ -430,7 +491,7 @@ int main(int argc, char** argv) {
   const bool parsed = tools::parseCommandLine(
       argc, argv, {"--out", "--actual", "--from", "--to", "--scenario"}, {"--no-plots"}, &args, &error);
   if (const int status = tools::commandLineExit(parsed, args, error, usage); status >= 0) return status;
-  if (args.positional.size() != 1) {
+  if (args.positional.empty()) {
     usage(std::cerr);
     return 2;
   }
@@ -451,26 +512,28 @@ int main(int argc, char** argv) {
     std::cerr << "error: --to must be later than --from\n";
     return 2;
   }
-  const std::string bag_file = args.positional.front();
+  const std::vector<std::string>& bag_files = args.positional;
+  const std::string& bag_file = bag_files.front();
   const fs::path bag_path = fs::absolute(bag_file);
-  // A recording killed mid-write is still named RUN.bag.active.
+  // A recording killed mid-write is still named RUN.bag.active; a split one's parts are
+  // RUN_0.bag, RUN_1.bag, ...
   std::string stem = bag_path.filename().string();
   for (const std::string suffix : {".active", ".bag"})
     if (stem.size() > suffix.size() && stem.compare(stem.size() - suffix.size(), suffix.size(), suffix) == 0)
       stem.resize(stem.size() - suffix.size());
+  if (bag_files.size() > 1) stem = std::regex_replace(stem, std::regex("_[0-9]+$"), "");
   const fs::path dir = args.has("--out") ? fs::path(args.value("--out"))
                                          : bag_path.parent_path() / (stem + "_report");
   const fs::path scratch = fs::temp_directory_path() / ("rmse_report_" + std::to_string(getpid()));
   try {
-    if (!fs::exists(bag_file)) throw std::runtime_error(bag_file + ": no such file");
-    BagContents bag = readBag(bag_file, scratch);
+    BagContents bag = readRecording(bag_files, scratch);
     fs::remove_all(scratch);
     std::vector<std::string> warnings = bag.warnings;
     const scenario::Scenario sc = runScenario(args, bag_file, bag, &warnings);
     settleEpoch(&bag, &warnings);
     eval::RunReport report = eval::makeRunReport(sc, bag.recording, settings);
     warnings.insert(warnings.end(), report.warnings.begin(), report.warnings.end());
-    RunInfo info{bag_file, actual, bag.recording.epoch,
+    RunInfo info{bag_files, actual, bag.recording.epoch,
                  std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
     for (const eval::RobotReport& r : report.robots) {
       if (r.samples.empty()) continue;

@@ -1,6 +1,7 @@
 // rmse_report on bags written here with the rosbag API (no roscore): an intact bag gives
 // the offsets put into it (worked out by hand) and the core's own numbers; a copy cut off
-// at 60 % of its size is reported on as far as it goes, with a warning.
+// at 60 % of its size is reported on as far as it goes, with a warning; the same run split
+// into parts gives the same figures.
 #include <gtest/gtest.h>
 #include <rosbag/bag.h>
 #include <std_msgs/String.h>
@@ -70,23 +71,36 @@ struct SyntheticRun {
   }
 
   // Messages in time order, so that a cut-off copy holds a prefix of the run.
-  void write(const std::string& file, uint32_t chunk_bytes) {
-    rosbag::Bag bag(file, rosbag::bagmode::Write);
-    bag.setChunkThreshold(chunk_bytes);
+  void write(const std::string& file, uint32_t chunk_bytes) { writeParts({file}, chunk_bytes); }
+
+  // The run split into equal spans of time, one bag each, as rosbag record --split
+  // --repeat-latched writes it: every part starts with /scenario and /run_epoch at the
+  // time they were first recorded.
+  void writeParts(const std::vector<std::string>& files, uint32_t chunk_bytes) {
     const ros::Time start(kEpoch - 1.0);
     std_msgs::String text;
     text.data = "# scenario " + kScenarioFile + "; eta_d: 3 m\n" + scenario.text;
-    bag.write("/scenario", start, text);
     std_msgs::Time epoch;
     epoch.data = ros::Time(kEpoch);
-    bag.write("/run_epoch", start, epoch);
     recording.epoch = kEpoch;
+    rosbag::Bag bag;
+    size_t part = files.size();
     long next_plan = 0, next_pose = 0, next_truth = 0;
     for (;;) {
       const double t_plan = next_plan, t_pose = next_pose / kPoseRate - 1.0,
                    t_truth = next_truth / kTruthRate - 1.0;
       const double t = std::min({t_plan, t_pose, t_truth});
       if (t > kSeconds + 1e-9) break;
+      const size_t part_now = std::min(files.size() - 1,
+                                       static_cast<size_t>((t + 1.0) / (kSeconds + 1.0) * files.size()));
+      if (part_now != part) {
+        part = part_now;
+        bag.close();
+        bag.open(files[part], rosbag::bagmode::Write);
+        bag.setChunkThreshold(chunk_bytes);
+        bag.write("/scenario", start, text);
+        bag.write("/run_epoch", start, epoch);
+      }
       const ros::Time stamp(kEpoch + t);
       for (int id : {1, 2}) {
         const std::string ns = "/robot_" + std::to_string(id) + "/";
@@ -265,6 +279,48 @@ TEST_F(RmseReportTool, TruncatedBagIsReportedAsFarAsItGoes) {
   EXPECT_NE(md.find("Warnings:"), std::string::npos) << md;
   EXPECT_TRUE(fs::exists(cut));  // the original is left as it was
   EXPECT_EQ(fs::file_size(cut), static_cast<uintmax_t>(0.6 * size));
+}
+
+// A recording split into three parts, given out of order, is the intact run's report:
+// the same figures worked out by hand for the single bag above.
+TEST_F(RmseReportTool, SplitRecordingIsReportedAsOneRun) {
+  SyntheticRun run;
+  const std::vector<std::string> parts = {(dir_ / "run_0.bag").string(),
+                                          (dir_ / "run_1.bag").string(),
+                                          (dir_ / "run_2.bag").string()};
+  run.writeParts(parts, 768 * 1024);
+  for (const auto& part : parts) ASSERT_GT(fs::file_size(part), 0u) << part;
+  const ToolRun tool = runTool(parts[2] + " " + parts[0] + " " + parts[1] + " --no-plots", dir_);
+  ASSERT_EQ(tool.status, 0) << tool.err;
+  EXPECT_EQ(tool.err.find("warning"), std::string::npos) << tool.err;
+  const fs::path out = dir_ / "run_report";  // the split suffix is dropped
+  const std::string json = slurp(out / "summary.json");
+  EXPECT_NEAR(jsonValue(json, "position_rmse", 1), 0.03, 1e-6);
+  EXPECT_NEAR(jsonValue(json, "cross_rmse", 1), 0.03, 1e-6);
+  EXPECT_NEAR(jsonValue(json, "along_rmse", 2), 0.02, 1e-6);
+  EXPECT_EQ(jsonValue(json, "samples", 1), 601);
+  EXPECT_EQ(jsonValue(json, "samples", 2), 601);
+  EXPECT_EQ(jsonValue(json, "plans", -1), 42);
+  EXPECT_EQ(jsonValue(json, "fallbacks", -1), 1);
+  EXPECT_NEAR(jsonValue(json, "min_pair_distance"), 1.424214, 1e-5);
+  EXPECT_NEAR(jsonValue(json, "actual_from"), 0.0, 1e-9);
+  EXPECT_NEAR(jsonValue(json, "actual_to"), kSeconds, 1e-9);
+  EXPECT_NE(slurp(out / "summary.md").find("(run_2.bag and 2 more part(s))"), std::string::npos);
+
+  // A part of another run (another epoch) is refused, naming both files.
+  const fs::path other = dir_ / "other.bag";
+  {
+    rosbag::Bag b(other.string(), rosbag::bagmode::Write);
+    std_msgs::Time epoch;
+    epoch.data = ros::Time(kEpoch + 100.0);
+    b.write("/run_epoch", ros::Time(kEpoch + 100.0), epoch);
+  }
+  const ToolRun mixed = runTool(parts[0] + " " + other.string() + " --no-plots", dir_);
+  EXPECT_EQ(mixed.status, 1);
+  EXPECT_NE(mixed.err.find(parts[0] + " and " + other.string() +
+                           " are not parts of one recording: their /run_epoch messages differ"),
+            std::string::npos)
+      << mixed.err;
 }
 
 TEST_F(RmseReportTool, BagWithoutScenarioNeedsTheOption) {
