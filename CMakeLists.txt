@@ -7,6 +7,11 @@ endif()
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+# `cmake --install` goes to the build folder's install/ (catkin_make's install space), not
+# /usr/local, unless a prefix is given: test_install_space installs there and runs from it.
+if(CMAKE_INSTALL_PREFIX_INITIALIZED_TO_DEFAULT)
+  set(CMAKE_INSTALL_PREFIX ${CMAKE_BINARY_DIR}/install CACHE PATH "Install space" FORCE)
+endif()
 
 # Debian's pluginlib (pulled in by rosbag) runs ament's Python helpers through CMake's
 # FindPython3: it must find the interpreter catkin uses (Debian's), not another on PATH.
@@ -284,6 +289,19 @@ if(CATKIN_ENABLE_TESTING)
     localise_frames calibrate_arena rmse_report)
   mvpc_unit_test(test_tool_arguments)
   add_dependencies(test_tool_arguments ${MVPC_TOOLS})  # runs every tool itself
+
+  # The install space: installs the package and runs a tool there with rosrun. Only for a
+  # prefix inside the build folder (the default above): a test must not write elsewhere.
+  string(FIND "${CMAKE_INSTALL_PREFIX}/" "${CMAKE_BINARY_DIR}/" install_prefix_at)
+  if(install_prefix_at EQUAL 0)
+    mvpc_unit_test(test_install_space)
+    target_compile_definitions(test_install_space PRIVATE
+      MVPC_BINARY_DIR="${CMAKE_BINARY_DIR}" MVPC_INSTALL_PREFIX="${CMAKE_INSTALL_PREFIX}")
+    add_dependencies(test_install_space ${MVPC_TOOLS})
+  else()
+    message(STATUS "test_install_space not built: CMAKE_INSTALL_PREFIX ${CMAKE_INSTALL_PREFIX} "
+                   "is outside the build folder")
+  endif()
 
   # Every launch file parses and names nodes that exist (roslaunch-check).
   find_package(roslaunch REQUIRED)
