@@ -290,6 +290,9 @@ if(CATKIN_ENABLE_TESTING)
   mvpc_unit_test(test_tool_arguments)
   add_dependencies(test_tool_arguments ${MVPC_TOOLS})  # runs every tool itself
 
+  # Several testbed PCs: machine files and testbed.launch's placement (no ssh).
+  mvpc_unit_test(test_machines)
+
   # The install space: installs the package and runs a tool there with rosrun. Only for a
   # prefix inside the build folder (the default above): a test must not write elsewhere.
   string(FIND "${CMAKE_INSTALL_PREFIX}/" "${CMAKE_BINARY_DIR}/" install_prefix_at)

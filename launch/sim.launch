@@ -56,6 +56,7 @@
     <param name="mode" value="$(arg mode)"/>
     <param name="planner_auto_start" value="true"/>
     <param name="link_relays" value="$(arg link_relays)"/>
+    <param name="planner_respawn" value="$(arg planner_respawn)"/>
   </node>
 
   <arg name="bag_dir" default="$(env HOME)/.ros"/>

@@ -6,7 +6,11 @@
      Calibrate first: camera intrinsics with Debian's camera_calibration, then
      calibrate_arena for the extrinsics (README). The planner arms once every robot is seen
      near its start and starts on `rostopic pub -1 /start std_msgs/Empty`. More cameras:
-     include camera.launch once per camera listed in `cameras`. -->
+     include camera.launch once per camera listed in `cameras`.
+     Several PCs (README, "Several testbed PCs"): the camera and the localiser run on
+     camera_pc (camera_pc:=ADDRESS camera_pc_user:=USER camera_pc_env_loader:=SCRIPT; default
+     this PC), each robot's follower and distributed planner where machines:=FILE places
+     it (config/machines.yaml: this PC), the planner, safety monitor and recorder here. -->
 <launch>
   <arg name="scenario"/>
   <arg name="mode" default="centralised"/>
@@ -17,15 +21,23 @@
   <arg name="localiser_settings" default="$(find mvpc_testbed)/config/localiser.yaml"/>
   <arg name="follower_settings" default="$(find mvpc_testbed)/config/follower.yaml"/>
   <arg name="planner_settings" default="$(find mvpc_testbed)/config/planner.yaml"/>
+  <arg name="machines" default="$(find mvpc_testbed)/config/machines.yaml"/>
+  <arg name="camera_pc" default="localhost"/>
+  <arg name="camera_pc_user" default=""/>
+  <arg name="camera_pc_env_loader" default="$(find mvpc_testbed)/../../env.sh"/>
 
   <param name="scenario_file" value="$(arg scenario)"/>
+  <machine name="camera_pc" address="$(arg camera_pc)" user="$(arg camera_pc_user)"
+           env-loader="$(arg camera_pc_env_loader)"/>
 
   <include file="$(find mvpc_testbed)/launch/camera.launch">
     <arg name="name" value="$(arg camera)"/>
     <arg name="device" value="$(arg device)"/>
+    <arg name="machine" value="camera_pc"/>
   </include>
 
-  <node pkg="mvpc_testbed" type="localiser_node" name="localiser" required="true" output="screen">
+  <node pkg="mvpc_testbed" type="localiser_node" name="localiser" required="true" output="screen"
+        machine="camera_pc">
     <param name="settings_file" value="$(arg localiser_settings)"/>
     <param name="cameras_file" value="$(arg cameras)"/>
     <param name="reference_tags_file" value="$(find mvpc_testbed)/calibration/arena_tags.yaml"/>
@@ -43,6 +55,7 @@
     <param name="follower_settings" value="$(arg follower_settings)"/>
     <param name="planner_settings" value="$(arg planner_settings)"/>
     <param name="mode" value="$(arg mode)"/>
+    <param name="machines_file" value="$(arg machines)"/>
   </node>
 
   <arg name="bag_dir" default="$(env HOME)/.ros"/>
