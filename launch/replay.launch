@@ -19,12 +19,17 @@
   <arg name="record" default="false"/>
   <arg name="bag_dir" default="$(env HOME)/.ros"/>
   <arg name="prefix" default="mvpc_replay"/>
+  <!-- Topics to play (default: all). A whole run's recording also holds the poses made
+       live: play only the cameras' topics so the new poses are not mixed with them, e.g.
+       topics:="/overhead/image_raw /overhead/camera_info". -->
+  <arg name="topics" default=""/>
+  <arg name="topics_option" value="$(eval '--topics ' + topics if topics else '')"/>
 
   <param name="scenario_file" value="$(arg scenario)"/>
   <param name="use_sim_time" value="$(eval bag != '')"/>
 
   <node if="$(eval bag != '')" pkg="rosbag" type="play" name="play" required="true"
-        args="--clock -d $(arg play_delay) -r $(arg play_rate) $(arg bag)"/>
+        args="--clock -d $(arg play_delay) -r $(arg play_rate) $(arg bag) $(arg topics_option)"/>
   <node if="$(eval video != '')" pkg="mvpc_testbed" type="camera_node" name="camera"
         required="true" output="screen">
     <param name="camera_name" value="$(arg camera)"/>
