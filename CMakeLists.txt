@@ -8,7 +8,9 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 # `cmake --install` goes to the build folder's install/ (catkin_make's install space), not
-# /usr/local, unless a prefix is given: test_install_space installs there and runs from it.
+# /usr/local, unless a prefix is given: test_install_space installs there, runs from it and
+# removes it. (An install space inside the source tree makes `roslaunch mvpc_testbed X`
+# find every launch file twice: install elsewhere for use.)
 if(CMAKE_INSTALL_PREFIX_INITIALIZED_TO_DEFAULT)
   set(CMAKE_INSTALL_PREFIX ${CMAKE_BINARY_DIR}/install CACHE PATH "Install space" FORCE)
 endif()

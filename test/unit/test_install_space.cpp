@@ -1,7 +1,8 @@
 // The install space: `cmake --install` of this build into its install/ folder, then, in an
 // environment that has only that install space sourced (no devel space, no build paths),
 // rospack finds the installed package and `rosrun mvpc_testbed plan_scenario` plans an
-// installed scenario as the devel-space tool does.
+// installed scenario as the devel-space tool does. The install space is removed at the
+// end: inside the source tree, roslaunch would find every launch file twice.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -60,6 +61,7 @@ class InstallSpace : public ::testing::Test {
   static void SetUpTestSuite() {
     installed_ = run("cmake --install " + kBinary.string(), false);
   }
+  static void TearDownTestSuite() { fs::remove_all(kPrefix); }
   static Shell installed_;
 };
 Shell InstallSpace::installed_;
