@@ -16,6 +16,7 @@
 #include <std_msgs/Time.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -174,10 +175,11 @@ BagContents readBag(const std::string& file, const fs::path& scratch) {
   return bag_contents;
 }
 
-// The parts of one recording (rosbag record --split), given in any order, read as one:
-// in time order, /scenario and /run_epoch from the first part that has them (each part
-// repeats them: record --repeat-latched). Parts are ordered by their last message: the
-// repeated latched messages keep their first recording's time, so every part starts early.
+// The parts of one recording (rosbag record --split), given in any order, read as one, in
+// the order of their last messages. record --repeat-latched starts every part with the
+// first message it ever recorded on each latched topic, stamped with the part's start:
+// /scenario and /run_epoch (taken from the first part that has them) and each robot's
+// first plan, which is dropped as a repeat (same step and stamp as a plan already read).
 // Parts of different runs are refused.
 BagContents readRecording(const std::vector<std::string>& files, const fs::path& scratch) {
   std::vector<std::pair<std::string, BagContents>> parts;
@@ -214,7 +216,12 @@ BagContents readRecording(const std::vector<std::string>& files, const fs::path&
     }
     for (const auto& [id, robot] : part.recording.robots) {
       eval::RobotRecording& into = run.recording.robots[id];
-      into.plans.insert(into.plans.end(), robot.plans.begin(), robot.plans.end());
+      for (const eval::TimedPlan& plan : robot.plans) {
+        const bool repeat = std::any_of(into.plans.begin(), into.plans.end(), [&plan](const eval::TimedPlan& p) {
+          return p.plan.step == plan.plan.step && p.effective == plan.effective;
+        });
+        if (!repeat) into.plans.push_back(plan);
+      }
       into.pose.insert(into.pose.end(), robot.pose.begin(), robot.pose.end());
       into.ground_truth.insert(into.ground_truth.end(), robot.ground_truth.begin(),
                                robot.ground_truth.end());

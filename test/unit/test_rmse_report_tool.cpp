@@ -74,8 +74,9 @@ struct SyntheticRun {
   void write(const std::string& file, uint32_t chunk_bytes) { writeParts({file}, chunk_bytes); }
 
   // The run split into equal spans of time, one bag each, as rosbag record --split
-  // --repeat-latched writes it: every part starts with /scenario and /run_epoch at the
-  // time they were first recorded.
+  // --repeat-latched writes it: every part after the first starts, at its own start time,
+  // with the first message recorded on each latched topic (/scenario, /run_epoch and each
+  // robot's step-0 plan).
   void writeParts(const std::vector<std::string>& files, uint32_t chunk_bytes) {
     const ros::Time start(kEpoch - 1.0);
     std_msgs::String text;
@@ -98,8 +99,13 @@ struct SyntheticRun {
         bag.close();
         bag.open(files[part], rosbag::bagmode::Write);
         bag.setChunkThreshold(chunk_bytes);
-        bag.write("/scenario", start, text);
-        bag.write("/run_epoch", start, epoch);
+        const ros::Time part_start = part == 0 ? start : ros::Time(kEpoch + t);
+        bag.write("/scenario", part_start, text);
+        bag.write("/run_epoch", part_start, epoch);
+        for (int id : {1, 2})
+          if (part > 0)
+            bag.write("/robot_" + std::to_string(id) + "/plan", part_start,
+                      mvpc::ros_adapters::toMsg(plan(id, 0), ros::Time(kEpoch)));
       }
       const ros::Time stamp(kEpoch + t);
       for (int id : {1, 2}) {
@@ -300,7 +306,8 @@ TEST_F(RmseReportTool, SplitRecordingIsReportedAsOneRun) {
   EXPECT_NEAR(jsonValue(json, "along_rmse", 2), 0.02, 1e-6);
   EXPECT_EQ(jsonValue(json, "samples", 1), 601);
   EXPECT_EQ(jsonValue(json, "samples", 2), 601);
-  EXPECT_EQ(jsonValue(json, "plans", -1), 42);
+  EXPECT_EQ(jsonValue(json, "plans", -1), 42);  // the repeated step-0 plans are not counted
+  EXPECT_EQ(jsonValue(json, "late_plans", -1), 0);
   EXPECT_EQ(jsonValue(json, "fallbacks", -1), 1);
   EXPECT_NEAR(jsonValue(json, "min_pair_distance"), 1.424214, 1e-5);
   EXPECT_NEAR(jsonValue(json, "actual_from"), 0.0, 1e-9);
