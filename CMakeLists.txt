@@ -17,7 +17,7 @@ endif()
 # ROS is used by the nodes in src/ros only; the core libraries never include it.
 find_package(catkin REQUIRED COMPONENTS
   roscpp std_msgs geometry_msgs sensor_msgs rosgraph_msgs tf2 tf2_ros tf2_geometry_msgs
-  cv_bridge rosbag topic_tools message_generation)
+  cv_bridge rosbag topic_tools visualization_msgs message_generation)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -30,9 +30,9 @@ generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES mvpc_path mvpc_comm mvpc_scenario mvpc_planner mvpc_eval mvpc_sim mvpc_control
-    mvpc_localisation mvpc_sim_camera
+    mvpc_localisation mvpc_sim_camera mvpc_viz
   CATKIN_DEPENDS message_runtime roscpp std_msgs geometry_msgs sensor_msgs rosgraph_msgs
-    topic_tools
+    topic_tools visualization_msgs
 )
 
 # Sanitizers on the project's own targets (scripts/testbed sanitize and fuzz set it), e.g.
@@ -132,6 +132,12 @@ target_include_directories(mvpc_control PUBLIC include)
 target_link_libraries(mvpc_control PUBLIC mvpc_planner mvpc_scenario)
 mvpc_strict(mvpc_control)
 
+# --- viz module: what the rviz view shows (visualiser_node turns it into markers) ---
+add_library(mvpc_viz src/viz/scene.cpp)
+target_include_directories(mvpc_viz PUBLIC include)
+target_link_libraries(mvpc_viz PUBLIC mvpc_planner mvpc_scenario mvpc_localisation)
+mvpc_strict(mvpc_viz)
+
 # ---------------------------------------------------------------------------
 # ROS adapters: message conversions and node wrappers (src/ros). Nodes are thin.
 # Targets from here on see the ROS headers (and the generated messages); the core above
@@ -148,6 +154,11 @@ mvpc_strict(mvpc_ros)
 add_library(mvpc_ros_camera src/ros/camera_conversions.cpp)
 target_link_libraries(mvpc_ros_camera PUBLIC mvpc_ros mvpc_localisation)
 mvpc_strict(mvpc_ros_camera)
+
+# The viz core's primitives -> rviz markers (the visualiser's node).
+add_library(mvpc_ros_viz src/ros/marker_conversions.cpp)
+target_link_libraries(mvpc_ros_viz PUBLIC mvpc_ros mvpc_viz)
+mvpc_strict(mvpc_ros_viz)
 
 function(mvpc_node name)
   add_executable(${name} src/ros/${name}.cpp)
@@ -168,6 +179,7 @@ mvpc_node(camera_node mvpc_ros_camera)
 mvpc_node(localiser_node mvpc_ros_camera)
 mvpc_node(safety_monitor_node)
 mvpc_node(link_relay_node mvpc_sim)
+mvpc_node(visualiser_node mvpc_ros_viz)
 
 # ---------------------------------------------------------------------------
 # Command-line tools (no roscore needed).
@@ -205,7 +217,7 @@ install(TARGETS bench_planner bench_follower bench_localiser
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(TARGETS mvpc_path mvpc_comm mvpc_scenario mvpc_planner mvpc_eval mvpc_control mvpc_sim
-  mvpc_localisation mvpc_sim_camera mvpc_ros mvpc_ros_camera
+  mvpc_localisation mvpc_sim_camera mvpc_viz mvpc_ros mvpc_ros_camera mvpc_ros_viz
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/mvpc_testbed/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
@@ -271,9 +283,11 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_localise_frames_tool localise_frames)  # runs the tool itself
   mvpc_unit_test(test_tag_detector mvpc_localisation PkgConfig::APRILTAG)
   mvpc_unit_test(test_ros_conversions mvpc_ros)
+  mvpc_unit_test(test_marker_conversions mvpc_ros_viz)
   mvpc_unit_test(test_trajectory_follower mvpc_control mvpc_sim)
   mvpc_unit_test(test_fleet_simulator mvpc_sim)
   mvpc_unit_test(test_link_fault mvpc_sim)
+  mvpc_unit_test(test_viz_scene mvpc_viz)
   # --- report tests ---
   mvpc_unit_test(test_run_report mvpc_eval)
   mvpc_unit_test(test_rmse_report_tool mvpc_ros mvpc_eval)
@@ -288,33 +302,33 @@ if(CATKIN_ENABLE_TESTING)
   # Every launch file parses and names nodes that exist (roslaunch-check).
   find_package(roslaunch REQUIRED)
   set(MVPC_EXAMPLE_SCENARIO ${PROJECT_SOURCE_DIR}/config/scenarios/five_robots.yaml)
-  foreach(launch sim demo record replay camera)
+  foreach(launch sim demo record replay camera visualiser)
     roslaunch_add_file_check(launch/${launch}.launch)
   endforeach()
   roslaunch_add_file_check(launch/planner.launch scenario:=${MVPC_EXAMPLE_SCENARIO})
   roslaunch_add_file_check(launch/testbed.launch scenario:=${MVPC_EXAMPLE_SCENARIO})
   roslaunch_add_file_check(launch/follower.launch robot_id:=1)
 
-  # rostest: the closed loop in simulation
   find_package(rostest REQUIRED)
-  catkin_add_executable_with_gtest(sim_run_check test/integration/sim_run_check.cpp
-    EXCLUDE_FROM_ALL)
-  target_link_libraries(sim_run_check mvpc_ros mvpc_eval)
-  mvpc_strict(sim_run_check)
-  set_target_properties(sim_run_check PROPERTIES
-    RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
-  add_dependencies(tests sim_run_check)
+  # A rostest's checker (test/integration/NAME.cpp, a gtest that rostest runs), linked with
+  # the libraries named: built by `tests`, not by default, into the devel space's bin.
+  function(mvpc_rostest_checker name)
+    catkin_add_executable_with_gtest(${name} test/integration/${name}.cpp EXCLUDE_FROM_ALL)
+    target_link_libraries(${name} ${ARGN})
+    mvpc_strict(${name})
+    set_target_properties(${name} PROPERTIES
+      RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+    add_dependencies(tests ${name})
+  endfunction()
+
+  # rostest: the closed loop in simulation
+  mvpc_rostest_checker(sim_run_check mvpc_ros mvpc_eval)
   add_rostest(test/integration/sim_five_robots.test DEPENDENCIES sim_run_check)
   add_rostest(test/integration/sim_five_robots_distributed.test DEPENDENCIES sim_run_check)
   add_rostest(test/integration/sim_five_robots_localiser.test DEPENDENCIES sim_run_check)
 
   # rostests: the emergency stop and injected faults.
-  catkin_add_executable_with_gtest(fault_check test/integration/fault_check.cpp EXCLUDE_FROM_ALL)
-  target_link_libraries(fault_check mvpc_ros)
-  mvpc_strict(fault_check)
-  set_target_properties(fault_check PROPERTIES
-    RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
-  add_dependencies(tests fault_check)
+  mvpc_rostest_checker(fault_check mvpc_ros)
   add_rostest(test/integration/estop.test DEPENDENCIES fault_check)
   add_rostest(test/integration/fault_tag_hidden.test DEPENDENCIES fault_check)
   add_rostest(test/integration/fault_blocked.test DEPENDENCIES fault_check)
@@ -322,14 +336,14 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/integration/fault_planner_killed.test DEPENDENCIES fault_check)
   add_rostest(test/integration/fault_links_degraded.test DEPENDENCIES fault_check link_relay_node)
 
+  # rostest: the rviz markers against the simulator's truth and the plans.
+  mvpc_rostest_checker(visualiser_check mvpc_ros mvpc_localisation)
+  add_dependencies(tests visualiser_node)
+  add_rostest(test/integration/visualiser.test DEPENDENCIES visualiser_check visualiser_node)
+
   # rostest: a recorded run reported on by rmse_report.
-  catkin_add_executable_with_gtest(record_report_check test/integration/record_report_check.cpp
-    EXCLUDE_FROM_ALL)
-  target_link_libraries(record_report_check mvpc_ros)
-  mvpc_strict(record_report_check)
-  set_target_properties(record_report_check PROPERTIES
-    RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
-  add_dependencies(tests record_report_check rmse_report)
+  mvpc_rostest_checker(record_report_check mvpc_ros)
+  add_dependencies(tests rmse_report)
   add_rostest(test/integration/record_report.test DEPENDENCIES record_report_check rmse_report)
 
   # rostest: replay of recorded (rendered) footage; the bag is made at build time.
@@ -343,13 +357,8 @@ if(CATKIN_ENABLE_TESTING)
       ${PROJECT_SOURCE_DIR}/config/sim_cameras.yaml
     COMMENT "Rendering the replay test's bag")
   add_custom_target(replay_test_bag DEPENDS ${MVPC_REPLAY_BAG})
-  catkin_add_executable_with_gtest(replay_check test/integration/replay_check.cpp
-    EXCLUDE_FROM_ALL)
-  target_link_libraries(replay_check mvpc_ros)
-  mvpc_strict(replay_check)
-  set_target_properties(replay_check PROPERTIES
-    RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
-  add_dependencies(tests replay_check replay_test_bag localise_frames)
+  mvpc_rostest_checker(replay_check mvpc_ros)
+  add_dependencies(tests replay_test_bag localise_frames)
   add_rostest(test/integration/replay_bag.test ARGS bag:=${MVPC_REPLAY_BAG}
     DEPENDENCIES replay_check replay_test_bag localise_frames)
 

@@ -26,8 +26,11 @@
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
   <depend>tf2_geometry_msgs</depend>
+  <depend>visualization_msgs</depend>
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>
+  <!-- launch/visualiser.launch rviz:=true (Debian's rviz: scripts/testbed's screenshot list) -->
+  <exec_depend>rviz</exec_depend>
 
   <!-- ROS-free core -->
   <depend>eigen</depend>

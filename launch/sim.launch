@@ -7,7 +7,9 @@
      sim_node renders the cameras of `cameras` -> localiser_node -> robot_<id>/pose.
      Fault injection (the fault_*.test rostests): planner_respawn:=true restarts a planner
      that dies (it resumes the run) instead of ending the launch; link_relays:=true routes
-     every plan and cmd_vel through link_relay_node, degraded on /sim/links_degraded. -->
+     every plan and cmd_vel through link_relay_node, degraded on /sim/links_degraded.
+     rviz:=true opens rviz on the run (launch/visualiser.launch); visualiser:=true only
+     publishes its markers, for an rviz elsewhere or a test. -->
 <launch>
   <arg name="scenario" default="$(find mvpc_testbed)/config/scenarios/five_robots.yaml"/>
   <arg name="mode" default="centralised"/>
@@ -21,6 +23,8 @@
   <arg name="localiser_settings" default="$(find mvpc_testbed)/config/localiser.yaml"/>
   <arg name="planner_respawn" default="false"/>
   <arg name="link_relays" default="false"/>
+  <arg name="rviz" default="false"/>
+  <arg name="visualiser" default="false"/>
 
   <param name="use_sim_time" value="true"/>
   <param name="scenario_file" value="$(arg scenario)"/>
@@ -57,6 +61,11 @@
     <param name="planner_auto_start" value="true"/>
     <param name="link_relays" value="$(arg link_relays)"/>
   </node>
+
+  <include if="$(eval visualiser or rviz)" file="$(find mvpc_testbed)/launch/visualiser.launch">
+    <arg name="cameras" value="$(arg cameras)"/>
+    <arg name="rviz" value="$(arg rviz)"/>
+  </include>
 
   <arg name="bag_dir" default="$(env HOME)/.ros"/>
   <arg name="record_images" default="false"/>

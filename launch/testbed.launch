@@ -2,7 +2,7 @@
      robot -> robot_<id>/cmd_vel, which each robot's driver subscribes to (geometry_msgs/Twist:
      linear.x m/s, angular.z rad/s; a driver should stop on its own when commands stop).
        roslaunch mvpc_testbed testbed.launch scenario:=FILE [cameras:=FILE] [device:=/dev/video0]
-                 [mode:=centralised|distributed] [record:=true]
+                 [mode:=centralised|distributed] [record:=true] [rviz:=true] [visualiser:=true]
      Calibrate first: camera intrinsics with Debian's camera_calibration, then
      calibrate_arena for the extrinsics (README). The planner arms once every robot is seen
      near its start and starts on `rostopic pub -1 /start std_msgs/Empty`. More cameras:
@@ -17,6 +17,8 @@
   <arg name="localiser_settings" default="$(find mvpc_testbed)/config/localiser.yaml"/>
   <arg name="follower_settings" default="$(find mvpc_testbed)/config/follower.yaml"/>
   <arg name="planner_settings" default="$(find mvpc_testbed)/config/planner.yaml"/>
+  <arg name="rviz" default="false"/>
+  <arg name="visualiser" default="false"/>
 
   <param name="scenario_file" value="$(arg scenario)"/>
 
@@ -44,6 +46,11 @@
     <param name="planner_settings" value="$(arg planner_settings)"/>
     <param name="mode" value="$(arg mode)"/>
   </node>
+
+  <include if="$(eval visualiser or rviz)" file="$(find mvpc_testbed)/launch/visualiser.launch">
+    <arg name="cameras" value="$(arg cameras)"/>
+    <arg name="rviz" value="$(arg rviz)"/>
+  </include>
 
   <arg name="bag_dir" default="$(env HOME)/.ros"/>
   <arg name="record_images" default="false"/>

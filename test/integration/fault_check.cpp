@@ -36,6 +36,7 @@
 #include "mvpc_testbed/RobotPlan.h"
 #include "node_params.h"
 #include "run_monitor.h"
+#include "spin_until.h"
 
 using namespace mvpc;
 
@@ -45,18 +46,6 @@ struct Command {
   double t = 0.0;  // sim s it was received
   double v = 0.0, w = 0.0;
 };
-
-// Spins until `done` or `wall_limit` s of wall time; false on the time limit.
-template <typename Done>
-bool spinUntil(const Done& done, double wall_limit) {
-  const ros::WallTime start = ros::WallTime::now();
-  while (ros::ok() && !done()) {
-    ros::spinOnce();
-    ros::WallDuration(0.002).sleep();
-    if ((ros::WallTime::now() - start).toSec() > wall_limit) return false;
-  }
-  return ros::ok();
-}
 
 // The process id of a running node, from its XML-RPC server (0: not found).
 int nodePid(const std::string& node) {
