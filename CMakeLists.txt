@@ -17,7 +17,7 @@ endif()
 # ROS is used by the nodes in src/ros only; the core libraries never include it.
 find_package(catkin REQUIRED COMPONENTS
   roscpp std_msgs geometry_msgs sensor_msgs rosgraph_msgs tf2 tf2_ros tf2_geometry_msgs
-  cv_bridge rosbag topic_tools message_generation)
+  cv_bridge rosbag topic_tools diagnostic_updater diagnostic_msgs message_generation)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -30,9 +30,9 @@ generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES mvpc_path mvpc_comm mvpc_scenario mvpc_planner mvpc_eval mvpc_sim mvpc_control
-    mvpc_localisation mvpc_sim_camera
+    mvpc_localisation mvpc_sim_camera mvpc_health
   CATKIN_DEPENDS message_runtime roscpp std_msgs geometry_msgs sensor_msgs rosgraph_msgs
-    topic_tools
+    topic_tools diagnostic_updater diagnostic_msgs
 )
 
 # Sanitizers on the project's own targets (scripts/testbed sanitize and fuzz set it), e.g.
@@ -98,6 +98,11 @@ target_include_directories(mvpc_eval PUBLIC include)
 target_link_libraries(mvpc_eval PUBLIC mvpc_scenario mvpc_planner)
 mvpc_strict(mvpc_eval)
 
+# --- health module: stamp checks and diagnostic levels of the live system ---
+add_library(mvpc_health src/health/level.cpp src/health/stamp_check.cpp)
+target_include_directories(mvpc_health PUBLIC include)
+mvpc_strict(mvpc_health)
+
 # --- sim module ---
 add_library(mvpc_sim src/sim/fleet_simulator.cpp)
 target_include_directories(mvpc_sim PUBLIC include)
@@ -138,9 +143,9 @@ mvpc_strict(mvpc_control)
 # does not.
 include_directories(${catkin_INCLUDE_DIRS})
 add_library(mvpc_ros src/ros/plan_conversions.cpp src/ros/pose_conversions.cpp
-  src/ros/node_params.cpp src/ros/run_monitor.cpp)
+  src/ros/node_params.cpp src/ros/run_monitor.cpp src/ros/node_diagnostics.cpp)
 target_include_directories(mvpc_ros PUBLIC include src/ros)
-target_link_libraries(mvpc_ros PUBLIC mvpc_planner mvpc_eval ${catkin_LIBRARIES})
+target_link_libraries(mvpc_ros PUBLIC mvpc_planner mvpc_eval mvpc_health ${catkin_LIBRARIES})
 add_dependencies(mvpc_ros ${PROJECT_NAME}_generate_messages_cpp)
 mvpc_strict(mvpc_ros)
 
@@ -205,7 +210,7 @@ install(TARGETS bench_planner bench_follower bench_localiser
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(TARGETS mvpc_path mvpc_comm mvpc_scenario mvpc_planner mvpc_eval mvpc_control mvpc_sim
-  mvpc_localisation mvpc_sim_camera mvpc_ros mvpc_ros_camera
+  mvpc_health mvpc_localisation mvpc_sim_camera mvpc_ros mvpc_ros_camera
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/mvpc_testbed/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
@@ -274,6 +279,8 @@ if(CATKIN_ENABLE_TESTING)
   mvpc_unit_test(test_trajectory_follower mvpc_control mvpc_sim)
   mvpc_unit_test(test_fleet_simulator mvpc_sim)
   mvpc_unit_test(test_link_fault mvpc_sim)
+  mvpc_unit_test(test_stamp_check mvpc_health)
+  mvpc_unit_test(test_health_levels mvpc_health)
   # --- report tests ---
   mvpc_unit_test(test_run_report mvpc_eval)
   mvpc_unit_test(test_rmse_report_tool mvpc_ros mvpc_eval)
@@ -288,7 +295,7 @@ if(CATKIN_ENABLE_TESTING)
   # Every launch file parses and names nodes that exist (roslaunch-check).
   find_package(roslaunch REQUIRED)
   set(MVPC_EXAMPLE_SCENARIO ${PROJECT_SOURCE_DIR}/config/scenarios/five_robots.yaml)
-  foreach(launch sim demo record replay camera)
+  foreach(launch sim demo record replay camera diagnostics)
     roslaunch_add_file_check(launch/${launch}.launch)
   endforeach()
   roslaunch_add_file_check(launch/planner.launch scenario:=${MVPC_EXAMPLE_SCENARIO})
@@ -321,6 +328,16 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/integration/fault_camera_dropped.test DEPENDENCIES fault_check)
   add_rostest(test/integration/fault_planner_killed.test DEPENDENCIES fault_check)
   add_rostest(test/integration/fault_links_degraded.test DEPENDENCIES fault_check link_relay_node)
+
+  # rostest: the diagnostics aggregated from every node, and the stamp checks.
+  catkin_add_executable_with_gtest(diagnostics_check test/integration/diagnostics_check.cpp
+    EXCLUDE_FROM_ALL)
+  target_link_libraries(diagnostics_check mvpc_ros)
+  mvpc_strict(diagnostics_check)
+  set_target_properties(diagnostics_check PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+  add_dependencies(tests diagnostics_check)
+  add_rostest(test/integration/diagnostics.test DEPENDENCIES diagnostics_check)
 
   # rostest: a recorded run reported on by rmse_report.
   catkin_add_executable_with_gtest(record_report_check test/integration/record_report_check.cpp

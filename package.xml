@@ -26,6 +26,10 @@
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
   <depend>tf2_geometry_msgs</depend>
+  <!-- Diagnostics: every node's status on /diagnostics, aggregated by the launch files -->
+  <depend>diagnostic_updater</depend>
+  <depend>diagnostic_msgs</depend>
+  <exec_depend>diagnostic_aggregator</exec_depend>
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>
 

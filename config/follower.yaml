@@ -25,3 +25,17 @@ limit_margin: 1.2     # v_max, w_max = limit_margin x the robot's s_max, omega_m
 # w_max: 1.5          # rad/s (>= the robot's omega_max)
 goal_tolerance: 0.02  # m, reference at rest at the path end and robot this close: stop
 projection_window: 0.3  # m, pose projected near the last projection (path crossings)
+
+# Diagnostics (README "Diagnostics"). Poses are checked on arrival against this node's
+# clock: older than latency_budget is WARN (the pose is still used: pose_timeout decides),
+# more than future_tolerance ahead is WARN and the pose is dropped (it would never go
+# stale). Both are the symptom of testbed PCs whose clocks are not synchronised.
+latency_budget: 0.2     # s, below pose_timeout so the warning comes before the stop
+future_tolerance: 0.25  # s: in simulation a node's clock (the last /clock it handled)
+                        # lags by up to 0.21 s on a loaded machine; with synchronised
+                        # PCs (offsets < 10 ms) 0.05 catches a skew sooner
+# Peak tracking errors over each diagnostic period (1 s): above *_warn WARN, above *_error ERROR.
+tracking_warn: 0.05     # m, along- or cross-track
+tracking_error: 0.15    # m
+heading_warn: 0.3       # rad
+heading_error: 0.6      # rad

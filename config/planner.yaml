@@ -8,3 +8,10 @@ plan_lifetime: 2.5       # x dt: a plan expires (its follower stops) this long a
                          # takes effect: two rounds may be missed, not three
 robot_time_budget: 0.25  # s: all NLPs of one robot in one round
 max_cpu_time: 0.1        # s: one Ipopt solve
+# Diagnostics (README "Diagnostics"):
+round_warn: 0.8          # x dt: a longer round is WARN (longer than dt: ERROR, plans late)
+fallback_warn_rounds: 2  # a robot on its shifted plan (4.18) more rounds in a row: WARN
+latency_budget: 0.2      # s: a pose older on arrival, or last seen longer ago, is WARN
+                         # (older than pose_timeout: ERROR, the robot is frozen)
+future_tolerance: 0.25   # s: a pose stamped further ahead of this clock is WARN and
+                         # dropped (clocks not synchronised?); see follower.yaml

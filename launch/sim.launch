@@ -1,6 +1,7 @@
 <!-- The whole loop on simulated truth, for any scenario file:
        roslaunch mvpc_testbed sim.launch scenario:=/path/to/scenario.yaml
                  mode:=centralised|distributed rate:=1.0 record:=false localiser:=false
+                 diagnostics:=true
      sim_node (robots, /clock) -> pose -> planner_node(s) -> plan -> follower_node per
      robot -> cmd_vel -> sim_node. The run starts as soon as every robot is at its start.
      localiser:=true closes the loop through the cameras instead of the simulator's truth:
@@ -57,6 +58,12 @@
     <param name="planner_auto_start" value="true"/>
     <param name="link_relays" value="$(arg link_relays)"/>
   </node>
+
+  <!-- Every node's /diagnostics, grouped on /diagnostics_agg. -->
+  <arg name="diagnostics" default="true"/>
+  <include if="$(arg diagnostics)" file="$(find mvpc_testbed)/launch/diagnostics.launch">
+    <arg name="localisation" value="$(arg localiser)"/>
+  </include>
 
   <arg name="bag_dir" default="$(env HOME)/.ros"/>
   <arg name="record_images" default="false"/>

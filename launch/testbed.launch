@@ -2,7 +2,7 @@
      robot -> robot_<id>/cmd_vel, which each robot's driver subscribes to (geometry_msgs/Twist:
      linear.x m/s, angular.z rad/s; a driver should stop on its own when commands stop).
        roslaunch mvpc_testbed testbed.launch scenario:=FILE [cameras:=FILE] [device:=/dev/video0]
-                 [mode:=centralised|distributed] [record:=true]
+                 [mode:=centralised|distributed] [record:=true] [diagnostics:=true]
      Calibrate first: camera intrinsics with Debian's camera_calibration, then
      calibrate_arena for the extrinsics (README). The planner arms once every robot is seen
      near its start and starts on `rostopic pub -1 /start std_msgs/Empty`. More cameras:
@@ -44,6 +44,10 @@
     <param name="planner_settings" value="$(arg planner_settings)"/>
     <param name="mode" value="$(arg mode)"/>
   </node>
+
+  <!-- Every node's /diagnostics, grouped on /diagnostics_agg. -->
+  <arg name="diagnostics" default="true"/>
+  <include if="$(arg diagnostics)" file="$(find mvpc_testbed)/launch/diagnostics.launch"/>
 
   <arg name="bag_dir" default="$(env HOME)/.ros"/>
   <arg name="record_images" default="false"/>

@@ -7,16 +7,22 @@
 //
 // A video file plays at its recorded frame rate. Frames are stamped when grabbed (ROS
 // time, so sim time works); a bag of image topics replays with `rosbag play --clock`.
+// Diagnostics: "camera <name> frames", the published frame rate against
+// the expected one (fps, else the device's or the file's): below 90 % WARN, none ERROR.
 #include <cv_bridge/cv_bridge.h>
+#include <diagnostic_updater/update_functions.h>
 #include <ros/ros.h>
 
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
 #include <atomic>
+#include <limits>
+#include <memory>
 #include <thread>
 
 #include "camera_conversions.h"
+#include "node_diagnostics.h"
 #include "node_params.h"
 
 namespace mvpc::ros_adapters {
@@ -62,8 +68,13 @@ CameraNodeSettings loadSettings(const ros::NodeHandle& pnh) {
 class CameraNode {
  public:
   CameraNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
-      : settings_(loadSettings(pnh)), intrinsics_(localisation::loadIntrinsics(settings_.intrinsics)) {
+      : settings_(loadSettings(pnh)), intrinsics_(localisation::loadIntrinsics(settings_.intrinsics)),
+        diagnostics_(nh) {
     open();
+    frame_rate_ = std::make_unique<diagnostic_updater::FrequencyStatus>(
+        diagnostic_updater::FrequencyStatusParam(&min_fps_, &max_fps_, kRateTolerance),
+        "camera " + settings_.camera_name + " frames");
+    diagnostics_.updater().add(*frame_rate_);
     const std::string ns = "/" + settings_.camera_name + "/";
     image_pub_ = nh.advertise<sensor_msgs::Image>(ns + "image_raw", 2);
     info_pub_ = nh.advertise<sensor_msgs::CameraInfo>(ns + "camera_info", 2);
@@ -81,6 +92,7 @@ class CameraNode {
       if (!capture_.open(s.video_file))
         throw ParameterError("video_file " + s.video_file + ": cannot be opened");
       period_ = 1.0 / std::max(1.0, capture_.get(cv::CAP_PROP_FPS));
+      min_fps_ = 1.0 / period_;
     } else {
       const bool index = s.device.find_first_not_of("0123456789") == std::string::npos;
       const bool opened = index ? capture_.open(std::stoi(s.device), cv::CAP_V4L2)
@@ -89,6 +101,8 @@ class CameraNode {
       if (s.width > 0) capture_.set(cv::CAP_PROP_FRAME_WIDTH, s.width);
       if (s.height > 0) capture_.set(cv::CAP_PROP_FRAME_HEIGHT, s.height);
       if (s.fps > 0) capture_.set(cv::CAP_PROP_FPS, s.fps);
+      // 0 when neither the settings nor the device know the rate: only "no frames" counts.
+      min_fps_ = s.fps > 0 ? s.fps : std::max(0.0, capture_.get(cv::CAP_PROP_FPS));
     }
     ROS_INFO("camera_node: %s from %s, %.0fx%.0f at %.1f fps, intrinsics %s",
              settings_.camera_name.c_str(),
@@ -131,6 +145,7 @@ class CameraNode {
       header.frame_id = settings_.camera_name + "_optical";
       image_pub_.publish(cv_bridge::CvImage(header, settings_.encoding, frame).toImageMsg());
       info_pub_.publish(toCameraInfo(intrinsics_, header.stamp));
+      frame_rate_->tick();
       if (!settings_.video_file.empty()) {  // a file plays at its recorded rate
         next += ros::WallDuration(period_);
         const ros::WallTime now = ros::WallTime::now();
@@ -139,8 +154,13 @@ class CameraNode {
     }
   }
 
+  static constexpr double kRateTolerance = 0.1;  // below 90 % of the rate: WARN
   CameraNodeSettings settings_;
   localisation::CameraIntrinsics intrinsics_;
+  NodeDiagnostics diagnostics_;
+  double min_fps_ = 0.0;  // Hz, the expected frame rate; FrequencyStatus points at it
+  double max_fps_ = std::numeric_limits<double>::infinity();  // faster is fine
+  std::unique_ptr<diagnostic_updater::FrequencyStatus> frame_rate_;  // published frames
   cv::VideoCapture capture_;
   double period_ = 0.0;
   ros::Publisher image_pub_, info_pub_;

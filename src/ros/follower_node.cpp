@@ -18,6 +18,7 @@
 #include <std_msgs/Bool.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <memory>
 #include <string>
@@ -25,6 +26,8 @@
 
 #include "mvpc_testbed/RobotPlan.h"
 #include "mvpc_testbed/control/trajectory_follower.h"
+#include "mvpc_testbed/health/level.h"
+#include "node_diagnostics.h"
 #include "node_params.h"
 #include "plan_conversions.h"
 #include "pose_conversions.h"
@@ -38,7 +41,9 @@ constexpr double kWarnPeriod = 2.0;  // s between repeats of one warning
 const std::vector<std::string> kKnownParams = {
     "robot_id", "scenario_file", "rate", "pose_timeout", "along/kp", "along/ki", "along/kd",
     "along/integral_max", "cross/kp", "cross/ki", "cross/integral_max", "heading/kp",
-    "limit_margin", "v_max", "w_max", "goal_tolerance", "projection_window"};
+    "limit_margin", "v_max", "w_max", "goal_tolerance", "projection_window",
+    "latency_budget", "future_tolerance", "tracking_warn", "tracking_error", "heading_warn",
+    "heading_error"};
 
 void refuseUnknownParams(const ros::NodeHandle& private_nh) {
   std::vector<std::string> names;
@@ -50,7 +55,9 @@ void refuseUnknownParams(const ros::NodeHandle& private_nh) {
     if (std::find(kKnownParams.begin(), kKnownParams.end(), relative) == kKnownParams.end())
       throw ParameterError("parameter " + name + " is not a follower setting (known: rate, " +
                            "pose_timeout, along/*, cross/*, heading/kp, limit_margin, v_max, " +
-                           "w_max, goal_tolerance, projection_window)");
+                           "w_max, goal_tolerance, projection_window, latency_budget, " +
+                           "future_tolerance, tracking_warn, tracking_error, heading_warn, " +
+                           "heading_error)");
   }
 }
 
@@ -93,13 +100,38 @@ control::FollowerSettings loadFollowerSettings(const ros::NodeHandle& nh,
   return s;
 }
 
+// The diagnostics' thresholds (config/follower.yaml): peak tracking errors over a
+// diagnostic period above *_warn are WARN, above *_error ERROR; the poses' stamp check.
+struct FollowerDiagnosticsSettings {
+  double tracking_warn = 0.05;   // m, along- or cross-track
+  double tracking_error = 0.15;  // m
+  double heading_warn = 0.3;     // rad
+  double heading_error = 0.6;    // rad
+  health::StampCheckSettings pose_stamps;  // latency_budget 0.2 s, future_tolerance 0.25 s
+};
+
+// Read with the follower's settings (refuseUnknownParams has checked the names). Throws
+// ParameterError.
+FollowerDiagnosticsSettings loadFollowerDiagnosticsSettings(const ros::NodeHandle& nh) {
+  FollowerDiagnosticsSettings d;
+  d.tracking_warn = loadBoundedParam(nh, "tracking_warn", d.tracking_warn, 1e-3, 10.0);
+  d.tracking_error = loadBoundedParam(nh, "tracking_error", d.tracking_error, d.tracking_warn, 10.0);
+  d.heading_warn = loadBoundedParam(nh, "heading_warn", d.heading_warn, 1e-3, M_PI);
+  d.heading_error = loadBoundedParam(nh, "heading_error", d.heading_error, d.heading_warn, M_PI);
+  d.pose_stamps = loadStampCheckSettings(nh, d.pose_stamps);
+  return d;
+}
+
 class FollowerNode {
  public:
   FollowerNode(ros::NodeHandle& nh, const ros::NodeHandle& private_nh,
                const scenario::Scenario& scenario, int robot_id)
       : robot_id_(robot_id),
         follower_(scenario.robot(robot_id),
-                  loadFollowerSettings(private_nh, scenario.robot(robot_id).limits)) {
+                  loadFollowerSettings(private_nh, scenario.robot(robot_id).limits)),
+        diagnostics_settings_(loadFollowerDiagnosticsSettings(private_nh)),
+        diagnostics_(nh),
+        pose_stamps_("pose", diagnostics_settings_.pose_stamps, FutureStamps::kDrop) {
     const std::string ns = "/robot_" + std::to_string(robot_id) + "/";
     const control::FollowerSettings& s = follower_.settings();
     cmd_pub_ = nh.advertise<geometry_msgs::Twist>(ns + "cmd_vel", 1);
@@ -112,6 +144,7 @@ class FollowerNode {
     estop_sub_ = nh.subscribe("/estop", 1, &FollowerNode::onEstop, this,
                               ros::TransportHints().tcpNoDelay());
     timer_ = nh.createTimer(ros::Duration(1.0 / s.rate), &FollowerNode::onTimer, this);
+    setUpDiagnostics();
     ROS_INFO("follower robot %d: %s at %.0f Hz, pose timeout %.3f s, v_max %.3f m/s, "
              "w_max %.3f rad/s",
              robot_id, (ns + "{pose,plan} -> cmd_vel, reference").c_str(), s.rate,
@@ -120,6 +153,7 @@ class FollowerNode {
 
  private:
   void onPose(const geometry_msgs::PoseStamped& msg) {
+    if (!pose_stamps_.accept(msg.header.stamp)) return;
     PlanarPose pose;
     std::string error;
     if (!fromPoseMsg(msg, &pose, &error)) {
@@ -166,6 +200,62 @@ class FollowerNode {
     cmd_pub_.publish(cmd);
     if (out.has_reference) reference_pub_.publish(toPoseMsg(out.reference, now));
     warn(out.status);
+    status_ = out.status;
+    if (out.status == control::FollowerStatus::kTracking ||
+        out.status == control::FollowerStatus::kAtGoal) {
+      along_peak_.add(out.along_error);
+      cross_peak_.add(out.cross_error);
+      heading_peak_.add(out.heading_error);
+    }
+  }
+
+  // Statuses "tracking" (peak errors since the last report), "watchdog" (the latest
+  // tick's state: stopped by a watchdog is ERROR, the emergency stop WARN) and "pose
+  // stamps".
+  void setUpDiagnostics() {
+    diagnostic_updater::Updater& u = diagnostics_.updater();
+    u.add("tracking", [this](DiagnosticStatusWrapper& status) {
+      const FollowerDiagnosticsSettings& d = diagnostics_settings_;
+      const auto along = along_peak_.take(), cross = cross_peak_.take(),
+                 heading = heading_peak_.take();
+      if (!along) {
+        summarise(status, health::Level::kOk, "not tracking (see watchdog)");
+        return;
+      }
+      const health::Level level = health::worst(
+          health::worst(health::levelAbove(*along, d.tracking_warn, d.tracking_error),
+                        health::levelAbove(*cross, d.tracking_warn, d.tracking_error)),
+          health::levelAbove(*heading, d.heading_warn, d.heading_error));
+      summarisef(status, level, "peak errors: along %.3f m, cross %.3f m, heading %.3f rad",
+                 *along, *cross, *heading);
+      status.addf("along-track error peak (m)", "%.4f", *along);
+      status.addf("cross-track error peak (m)", "%.4f", *cross);
+      status.addf("heading error peak (rad)", "%.4f", *heading);
+      status.addf("warn above (m, rad)", "%.3f, %.3f", d.tracking_warn, d.heading_warn);
+      status.addf("error above (m, rad)", "%.3f, %.3f", d.tracking_error, d.heading_error);
+    });
+    u.add("watchdog", [this](DiagnosticStatusWrapper& status) {
+      using control::FollowerStatus;
+      const std::string state = control::toString(status_);
+      switch (status_) {
+        case FollowerStatus::kTracking:
+        case FollowerStatus::kAtGoal:
+        case FollowerStatus::kNoPlan:  // before the run starts
+          summarise(status, health::Level::kOk, state);
+          break;
+        case FollowerStatus::kEstop:
+          summarise(status, health::Level::kWarn, state + ": holding at zero");
+          break;
+        default:
+          summarise(status, health::Level::kError, "stopped: " + state);
+      }
+      status.add("state", state);
+      status.addf("pose timeout (s)", "%.3f", follower_.settings().pose_timeout);
+    });
+    u.add("pose stamps", [this](DiagnosticStatusWrapper& status) {
+      summarise(status, health::Level::kOk, "stamps ok");
+      pose_stamps_.report(status);
+    });
   }
 
   // One call site per status, so that one reason's throttle does not hide another's.
@@ -204,6 +294,11 @@ class FollowerNode {
 
   int robot_id_;
   control::TrajectoryFollower follower_;
+  const FollowerDiagnosticsSettings diagnostics_settings_;
+  NodeDiagnostics diagnostics_;
+  StampMonitor pose_stamps_;
+  control::FollowerStatus status_ = control::FollowerStatus::kNoPlan;  // of the latest tick
+  health::WindowPeak along_peak_, cross_peak_, heading_peak_;
   ros::Publisher cmd_pub_, reference_pub_;
   ros::Subscriber pose_sub_, plan_sub_, estop_sub_;
   ros::Timer timer_;

@@ -7,6 +7,8 @@
 //   ~links     list of [from, to] topic pairs (required)
 //   ~latency   s, default 0.15     ~jitter  s, default 0.05
 //   ~loss      [0, 0.9], default 0.2       ~seed  default 1
+// Diagnostics: "links" (WARN while degraded: a fault is injected; messages lost and in
+// flight per link).
 #include <ros/ros.h>
 #include <std_msgs/Bool.h>
 #include <topic_tools/shape_shifter.h>
@@ -17,6 +19,7 @@
 #include <vector>
 
 #include "mvpc_testbed/sim/link_fault.h"
+#include "node_diagnostics.h"
 #include "node_params.h"
 
 namespace mvpc::ros_adapters {
@@ -52,7 +55,7 @@ std::vector<LinkPair> loadLinks(const ros::NodeHandle& pnh) {
 
 class LinkRelayNode {
  public:
-  LinkRelayNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : nh_(nh) {
+  LinkRelayNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : nh_(nh), diagnostics_(nh) {
     sim::LinkFaultSettings fault;
     fault.latency = loadBoundedParam(pnh, "latency", 0.15, 0.0, 10.0);
     fault.jitter = loadBoundedParam(pnh, "jitter", 0.05, 0.0, 10.0);
@@ -85,6 +88,13 @@ class LinkRelayNode {
       for (auto& link : links_)
         for (const Message& msg : link->fault.deliver(now)) forward(link.get(), msg);
     });
+    diagnostics_.updater().add("links", [this](DiagnosticStatusWrapper& status) {
+      summarise(status, degraded_ ? health::Level::kWarn : health::Level::kOk,
+                degraded_ ? "degraded (fault injected)" : "passing every message at once");
+      for (const auto& link : links_)
+        status.addf(link->pair.from + " -> " + link->pair.to, "%ld lost, %zu in flight",
+                    link->lost, link->fault.inFlight());
+    });
     ROS_INFO("link_relay: %zu links; degraded on /sim/links_degraded: latency %.3f s, jitter "
              "%.3f s, loss %.2f", links_.size(), fault.latency, fault.jitter, fault.loss);
   }
@@ -116,6 +126,7 @@ class LinkRelayNode {
   }
 
   ros::NodeHandle nh_;
+  NodeDiagnostics diagnostics_;
   std::vector<std::unique_ptr<Link>> links_;
   ros::Subscriber switch_sub_;
   ros::Timer timer_;

@@ -9,8 +9,11 @@
 // reference) and settings_file (config/localiser.yaml: detector, tracking, fusion,
 // lost_after) — the files localise_frames reads too, so both run the same — and
 // queue_size (frames queued per camera; 1, the default, always takes the newest frame;
-// a replay that must drop no frame sets it large), and reference_tags_file (optional:
-// the arena's fixed tags, not warned of as unknown).
+// a replay that must drop no frame sets it large), reference_tags_file (optional:
+// the arena's fixed tags, not warned of as unknown), and latency_budget (0.2 s) and
+// future_tolerance (0.25 s), the frames' stamp check (README "Diagnostics"; the poses keep
+// the frame's stamp either way, and their consumers check it against their own clocks).
+#include <diagnostic_updater/update_functions.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <ros/ros.h>
 #include <tf2_ros/static_transform_broadcaster.h>
@@ -23,6 +26,7 @@
 #include "camera_conversions.h"
 #include "mvpc_testbed/localisation/localiser_config.h"
 #include "mvpc_testbed/localisation/robot_localiser.h"
+#include "node_diagnostics.h"
 #include "node_params.h"
 #include "pose_conversions.h"
 
@@ -45,6 +49,22 @@ std::set<int> referenceTagIds(const ros::NodeHandle& pnh) {
   return ids;
 }
 
+// One camera's status: frame rate (diagnostic_updater's FrequencyStatus against the rate
+// of the camera list, over its 5-report window), robots seen per frame, frame stamps.
+struct CameraHealth {
+  CameraHealth(const localisation::CameraConfig& camera,
+               const health::StampCheckSettings& stamp_settings)
+      : rate(camera.rate),
+        frequency(diagnostic_updater::FrequencyStatusParam(&rate, &rate, kRateTolerance),
+                  "frames"),
+        stamps("frames", stamp_settings, FutureStamps::kUse) {}
+  static constexpr double kRateTolerance = 0.1;  // below 90 % of the rate: WARN
+  double rate;  // Hz, what FrequencyStatus points at
+  diagnostic_updater::FrequencyStatus frequency;
+  StampMonitor stamps;
+  long frames = 0, sightings = 0;  // since the last report
+};
+
 class LocaliserNode {
  public:
   LocaliserNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
@@ -53,13 +73,16 @@ class LocaliserNode {
         config_(localisation::loadLocaliserConfig(requiredFile(pnh, "settings_file"))),
         queue_size_(static_cast<int>(loadBoundedParam(pnh, "queue_size", 1, 1, 100000))),
         reference_tags_(referenceTagIds(pnh)),
+        image_stamps_(loadStampCheckSettings(pnh, health::StampCheckSettings())),
         localiser_(scenario_, localisation::loadCameraModels(cameras_), config_.detector,
-                   config_.tracking, config_.fusion) {
+                   config_.tracking, config_.fusion),
+        diagnostics_(nh) {
     std::vector<geometry_msgs::TransformStamped> optical;
     for (size_t c = 0; c < cameras_.size(); ++c) {
       const localisation::CameraConfig& camera = cameras_[c];
       const std::string topic = "/" + camera.name + "/image_raw";
       if (camera.compressed) {
+        camera_health_.push_back(std::make_unique<CameraHealth>(camera, image_stamps_));
         image_subs_.push_back(nh.subscribe<sensor_msgs::CompressedImage>(
             topic + "/compressed", queue_size_,
             [this, c](const sensor_msgs::CompressedImageConstPtr& m) {
@@ -69,6 +92,7 @@ class LocaliserNode {
               else reject(c, error);
             }));
       } else {
+        camera_health_.push_back(std::make_unique<CameraHealth>(camera, image_stamps_));
         image_subs_.push_back(nh.subscribe<sensor_msgs::Image>(
             topic, queue_size_, [this, c](const sensor_msgs::ImageConstPtr& m) {
               cv::Mat grey;
@@ -99,6 +123,7 @@ class LocaliserNode {
           "/robot_" + std::to_string(r.id) + "/pose", 10);
       last_seen_[r.id] = ros::Time();
     }
+    setUpDiagnostics();
     lost_timer_ = nh.createWallTimer(ros::WallDuration(0.5), [this](const ros::WallTimerEvent&) {
       checkLost();
     });
@@ -115,6 +140,8 @@ class LocaliserNode {
 
   void onFrame(size_t c, const cv::Mat& grey, const ros::Time& stamp) {
     const localisation::CameraConfig& camera = cameras_[c];
+    CameraHealth& camera_health = *camera_health_[c];
+    camera_health.frequency.tick();
     const localisation::CameraIntrinsics& k = localiser_.cameras()[c].intrinsics();
     if (grey.cols != k.width || grey.rows != k.height) {
       reject(c, std::to_string(grey.cols) + "x" + std::to_string(grey.rows) +
@@ -133,9 +160,12 @@ class LocaliserNode {
                           camera.name.c_str(), gap, 1.0 / camera.rate);
     }
     last_frame_[c] = stamp;
+    camera_health.stamps.accept(stamp);
     localisation::FrameStats stats;
     const std::vector<localisation::LocalisedRobot> robots =
         localiser_.processFrame(static_cast<int>(c), grey, stamp.toSec(), &stats);
+    ++camera_health.frames;
+    camera_health.sightings += static_cast<long>(robots.size());
     for (int tag : stats.unknown) {
       if (reference_tags_.count(tag)) continue;  // the arena's fixed calibration tags
       ROS_WARN_THROTTLE(5.0, "localiser_node: camera %s: tag %d belongs to no robot of the scenario",
@@ -170,11 +200,51 @@ class LocaliserNode {
     }
   }
 
+  // Statuses "camera <name>" (CameraHealth; a camera that sees no robot tag in a whole
+  // period is WARN) and "robot <id> sightings" (WARN when last seen longer ago than the
+  // frames' latency budget, ERROR beyond lost_after or never seen).
+  void setUpDiagnostics() {
+    diagnostic_updater::Updater& u = diagnostics_.updater();
+    for (size_t c = 0; c < cameras_.size(); ++c) {
+      u.add("camera " + cameras_[c].name, [this, c](DiagnosticStatusWrapper& status) {
+        CameraHealth& camera = *camera_health_[c];
+        camera.frequency.run(status);
+        if (camera.frames > 0 && camera.sightings == 0)
+          mergeSummary(status, health::Level::kWarn,
+                       "no robot tag seen in " + std::to_string(camera.frames) + " frames");
+        status.add("frames localised in the period", camera.frames);
+        status.addf("robots seen per frame", "%.2f",
+                    camera.frames > 0 ? static_cast<double>(camera.sightings) / camera.frames
+                                      : 0.0);
+        camera.stamps.report(status);
+        camera.frames = camera.sightings = 0;
+      });
+    }
+    for (const auto& [robot_id, seen] : last_seen_) {
+      u.add("robot " + std::to_string(robot_id) + " sightings",
+            [this, id = robot_id](DiagnosticStatusWrapper& status) {
+        const ros::Time seen = last_seen_.at(id);
+        if (seen.isZero()) {
+          summarise(status, health::Level::kError, "not seen yet");
+          return;
+        }
+        const double age = (ros::Time::now() - seen).toSec();
+        const health::Level level =
+            health::levelAbove(age, image_stamps_.latency_budget, config_.lost_after);
+        summarisef(status, level, "last seen %.3f s ago%s", age,
+                   level == health::Level::kError ? ": lost" : "");
+        status.addf("last seen age (s)", "%.3f", age);
+        status.addf("lost after (s)", "%.3f", config_.lost_after);
+      });
+    }
+  }
+
   scenario::Scenario scenario_;
   std::vector<localisation::CameraConfig> cameras_;
   localisation::LocaliserConfig config_;
   int queue_size_;
   std::set<int> reference_tags_;  // fixed arena tags: seen, expected, not warned of
+  health::StampCheckSettings image_stamps_;
   localisation::RobotLocaliser localiser_;
   std::vector<ros::Subscriber> image_subs_;
   std::map<int, ros::Publisher> pose_pubs_;
@@ -183,6 +253,8 @@ class LocaliserNode {
   tf2_ros::TransformBroadcaster tf_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
   ros::WallTimer lost_timer_;
+  NodeDiagnostics diagnostics_;
+  std::vector<std::unique_ptr<CameraHealth>> camera_health_;  // per camera, as cameras_
 };
 
 }  // namespace

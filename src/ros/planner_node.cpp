@@ -28,12 +28,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 #include <sstream>
 
 #include "mvpc_testbed/eval/statistics.h"
 #include "mvpc_testbed/planner/live_state.h"
+#include "node_diagnostics.h"
 #include "node_params.h"
 #include "plan_conversions.h"
 #include "pose_conversions.h"
@@ -55,6 +57,14 @@ struct PlannerNodeSettings {
   double wait_budget = 0.6;       // x dt: distributed wait for earlier robots' plans
   double plan_lifetime = 2.5;     // x dt: a plan expires this long after it takes effect
   planner::PlannerOptions options;  // ~robot_time_budget, ~max_cpu_time
+  // Diagnostics: a round longer than round_warn x dt is WARN, longer than dt ERROR (its
+  // plans are late); a robot that kept its shifted plan (4.18) more than
+  // fallback_warn_rounds rounds in a row is WARN. Poses older than the stamp check's
+  // latency_budget on arrival, or last seen longer ago, are WARN; ahead of this clock by
+  // more than future_tolerance WARN and dropped.
+  double round_warn = 0.8;        // x dt
+  int fallback_warn_rounds = 2;
+  health::StampCheckSettings pose_stamps;  // latency_budget 0.2 s, future_tolerance 0.25 s
 };
 
 PlannerNodeSettings loadSettings(const ros::NodeHandle& pnh, const scenario::Scenario& sc) {
@@ -81,6 +91,14 @@ PlannerNodeSettings loadSettings(const ros::NodeHandle& pnh, const scenario::Sce
                                                  s.options.robot_time_budget, 1e-3, dt);
   s.options.max_cpu_time =
       loadBoundedParam(pnh, "max_cpu_time", s.options.max_cpu_time, 1e-3, dt);
+  s.round_warn = loadBoundedParam(pnh, "round_warn", s.round_warn, 0.01, 1.0);
+  s.fallback_warn_rounds = static_cast<int>(
+      loadBoundedParam(pnh, "fallback_warn_rounds", s.fallback_warn_rounds, 0, 1000));
+  s.pose_stamps = loadStampCheckSettings(pnh, s.pose_stamps);
+  if (s.pose_stamps.latency_budget > s.pose_timeout)
+    throw ParameterError("parameter " + pnh.resolveName("latency_budget") + " = " +
+                         std::to_string(s.pose_stamps.latency_budget) + " must not exceed " +
+                         pnh.resolveName("pose_timeout") + " = " + std::to_string(s.pose_timeout));
   return s;
 }
 
@@ -99,13 +117,16 @@ class PlannerNode {
   PlannerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
       : scenario_(loadScenarioParam(pnh)),
         settings_(loadSettings(pnh, scenario_)),
-        planner_(scenario_, settings_.options) {
+        planner_(scenario_, settings_.options),
+        diagnostics_(nh) {
     const std::vector<int> priority = scenario_.planner.order.random
                                           ? scenario_.robotIds()
                                           : scenario_.planner.order.ids;
     leader_ = !settings_.distributed || settings_.robot_id == priority.front();
     for (const scenario::Robot& r : scenario_.robots) {
       robots_.emplace(r.id, MeasuredRobot(r, settings_.projection_window));
+      pose_stamps_.emplace(r.id, StampMonitor("robot " + std::to_string(r.id) + " pose",
+                                              settings_.pose_stamps, FutureStamps::kDrop));
       const std::string ns = "/robot_" + std::to_string(r.id) + "/";
       pose_subs_.push_back(nh.subscribe<geometry_msgs::PoseStamped>(
           ns + "pose", 1, [this, id = r.id](const geometry_msgs::PoseStampedConstPtr& m) {
@@ -149,6 +170,7 @@ class PlannerNode {
       estop_ = m->data;
     });
     nh_ = nh;
+    setUpDiagnostics();
     ROS_INFO("planner_node: %s%s, scenario %s: %zu robots, dt %.3f s, H %d, n_conn %d, "
              "eta_d %.3f m; %s",
              settings_.distributed ? "distributed, robot " : "centralised",
@@ -164,6 +186,7 @@ class PlannerNode {
   ros::Time stepTime(long step) const { return epoch_ + ros::Duration(step * dt()); }
 
   void onPose(int id, const geometry_msgs::PoseStamped& msg) {
+    if (!pose_stamps_.at(id).accept(msg.header.stamp)) return;
     PlanarPose pose;
     std::string error;
     if (!fromPoseMsg(msg, &pose, &error)) {
@@ -386,6 +409,9 @@ class PlannerNode {
     if (ros::Time::now() > stamp)
       ROS_WARN_THROTTLE(2.0, "planner_node: robot %d's plan for step %ld is %.3f s late",
                         plan.robot_id, plan.step, (ros::Time::now() - stamp).toSec());
+    int& in_a_row = consecutive_fallbacks_[plan.robot_id];
+    in_a_row = plan.fallback ? in_a_row + 1 : 0;
+    fallbacks_ += plan.fallback ? 1 : 0;
     planner::RobotPlan expiring = plan;
     expiring.lifetime = settings_.plan_lifetime * dt();
     plan_pubs_.at(plan.robot_id).publish(toMsg(expiring, stamp));
@@ -397,6 +423,7 @@ class PlannerNode {
     ROS_DEBUG("planner_node: step %ld planned in %.1f ms, %d fallback(s)", step, wall_ms,
               fallbacks);
     if (!finished_) round_ms_.push_back(wall_ms);
+    last_round_ = {step, wall_ms, fallbacks};
     bool all_at_goal = true;
     for (const auto& [id, plan] : planner_.plans())
       all_at_goal = all_at_goal && plan.stats.path == planner::SolvePath::kAtGoal;
@@ -410,9 +437,68 @@ class PlannerNode {
     }
   }
 
+  // Statuses "round" (the latest round's time and fallbacks) and "robot <id> pose" per
+  // robot (age of its latest pose: WARN beyond the latency budget, ERROR beyond
+  // pose_timeout, when it is frozen; and the stamp check).
+  void setUpDiagnostics() {
+    diagnostic_updater::Updater& u = diagnostics_.updater();
+    u.add("round", [this](DiagnosticStatusWrapper& status) {
+      if (last_round_.step < 0) {
+        summarise(status, health::Level::kOk, "waiting for the run to start");
+        return;
+      }
+      int most_in_a_row = 0, robot = -1;
+      for (const auto& [id, n] : consecutive_fallbacks_)
+        if (n > most_in_a_row) most_in_a_row = n, robot = id;
+      const double dt_ms = 1e3 * dt();
+      const health::Level time_level =
+          health::levelAbove(last_round_.wall_ms, settings_.round_warn * dt_ms, dt_ms);
+      const health::Level fallback_level = health::levelAbove(
+          most_in_a_row, settings_.fallback_warn_rounds, std::numeric_limits<double>::infinity());
+      summarisef(status, time_level, "step %ld: %.1f ms (dt %.0f ms)", last_round_.step,
+                 last_round_.wall_ms, dt_ms);
+      if (fallback_level != health::Level::kOk)
+        mergeSummary(status, fallback_level,
+                     "robot " + std::to_string(robot) + " kept its shifted plan " +
+                         std::to_string(most_in_a_row) + " rounds in a row");
+      status.add("step", last_round_.step);
+      status.addf("round time (ms)", "%.1f", last_round_.wall_ms);
+      status.addf("warn above (ms)", "%.1f", settings_.round_warn * dt_ms);
+      status.add("fallbacks in the round", last_round_.fallbacks);
+      status.add("fallbacks since the start", fallbacks_);
+      status.add("most fallbacks in a row", most_in_a_row);
+    });
+    for (const auto& [robot_id, measured] : robots_) {
+      u.add("robot " + std::to_string(robot_id) + " pose",
+            [this, id = robot_id](DiagnosticStatusWrapper& status) {
+        const MeasuredRobot& m = robots_.at(id);
+        if (m.stamp.isZero()) {
+          summarise(status, health::Level::kError, "no pose yet");
+        } else {
+          const double age = (ros::Time::now() - m.stamp).toSec();
+          const health::Level level = health::levelAbove(
+              age, settings_.pose_stamps.latency_budget, settings_.pose_timeout);
+          summarisef(status, level, "last pose %.3f s ago%s", age,
+                     level == health::Level::kError ? ": frozen where last seen" : "");
+          status.addf("last pose age (s)", "%.3f", age);
+        }
+        pose_stamps_.at(id).report(status);
+      });
+    }
+  }
+
   scenario::Scenario scenario_;
   PlannerNodeSettings settings_;
   planner::SequentialPlanner planner_;
+  NodeDiagnostics diagnostics_;
+  std::map<int, StampMonitor> pose_stamps_;
+  struct Round {
+    long step = -1;  // -1: none yet
+    double wall_ms = 0.0;
+    int fallbacks = 0;
+  } last_round_;
+  std::map<int, int> consecutive_fallbacks_;  // robot id -> rounds in a row on 4.18
+  long fallbacks_ = 0;
   ros::NodeHandle nh_;
   bool leader_ = true;
   std::map<int, MeasuredRobot> robots_;

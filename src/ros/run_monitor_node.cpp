@@ -3,8 +3,10 @@
 // error of reference vs actual, minimum pairwise distance, connectivity) and exits, so a
 // launch with required="true" ends with it. Exits with status 1 after ~sim_time_limit.
 //   ~actual: ground_truth (default) or pose    ~sim_time_limit: s after the epoch (300)
+// Diagnostics: "run" (robots at their goals; ERROR past the time limit).
 #include <cstdio>
 
+#include "node_diagnostics.h"
 #include "node_params.h"
 #include "run_monitor.h"
 
@@ -23,6 +25,17 @@ int main(int argc, char** argv) {
     const double limit =
         ros_adapters::loadBoundedParam(pnh, "sim_time_limit", 300.0, 1.0, 86400.0);
     ros_adapters::RunMonitor monitor(nh, sc, settings);
+    ros_adapters::NodeDiagnostics diagnostics(nh);
+    diagnostics.updater().add("run", [&](ros_adapters::DiagnosticStatusWrapper& status) {
+      if (!monitor.started()) {
+        ros_adapters::summarise(status, health::Level::kOk, "waiting for the start");
+        return;
+      }
+      ros_adapters::summarisef(status, health::levelAbove(monitor.sinceEpoch(), limit, limit),
+                               "t0 + %.0f s: %d of %zu robots at their goals",
+                               monitor.sinceEpoch(), monitor.arrivedCount(), sc.robots.size());
+      status.addf("sim time limit (s after t0)", "%.0f", limit);
+    });
     const ros::WallTime wall_start = ros::WallTime::now();
     ros::WallTime last_line = wall_start;
     while (ros::ok() && !monitor.allArrived()) {

@@ -3,6 +3,8 @@
 // start_time + rate * wall time since start. It publishes /clock at clock_rate and every
 // robot's true pose at pose_rate (both in sim Hz); a cmd_vel takes effect at the sim
 // instant it is handled, so the command rate and the loop's ticks do not shape the motion.
+// Diagnostics: "clock" (sim time and the rate achieved) and "robot <id> drive" per robot
+// (WARN while a fault is injected: blocked or tag hidden; commands that timed out).
 #include <XmlRpcValue.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/TransformStamped.h>
@@ -25,6 +27,7 @@
 #include <vector>
 
 #include "mvpc_testbed/sim/fleet_simulator.h"
+#include "node_diagnostics.h"
 #include "node_params.h"
 #include "pose_conversions.h"
 #include "sim_camera.h"
@@ -164,7 +167,8 @@ class SimNode {
   SimNode(ros::NodeHandle& nh, const scenario::Scenario& scenario,
           const SimNodeSettings& settings)
       : settings_(settings),
-        sim_(settings.integration_rate, settings.drive, settings.noise, settings.seed) {
+        sim_(settings.integration_rate, settings.drive, settings.noise, settings.seed),
+        diagnostics_(nh) {
     const double top_speed = settings.drive.max_wheel_speed * settings.drive.wheel_radius;
     for (const scenario::Robot& robot : scenario.robots) {
       const auto bias = settings.speed_bias.find(robot.id);
@@ -207,6 +211,7 @@ class SimNode {
              settings.pose_rate,
              settings.publish_pose ? "publishing pose and base_link" : "ground truth only");
     wall_start_ = Clock::now();
+    setUpDiagnostics();
     loop_ = std::thread([this] { run(); });
   }
 
@@ -221,6 +226,8 @@ class SimNode {
     ros::Publisher ground_truth, pose;
     ros::Subscriber cmd_vel, blocked, tag_hidden;
     bool moving_command = false;  // the last command was not a stop: its age is watched
+    bool wheels_blocked = false;  // fault injected: the wheels slip
+    long command_timeouts = 0;    // robot stopped for want of a fresh command
     double command_time = 0.0;    // s of sim elapsed time it arrived
     Clock::time_point last_warning;  // wall time, throttles this robot's warnings
   };
@@ -253,6 +260,7 @@ class SimNode {
         if (io.moving_command && io.command_time + settings_.cmd_timeout <= elapsed_) {
           sim_.setCommand(id, 0.0, 0.0);
           io.moving_command = false;
+          ++io.command_timeouts;
           if (warningDue(io))
             ROS_WARN("robot_%d/cmd_vel: no command for %.2f s (sim): robot stopped", id,
                      settings_.cmd_timeout);
@@ -282,6 +290,7 @@ class SimNode {
     std::lock_guard<std::mutex> lock(mutex_);
     advanceTo(elapsedNow());
     sim_.setBlocked(id, blocked);
+    robots_.at(id).wheels_blocked = blocked;
     ROS_INFO("robot_%d %s", id, blocked ? "blocked: wheels slip, pose frozen" : "released");
   }
 
@@ -360,9 +369,39 @@ class SimNode {
     }
   }
 
+  void setUpDiagnostics() {
+    diagnostic_updater::Updater& u = diagnostics_.updater();
+    u.add("clock", [this](DiagnosticStatusWrapper& status) {
+      double elapsed = 0.0;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        elapsed = elapsed_;
+      }
+      const double wall = std::chrono::duration<double>(Clock::now() - wall_start_).count();
+      summarisef(status, health::Level::kOk, "sim time %.1f s at %.2f x real time",
+                 settings_.start_time + elapsed, settings_.rate);
+      status.addf("sim s since start", "%.3f", elapsed);
+      status.addf("rate achieved (sim s per wall s)", "%.3f", wall > 0.0 ? elapsed / wall : 0.0);
+    });
+    for (const auto& [robot_id, io] : robots_) {
+      u.add("robot " + std::to_string(robot_id) + " drive",
+            [this, id = robot_id](DiagnosticStatusWrapper& status) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        const RobotIo& robot = robots_.at(id);
+        const bool hidden = hidden_tags_.count(id) > 0;
+        summarise(status, health::Level::kOk, robot.moving_command ? "driving" : "at rest");
+        if (robot.wheels_blocked) mergeSummary(status, health::Level::kWarn, "blocked (fault injected)");
+        if (hidden) mergeSummary(status, health::Level::kWarn, "tag hidden (fault injected)");
+        status.add("command timeouts", robot.command_timeouts);
+        status.addf("last command age (sim s)", "%.3f", elapsed_ - robot.command_time);
+      });
+    }
+  }
+
   const SimNodeSettings settings_;
   std::mutex mutex_;            // guards sim_, robots_' command state and elapsed_
   sim::FleetSimulator sim_;
+  NodeDiagnostics diagnostics_;
   double elapsed_ = 0.0;        // sim s since start the simulator has been advanced to
   std::map<int, RobotIo> robots_;
   std::map<int, scenario::TagMount> mounts_;
