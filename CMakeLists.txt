@@ -24,7 +24,8 @@ endif()
 # ROS is used by the nodes in src/ros only; the core libraries never include it.
 find_package(catkin REQUIRED COMPONENTS
   roscpp std_msgs geometry_msgs sensor_msgs rosgraph_msgs tf2 tf2_ros tf2_geometry_msgs
-  cv_bridge rosbag topic_tools visualization_msgs message_generation)
+  cv_bridge rosbag topic_tools visualization_msgs diagnostic_updater diagnostic_msgs
+  message_generation)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -37,9 +38,9 @@ generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES mvpc_path mvpc_comm mvpc_scenario mvpc_planner mvpc_eval mvpc_sim mvpc_control
-    mvpc_localisation mvpc_sim_camera mvpc_viz
+    mvpc_localisation mvpc_sim_camera mvpc_viz mvpc_health
   CATKIN_DEPENDS message_runtime roscpp std_msgs geometry_msgs sensor_msgs rosgraph_msgs
-    topic_tools visualization_msgs
+    topic_tools visualization_msgs diagnostic_updater diagnostic_msgs
 )
 
 # Sanitizers on the project's own targets (scripts/testbed sanitize and fuzz set it), e.g.
@@ -105,6 +106,11 @@ target_include_directories(mvpc_eval PUBLIC include)
 target_link_libraries(mvpc_eval PUBLIC mvpc_scenario mvpc_planner)
 mvpc_strict(mvpc_eval)
 
+# --- health module: stamp checks and diagnostic levels of the live system ---
+add_library(mvpc_health src/health/level.cpp src/health/stamp_check.cpp)
+target_include_directories(mvpc_health PUBLIC include)
+mvpc_strict(mvpc_health)
+
 # --- sim module ---
 add_library(mvpc_sim src/sim/fleet_simulator.cpp)
 target_include_directories(mvpc_sim PUBLIC include)
@@ -151,9 +157,9 @@ mvpc_strict(mvpc_viz)
 # does not.
 include_directories(${catkin_INCLUDE_DIRS})
 add_library(mvpc_ros src/ros/plan_conversions.cpp src/ros/pose_conversions.cpp
-  src/ros/node_params.cpp src/ros/run_monitor.cpp)
+  src/ros/node_params.cpp src/ros/run_monitor.cpp src/ros/node_diagnostics.cpp)
 target_include_directories(mvpc_ros PUBLIC include src/ros)
-target_link_libraries(mvpc_ros PUBLIC mvpc_planner mvpc_eval ${catkin_LIBRARIES})
+target_link_libraries(mvpc_ros PUBLIC mvpc_planner mvpc_eval mvpc_health ${catkin_LIBRARIES})
 add_dependencies(mvpc_ros ${PROJECT_NAME}_generate_messages_cpp)
 mvpc_strict(mvpc_ros)
 
@@ -224,7 +230,7 @@ install(TARGETS bench_planner bench_follower bench_localiser
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(TARGETS mvpc_path mvpc_comm mvpc_scenario mvpc_planner mvpc_eval mvpc_control mvpc_sim
-  mvpc_localisation mvpc_sim_camera mvpc_viz mvpc_ros mvpc_ros_camera mvpc_ros_viz
+  mvpc_health mvpc_localisation mvpc_sim_camera mvpc_viz mvpc_ros mvpc_ros_camera mvpc_ros_viz
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/mvpc_testbed/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
@@ -295,6 +301,8 @@ if(CATKIN_ENABLE_TESTING)
   mvpc_unit_test(test_fleet_simulator mvpc_sim)
   mvpc_unit_test(test_link_fault mvpc_sim)
   mvpc_unit_test(test_viz_scene mvpc_viz)
+  mvpc_unit_test(test_stamp_check mvpc_health)
+  mvpc_unit_test(test_health_levels mvpc_health)
   # --- report tests ---
   mvpc_unit_test(test_run_report mvpc_eval)
   mvpc_unit_test(test_rmse_report_tool mvpc_ros mvpc_eval)
@@ -325,7 +333,7 @@ if(CATKIN_ENABLE_TESTING)
   # Every launch file parses and names nodes that exist (roslaunch-check).
   find_package(roslaunch REQUIRED)
   set(MVPC_EXAMPLE_SCENARIO ${PROJECT_SOURCE_DIR}/config/scenarios/five_robots.yaml)
-  foreach(launch sim demo record replay camera visualiser)
+  foreach(launch sim demo record replay camera visualiser diagnostics)
     roslaunch_add_file_check(launch/${launch}.launch)
   endforeach()
   roslaunch_add_file_check(launch/planner.launch scenario:=${MVPC_EXAMPLE_SCENARIO})
@@ -363,6 +371,10 @@ if(CATKIN_ENABLE_TESTING)
   mvpc_rostest_checker(visualiser_check mvpc_ros mvpc_localisation)
   add_dependencies(tests visualiser_node)
   add_rostest(test/integration/visualiser.test DEPENDENCIES visualiser_check visualiser_node)
+
+  # rostest: the diagnostics aggregated from every node, and the stamp checks.
+  mvpc_rostest_checker(diagnostics_check mvpc_ros)
+  add_rostest(test/integration/diagnostics.test DEPENDENCIES diagnostics_check)
 
   # rostest: a recorded run reported on by rmse_report.
   mvpc_rostest_checker(record_report_check mvpc_ros)
