@@ -73,6 +73,7 @@
   <arg name="diagnostics" default="true"/>
   <include if="$(arg diagnostics)" file="$(find mvpc_testbed)/launch/diagnostics.launch">
     <arg name="localisation" value="$(arg localiser)"/>
+    <arg name="visualisation" value="$(eval visualiser or rviz)"/>
   </include>
 
   <arg name="bag_dir" default="$(env HOME)/.ros"/>

@@ -68,7 +68,9 @@
 
   <!-- Every node's /diagnostics, grouped on /diagnostics_agg. -->
   <arg name="diagnostics" default="true"/>
-  <include if="$(arg diagnostics)" file="$(find mvpc_testbed)/launch/diagnostics.launch"/>
+  <include if="$(arg diagnostics)" file="$(find mvpc_testbed)/launch/diagnostics.launch">
+    <arg name="visualisation" value="$(eval visualiser or rviz)"/>
+  </include>
 
   <arg name="bag_dir" default="$(env HOME)/.ros"/>
   <arg name="record_images" default="false"/>

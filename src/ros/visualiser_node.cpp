@@ -9,13 +9,18 @@
 //   ~path_spacing         m, default 0.05 between drawn path points
 //   ~cameras_file         optional camera list (config/sim_cameras.yaml): their frusta
 //   ~reference_tags_file  optional, calibration/arena_tags.yaml: the arena's fixed tags
+// Diagnostics: "scene" (robots drawn, links and how many a plan counts on; WARN while a
+// robot has no fresh pose).
 #include <geometry_msgs/PoseStamped.h>
 #include <ros/ros.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <algorithm>
+
 #include "marker_conversions.h"
 #include "mvpc_testbed/localisation/localiser_config.h"
 #include "mvpc_testbed/viz/scene.h"
+#include "node_diagnostics.h"
 #include "node_params.h"
 #include "plan_conversions.h"
 #include "pose_conversions.h"
@@ -69,7 +74,9 @@ class VisualiserNode {
   VisualiserNode(ros::NodeHandle& nh, const scenario::Scenario& scenario,
                  const VisualiserSettings& settings)
       : scene_(scenario, settings.fixtures, settings.scene),
-        pose_timeout_(settings.scene.pose_timeout) {
+        pose_timeout_(settings.scene.pose_timeout),
+        robots_(scenario.robots.size()),
+        diagnostics_(nh) {
     markers_ = nh.advertise<visualization_msgs::MarkerArray>("/visualisation/markers", 1);
     for (const scenario::Robot& r : scenario.robots) {
       const std::string ns = "/robot_" + std::to_string(r.id) + "/";
@@ -82,6 +89,13 @@ class VisualiserNode {
     }
     timer_ = nh.createTimer(ros::Duration(1.0 / settings.rate),
                             [this](const ros::TimerEvent&) { publish(); });
+    diagnostics_.updater().add("scene", [this](DiagnosticStatusWrapper& status) {
+      const size_t counted = std::count_if(last_.links.begin(), last_.links.end(),
+                                           [](const viz::Link& l) { return l.counted; });
+      summarisef(status, last_.not_drawn.empty() ? health::Level::kOk : health::Level::kWarn,
+                 "%zu of %zu robots drawn, %zu links (%zu counted)", robots_ - last_.not_drawn.size(),
+                 robots_, last_.links.size(), counted);
+    });
     ROS_INFO("visualiser: %zu robots, %zu camera(s), %zu reference tags -> /visualisation/markers "
              "at %.1f Hz", scenario.robots.size(), settings.fixtures.cameras.size(),
              settings.fixtures.reference_tags.size(), settings.rate);
@@ -108,11 +122,11 @@ class VisualiserNode {
 
   void publish() {
     const ros::Time now = ros::Time::now();
-    const viz::Scene scene = scene_.build(now.toSec());
-    markers_.publish(toMarkerArray(scene.primitives, now));
-    if (!scene.not_drawn.empty()) {
+    last_ = scene_.build(now.toSec());
+    markers_.publish(toMarkerArray(last_.primitives, now));
+    if (!last_.not_drawn.empty()) {
       std::string ids;
-      for (int id : scene.not_drawn) ids += (ids.empty() ? "" : ", ") + std::to_string(id);
+      for (int id : last_.not_drawn) ids += (ids.empty() ? "" : ", ") + std::to_string(id);
       ROS_WARN_THROTTLE(kWarnPeriod, "visualiser: robot(s) %s not drawn: no pose in the last %.2f s",
                         ids.c_str(), pose_timeout_);
     }
@@ -120,6 +134,9 @@ class VisualiserNode {
 
   viz::SceneBuilder scene_;
   double pose_timeout_;
+  size_t robots_;
+  viz::Scene last_;  // the latest scene published, for the diagnostics
+  NodeDiagnostics diagnostics_;
   ros::Publisher markers_;
   std::vector<ros::Subscriber> subs_;
   ros::Timer timer_;
