@@ -17,7 +17,7 @@ endif()
 # ROS is used by the nodes in src/ros only; the core libraries never include it.
 find_package(catkin REQUIRED COMPONENTS
   roscpp std_msgs geometry_msgs sensor_msgs rosgraph_msgs tf2 tf2_ros tf2_geometry_msgs
-  cv_bridge rosbag topic_tools message_generation)
+  cv_bridge rosbag topic_tools message_generation dynamic_reconfigure)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -26,13 +26,15 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
 add_message_files(FILES LinkSet.msg RobotPlan.msg)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+# Live tuning (src/ros/live_settings.h): mvpc_testbed/<Name>Config.h into the devel space.
+generate_dynamic_reconfigure_options(cfg/Follower.cfg cfg/Planner.cfg cfg/Localiser.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES mvpc_path mvpc_comm mvpc_scenario mvpc_planner mvpc_eval mvpc_sim mvpc_control
     mvpc_localisation mvpc_sim_camera
   CATKIN_DEPENDS message_runtime roscpp std_msgs geometry_msgs sensor_msgs rosgraph_msgs
-    topic_tools
+    topic_tools dynamic_reconfigure
 )
 
 # Sanitizers on the project's own targets (scripts/testbed sanitize and fuzz set it), e.g.
@@ -141,7 +143,7 @@ add_library(mvpc_ros src/ros/plan_conversions.cpp src/ros/pose_conversions.cpp
   src/ros/node_params.cpp src/ros/run_monitor.cpp)
 target_include_directories(mvpc_ros PUBLIC include src/ros)
 target_link_libraries(mvpc_ros PUBLIC mvpc_planner mvpc_eval ${catkin_LIBRARIES})
-add_dependencies(mvpc_ros ${PROJECT_NAME}_generate_messages_cpp)
+add_dependencies(mvpc_ros ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
 mvpc_strict(mvpc_ros)
 
 # Camera frames and calibration <-> sensor_msgs (the localiser's and cameras' nodes).
@@ -271,6 +273,7 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_localise_frames_tool localise_frames)  # runs the tool itself
   mvpc_unit_test(test_tag_detector mvpc_localisation PkgConfig::APRILTAG)
   mvpc_unit_test(test_ros_conversions mvpc_ros)
+  mvpc_unit_test(test_live_settings mvpc_ros mvpc_control mvpc_localisation)
   mvpc_unit_test(test_trajectory_follower mvpc_control mvpc_sim)
   mvpc_unit_test(test_fleet_simulator mvpc_sim)
   mvpc_unit_test(test_link_fault mvpc_sim)
@@ -361,4 +364,24 @@ if(CATKIN_ENABLE_TESTING)
   set_target_properties(follower_watchdog_check PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
   add_dependencies(follower_watchdog_check follower_node)
+  # rostest: live tuning of a follower through dynamic_reconfigure.
+  add_rostest_gtest(follower_reconfigure_check test/integration/follower_reconfigure.test
+    test/integration/follower_reconfigure_check.cpp)
+  target_link_libraries(follower_reconfigure_check mvpc_ros)
+  mvpc_strict(follower_reconfigure_check)
+  set_target_properties(follower_reconfigure_check PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+  add_dependencies(follower_reconfigure_check follower_node)
+  # rostests: the planner's and localiser's reconfigure servers come up and take a change.
+  catkin_add_executable_with_gtest(live_settings_check test/integration/live_settings_check.cpp
+    EXCLUDE_FROM_ALL)
+  target_link_libraries(live_settings_check mvpc_ros)
+  mvpc_strict(live_settings_check)
+  set_target_properties(live_settings_check PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+  add_dependencies(tests live_settings_check)
+  add_rostest(test/integration/planner_reconfigure.test
+    DEPENDENCIES live_settings_check planner_node)
+  add_rostest(test/integration/localiser_reconfigure.test
+    DEPENDENCIES live_settings_check localiser_node)
 endif()

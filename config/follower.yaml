@@ -1,6 +1,8 @@
 # follower_node settings (private parameters; launch/follower.launch and sim.launch load
 # this file into robot_<id>/follower). Units SI. Every value is checked at start-up; an
 # unknown key is refused. Defaults in include/mvpc_testbed/control/trajectory_follower.h.
+# rate, pose_timeout and the gains can be changed live: cfg/Follower.cfg (README, "Live
+# tuning"), e.g. dynparam set /robot_3/follower along_kp 1.2.
 
 rate: 50.0            # Hz, control ticks on a timer between poses (a pose ticks at once)
 pose_timeout: 0.25    # s, an older pose is stale: the robot stops

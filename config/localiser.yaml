@@ -1,5 +1,6 @@
 # localiser_node settings (private parameters); the cameras come from a camera list such
-# as config/sim_cameras.yaml. Every value is checked at start.
+# as config/sim_cameras.yaml. Every value is checked at start. All but detector.family and
+# detector.max_hamming can be changed live: cfg/Localiser.cfg (README, "Live tuning").
 detector:               # AprilTag 3 (apriltag_detector_t)
   family: tag36h11
   decimation: 1.0       # quad_decimate: full resolution (tracking windows make it cheap)

@@ -6,5 +6,8 @@ goal_tolerance: 0.02     # m and m/s: this near the goal at rest counts as arriv
 wait_budget: 0.6         # x dt: distributed mode waits this long for earlier plans
 plan_lifetime: 2.5       # x dt: a plan expires (its follower stops) this long after it
                          # takes effect: two rounds may be missed, not three
-robot_time_budget: 0.25  # s: all NLPs of one robot in one round
-max_cpu_time: 0.1        # s: one Ipopt solve
+robot_time_budget: 0.25  # s: all NLPs of one robot in one round (at most dt)
+max_cpu_time: 0.1        # s: one Ipopt solve (at most dt)
+round_time_budget: 0.9   # x dt: a whole round and its retry; robots whose turn comes after
+                         # it keep their shifted plans (4.18), so plans are out in time
+# The three budgets can be changed live: cfg/Planner.cfg (README, "Live tuning").

@@ -14,6 +14,18 @@ constexpr double kReferenceAtRest = 1e-3;
 
 double wrapAngle(double a) { return std::remainder(a, 2.0 * M_PI); }
 
+// What update() itself relies on (the rest of checkFollowerSettings is tuning sense).
+[[maybe_unused]] bool usable(const FollowerSettings& s) {
+  return s.pose_timeout > 0.0 && s.v_max >= 0.0 && s.w_max >= 0.0 && s.goal_tolerance >= 0.0 &&
+         s.projection_window > 0.0;
+}
+
+// The integral behind a term gain x integral when the gain changes from `before` to
+// `after`: the same term while the gain stays on, else a fresh start.
+double carriedIntegral(double integral, double before, double after) {
+  return before > 0.0 && after > 0.0 ? integral * before / after : 0.0;
+}
+
 }  // namespace
 
 const char* toString(FollowerStatus status) {
@@ -38,11 +50,58 @@ FollowerSettings followerSettingsFor(const scenario::Limits& limits, double marg
   return settings;
 }
 
+std::vector<scenario::SettingField<FollowerSettings>> followerSettingFields(
+    const scenario::Limits& limits) {
+  using scenario::settingField;
+  using S = FollowerSettings;
+  return {
+      settingField<S>("rate", 1.0, 1000.0, [](auto& s) -> auto& { return s.rate; }),
+      settingField<S>("pose_timeout", 0.01, 10.0, [](auto& s) -> auto& { return s.pose_timeout; }),
+      settingField<S>("along/kp", 0.0, 100.0, [](auto& s) -> auto& { return s.gains.along_kp; }),
+      settingField<S>("along/ki", 0.0, 100.0, [](auto& s) -> auto& { return s.gains.along_ki; }),
+      settingField<S>("along/kd", 0.0, 10.0, [](auto& s) -> auto& { return s.gains.along_kd; }),
+      settingField<S>("along/integral_max", 0.0, 10.0,
+                      [](auto& s) -> auto& { return s.gains.along_integral_max; }),
+      settingField<S>("cross/kp", 0.0, 1e4, [](auto& s) -> auto& { return s.gains.cross_kp; }),
+      settingField<S>("cross/ki", 0.0, 1e6, [](auto& s) -> auto& { return s.gains.cross_ki; }),
+      settingField<S>("cross/integral_max", 0.0, 100.0,
+                      [](auto& s) -> auto& { return s.gains.cross_integral_max; }),
+      settingField<S>("heading/kp", 0.0, 1e3, [](auto& s) -> auto& { return s.gains.heading_kp; }),
+      settingField<S>("v_max", limits.s_max, 10.0, [](auto& s) -> auto& { return s.v_max; }),
+      settingField<S>("w_max", limits.omega_max, 50.0, [](auto& s) -> auto& { return s.w_max; }),
+      settingField<S>("goal_tolerance", 0.0, 1.0,
+                      [](auto& s) -> auto& { return s.goal_tolerance; }),
+      settingField<S>("projection_window", 0.01, 10.0,
+                      [](auto& s) -> auto& { return s.projection_window; }),
+  };
+}
+
+std::optional<scenario::SettingProblem> checkFollowerSettings(const FollowerSettings& settings,
+                                                             const scenario::Limits& limits) {
+  if (auto problem = scenario::checkBounds(followerSettingFields(limits), settings)) return problem;
+  // Steering is third order in distance travelled (update()): stable only for ki < kh kc.
+  const FollowerGains& g = settings.gains;
+  if (g.cross_ki > 0.0 && g.cross_ki >= g.heading_kp * g.cross_kp)
+    return scenario::SettingProblem{"cross/ki", g.cross_ki,
+                                    "must be below heading/kp x cross/kp = " +
+                                        scenario::formatNumber(g.heading_kp * g.cross_kp) +
+                                        " (otherwise the cross-track loop is unstable)"};
+  return std::nullopt;
+}
+
 TrajectoryFollower::TrajectoryFollower(const scenario::Robot& robot,
                                        const FollowerSettings& settings)
     : robot_(robot), settings_(settings) {
-  assert(settings.pose_timeout > 0.0 && settings.v_max >= 0.0 && settings.w_max >= 0.0);
-  assert(settings.goal_tolerance >= 0.0 && settings.projection_window > 0.0);
+  assert(usable(settings));
+}
+
+void TrajectoryFollower::setSettings(const FollowerSettings& settings) {
+  assert(usable(settings));
+  const FollowerGains& before = settings_.gains;
+  const FollowerGains& after = settings.gains;
+  along_integral_ = carriedIntegral(along_integral_, before.along_ki, after.along_ki);
+  cross_integral_ = carriedIntegral(cross_integral_, before.cross_ki, after.cross_ki);
+  settings_ = settings;  // the integrals' new bounds apply at the next tick
 }
 
 bool TrajectoryFollower::addPlan(const planner::RobotPlan& plan, double effective_time,

@@ -8,11 +8,14 @@
 
 namespace mvpc::localisation {
 
-PoseFusion::PoseFusion(const FusionSettings& settings) : settings_(settings) {
-  if (!(settings_.max_age > 0.0)) {
+PoseFusion::PoseFusion(const FusionSettings& settings) { setSettings(settings); }
+
+void PoseFusion::setSettings(const FusionSettings& settings) {
+  if (!(settings.max_age > 0.0)) {
     throw std::invalid_argument("PoseFusion: max_age must be > 0, got " +
-                                std::to_string(settings_.max_age));
+                                std::to_string(settings.max_age));
   }
+  settings_ = settings;
 }
 
 void PoseFusion::add(const RobotObservation& observation) {

@@ -96,8 +96,7 @@ std::optional<TagDetection> pick(const std::vector<TagDetection>& found, int id,
 
 Localiser::Localiser(const scenario::Scenario& scenario, std::vector<CameraModel> cameras,
                      const DetectorSettings& detector, const TrackingSettings& tracking)
-    : cameras_(std::move(cameras)), tracking_(tracking) {
-  validate(tracking);
+    : cameras_(std::move(cameras)) {
   for (const scenario::Robot& robot : scenario.robots) {
     if (!robot_of_tag_.emplace(robot.tag.id, robot.id).second)
       throw std::invalid_argument("robots " + std::to_string(robot_of_tag_[robot.tag.id]) +
@@ -105,9 +104,19 @@ Localiser::Localiser(const scenario::Scenario& scenario, std::vector<CameraModel
                                   std::to_string(robot.tag.id));
     mounts_[robot.tag.id] = robot.tag;
   }
-  full_detector_ = std::make_unique<TagDetector>(detector);
-  windows_ = std::make_unique<WindowPool>(detector, tracking.threads);
+  setSettings(detector, tracking);
   states_.resize(cameras_.size());
+}
+
+void Localiser::setSettings(const DetectorSettings& detector, const TrackingSettings& tracking) {
+  validate(tracking);
+  // Detectors take their settings when made: new ones, made before anything is replaced so
+  // that bad settings (an exception) leave the localiser as it was.
+  auto full_detector = std::make_unique<TagDetector>(detector);
+  auto windows = std::make_unique<WindowPool>(detector, tracking.threads);
+  full_detector_ = std::move(full_detector);
+  windows_ = std::move(windows);
+  tracking_ = tracking;
 }
 
 Localiser::~Localiser() = default;

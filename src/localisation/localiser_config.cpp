@@ -1,6 +1,7 @@
 #include "mvpc_testbed/localisation/localiser_config.h"
 
 #include <filesystem>
+#include <limits>
 #include <stdexcept>
 
 #include "mvpc_testbed/localisation/tag_family.h"
@@ -22,13 +23,12 @@ double bounded(const YamlReader& in, const YAML::Node& map, const char* key,
   return v;
 }
 
-// A count (threads, bits): a whole number, so 2.5 is refused rather than truncated.
-int boundedCount(const YamlReader& in, const YAML::Node& map, const char* key,
-                 const std::string& path, int fallback, int min, int max) {
+// A count: whole, and small enough for an int (its bounds are the validator's).
+int count(const YamlReader& in, const YAML::Node& map, const char* key, const std::string& path,
+          int fallback) {
   const long long v = in.integer(map, key, path, fallback);
-  if (v < min || v > max)
-    in.fail(YamlReader::join(path, key), std::to_string(v) + " is outside [" +
-                                             std::to_string(min) + ", " + std::to_string(max) + "]");
+  if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+    in.fail(YamlReader::join(path, key), std::to_string(v) + " is out of range");
   return static_cast<int>(v);
 }
 
@@ -82,6 +82,41 @@ std::vector<CameraModel> loadCameraModels(const std::vector<CameraConfig>& camer
   return models;
 }
 
+std::vector<scenario::SettingField<LocaliserConfig>> localiserSettingFields() {
+  using scenario::settingField;
+  using C = LocaliserConfig;
+  return {
+      settingField<C>("detector.decimation", 1, 8,
+                      [](auto& c) -> auto& { return c.detector.decimation; }),
+      settingField<C>("detector.blur", -5, 5, [](auto& c) -> auto& { return c.detector.blur; }),
+      settingField<C>("detector.threads", 1, 64,
+                      [](auto& c) -> auto& { return c.detector.threads; }),
+      settingField<C>("detector.refine_edges", 0, 1,
+                      [](auto& c) -> auto& { return c.detector.refine_edges; }),
+      settingField<C>("detector.max_hamming", 0, 2,
+                      [](auto& c) -> auto& { return c.detector.max_hamming; }),
+      settingField<C>("tracking.full_scan_interval", 0, 3600,
+                      [](auto& c) -> auto& { return c.tracking.full_scan_interval; }),
+      settingField<C>("tracking.window_margin", 1, 500,
+                      [](auto& c) -> auto& { return c.tracking.window_margin; }),
+      settingField<C>("tracking.max_velocity_gap", 0, 10,
+                      [](auto& c) -> auto& { return c.tracking.max_velocity_gap; }),
+      settingField<C>("tracking.max_speed", 0.01, 100,
+                      [](auto& c) -> auto& { return c.tracking.max_speed; }),
+      settingField<C>("tracking.threads", 1, 64,
+                      [](auto& c) -> auto& { return c.tracking.threads; }),
+      settingField<C>("fusion.max_age", 1e-3, 10,
+                      [](auto& c) -> auto& { return c.fusion.max_age; }),
+      settingField<C>("lost_after", 0.01, 3600, [](auto& c) -> auto& { return c.lost_after; }),
+  };
+}
+
+std::optional<scenario::SettingProblem> checkLocaliserConfig(const LocaliserConfig& config) {
+  return scenario::checkBounds(localiserSettingFields(), config);
+}
+
+// Every field is read as it is written (a count must be a whole number: 2.5 threads is
+// refused, not truncated), then the whole is checked by the validator live tuning runs too.
 LocaliserConfig loadLocaliserConfig(const std::string& file) {
   const YamlReader in = YamlReader::throwing<CalibrationError>(file);
   const YAML::Node root = in.loadMap();
@@ -97,32 +132,33 @@ LocaliserConfig loadLocaliserConfig(const std::string& file) {
     } catch (const std::invalid_argument& e) {
       in.fail("detector.family", e.what());
     }
-    c.detector.decimation = bounded(in, det, "decimation", "detector", c.detector.decimation, 1, 8);
-    c.detector.blur = bounded(in, det, "blur", "detector", c.detector.blur, -5, 5);
-    c.detector.threads = boundedCount(in, det, "threads", "detector", c.detector.threads, 1, 64);
+    c.detector.decimation = in.number(det, "decimation", "detector", c.detector.decimation);
+    c.detector.blur = in.number(det, "blur", "detector", c.detector.blur);
+    c.detector.threads = count(in, det, "threads", "detector", c.detector.threads);
     c.detector.refine_edges = in.boolean(det, "refine_edges", "detector", c.detector.refine_edges);
-    c.detector.max_hamming =
-        boundedCount(in, det, "max_hamming", "detector", c.detector.max_hamming, 0, 2);
+    c.detector.max_hamming = count(in, det, "max_hamming", "detector", c.detector.max_hamming);
   }
   const YAML::Node trk = in.map(root, "tracking", "", false);
   if (trk) {
     in.onlyKeys(trk, "tracking",
                 {"full_scan_interval", "window_margin", "max_velocity_gap", "max_speed", "threads"});
-    c.tracking.full_scan_interval = bounded(in, trk, "full_scan_interval", "tracking",
-                                            c.tracking.full_scan_interval, 0, 3600);
+    c.tracking.full_scan_interval =
+        in.number(trk, "full_scan_interval", "tracking", c.tracking.full_scan_interval);
     c.tracking.window_margin =
-        bounded(in, trk, "window_margin", "tracking", c.tracking.window_margin, 1, 500);
+        in.number(trk, "window_margin", "tracking", c.tracking.window_margin);
     c.tracking.max_velocity_gap =
-        bounded(in, trk, "max_velocity_gap", "tracking", c.tracking.max_velocity_gap, 0, 10);
-    c.tracking.max_speed = bounded(in, trk, "max_speed", "tracking", c.tracking.max_speed, 0.01, 100);
-    c.tracking.threads = boundedCount(in, trk, "threads", "tracking", c.tracking.threads, 1, 64);
+        in.number(trk, "max_velocity_gap", "tracking", c.tracking.max_velocity_gap);
+    c.tracking.max_speed = in.number(trk, "max_speed", "tracking", c.tracking.max_speed);
+    c.tracking.threads = count(in, trk, "threads", "tracking", c.tracking.threads);
   }
   const YAML::Node fus = in.map(root, "fusion", "", false);
   if (fus) {
     in.onlyKeys(fus, "fusion", {"max_age"});
-    c.fusion.max_age = bounded(in, fus, "max_age", "fusion", c.fusion.max_age, 1e-3, 10);
+    c.fusion.max_age = in.number(fus, "max_age", "fusion", c.fusion.max_age);
   }
-  c.lost_after = bounded(in, root, "lost_after", "", c.lost_after, 0.01, 3600);
+  c.lost_after = in.number(root, "lost_after", "", c.lost_after);
+  if (const std::optional<scenario::SettingProblem> problem = checkLocaliserConfig(c))
+    in.fail(problem->name, problem->valueAndWhat());
   return c;
 }
 

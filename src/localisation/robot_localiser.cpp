@@ -8,6 +8,12 @@ RobotLocaliser::RobotLocaliser(const scenario::Scenario& scenario,
                                const TrackingSettings& tracking, const FusionSettings& fusion)
     : tracker_(scenario, std::move(cameras), detector, tracking), fusion_(fusion) {}
 
+void RobotLocaliser::setSettings(const DetectorSettings& detector,
+                                 const TrackingSettings& tracking, const FusionSettings& fusion) {
+  fusion_.setSettings(fusion);
+  tracker_.setSettings(detector, tracking);
+}
+
 std::vector<LocalisedRobot> RobotLocaliser::processFrame(int camera, const cv::Mat& grey,
                                                          double stamp, FrameStats* stats) {
   LocalisedFrame frame = tracker_.processFrame(camera, grey, stamp);

@@ -15,6 +15,7 @@
 #include <numeric>
 #include <set>
 #include <tuple>
+#include <utility>
 #include <sstream>
 #include <string>
 #include <unistd.h>
@@ -142,7 +143,40 @@ bool denseKktLoaded() {
 // (N = 5 and 50 at H = 10 stay below 200.)
 constexpr int kDenseKktMaxDimension = 300;
 
+void copyTimeBudgets(const PlannerOptions& from, PlannerOptions* to) {
+  for (const scenario::SettingField<PlannerOptions>& f : timeBudgetFields())
+    f.set(*to, f.get(from));
+}
+
 }  // namespace
+
+std::vector<scenario::SettingField<PlannerOptions>> timeBudgetFields() {
+  using scenario::settingField;
+  using O = PlannerOptions;
+  return {
+      settingField<O>("max_cpu_time", 1e-3, 60.0, [](auto& o) -> auto& { return o.max_cpu_time; }),
+      settingField<O>("robot_time_budget", 1e-3, 60.0,
+                      [](auto& o) -> auto& { return o.robot_time_budget; }),
+      // x dt; above 1 the plans would go out after they take effect.
+      settingField<O>("round_time_budget", 0.1, 1.0,
+                      [](auto& o) -> auto& { return o.round_time_budget; }),
+  };
+}
+
+std::optional<scenario::SettingProblem> checkTimeBudgets(const PlannerOptions& options,
+                                                         double dt) {
+  if (auto problem = scenario::checkBounds(timeBudgetFields(), options)) return problem;
+  // A round comes every dt: neither one NLP nor one robot may take longer.
+  const auto within_step = [dt](const char* name, double value) {
+    return value <= dt ? std::nullopt
+                       : std::optional<scenario::SettingProblem>(scenario::SettingProblem{
+                             name, value,
+                             "s must be at most the scenario's dt = " +
+                                 scenario::formatNumber(dt) + " s"});
+  };
+  if (auto problem = within_step("max_cpu_time", options.max_cpu_time)) return problem;
+  return within_step("robot_time_budget", options.robot_time_budget);
+}
 
 struct RobotSolver::Impl {
   explicit Impl(const PlannerOptions& o) : options(o), app(IpoptApplicationFactory()) {
@@ -770,6 +804,10 @@ RobotSolver::~RobotSolver() = default;
 
 RobotPlan RobotSolver::solve(const PlanRequest& request) { return impl_->solve(request); }
 
+void RobotSolver::setTimeBudgets(const PlannerOptions& options) {
+  copyTimeBudgets(options, &impl_->options);
+}
+
 std::string RobotSolver::checkDerivatives(const PlanRequest& rq, bool relaxed) {
   Impl& im = *impl_;
   im.buildGeometry(rq);
@@ -971,6 +1009,11 @@ std::map<int, RobotPlan> SequentialPlanner::solveRound(long step,
     fresh.emplace(id, std::move(plan));
   }
   return fresh;
+}
+
+void SequentialPlanner::setTimeBudgets(const PlannerOptions& options) {
+  copyTimeBudgets(options, &options_);
+  solver_.setTimeBudgets(options_);
 }
 
 RoundReport SequentialPlanner::plan(long step, const std::map<int, RobotState>& start) {

@@ -8,7 +8,8 @@
 // in the callback) and on a ros::Timer at ~rate (sim time when use_sim_time) in between;
 // a timer tick within half a period of the last tick is skipped. Every tick publishes
 // cmd_vel and, while a plan is in force, the desired pose as reference (stamped with the
-// tick time). Anything but tracking publishes a zero cmd_vel; the reason is warned about,
+// tick time). The rate, pose timeout and gains can be tuned live (live_settings.h,
+// cfg/Follower.cfg). Anything but tracking publishes a zero cmd_vel; the reason is warned about,
 // throttled. A rejected pose or plan message is warned about (throttled) and not used: a
 // robot whose poses are all rejected stops when the last good one times out.
 #include <geometry_msgs/PoseStamped.h>
@@ -23,8 +24,10 @@
 #include <string>
 #include <vector>
 
+#include "mvpc_testbed/FollowerConfig.h"
 #include "mvpc_testbed/RobotPlan.h"
 #include "mvpc_testbed/control/trajectory_follower.h"
+#include "live_settings.h"
 #include "node_params.h"
 #include "plan_conversions.h"
 #include "pose_conversions.h"
@@ -34,63 +37,48 @@ namespace {
 
 constexpr double kWarnPeriod = 2.0;  // s between repeats of one warning
 
-// Names relative to the private namespace.
-const std::vector<std::string> kKnownParams = {
-    "robot_id", "scenario_file", "rate", "pose_timeout", "along/kp", "along/ki", "along/kd",
-    "along/integral_max", "cross/kp", "cross/ki", "cross/integral_max", "heading/kp",
-    "limit_margin", "v_max", "w_max", "goal_tolerance", "projection_window"};
-
-void refuseUnknownParams(const ros::NodeHandle& private_nh) {
+// Private parameters (defaults: FollowerSettings): limit_margin (v_max, w_max default to
+// it times the robot's s_max, omega_max) and every field of followerSettingFields, checked
+// by checkFollowerSettings (the validator live tuning runs too). Besides them only robot_id,
+// scenario_file and the reconfigure server's own copies of the fields (their .cfg names)
+// may be set: a misspelt gain is refused, not ignored.
+void refuseUnknownParams(
+    const ros::NodeHandle& private_nh,
+    const std::vector<scenario::SettingField<control::FollowerSettings>>& fields) {
   std::vector<std::string> names;
   if (!ros::param::getParamNames(names)) return;  // master unreachable: nothing to check
+  std::vector<std::string> known = {"robot_id", "scenario_file"};
+  std::string settings = "limit_margin";
+  for (const auto& f : fields) {
+    known.insert(known.end(), {f.name, cfgName(f.name)});
+    settings += ", " + f.name;
+  }
+  known.push_back("limit_margin");
   const std::string prefix = private_nh.getNamespace() + "/";
   for (const std::string& name : names) {
     if (name.compare(0, prefix.size(), prefix) != 0) continue;
     const std::string relative = name.substr(prefix.size());
-    if (std::find(kKnownParams.begin(), kKnownParams.end(), relative) == kKnownParams.end())
-      throw ParameterError("parameter " + name + " is not a follower setting (known: rate, " +
-                           "pose_timeout, along/*, cross/*, heading/kp, limit_margin, v_max, " +
-                           "w_max, goal_tolerance, projection_window)");
+    if (std::find(known.begin(), known.end(), relative) == known.end())
+      throw ParameterError("parameter " + name + " is not a follower setting (known: " +
+                           settings + ")");
   }
 }
 
-// Private parameters (defaults: FollowerSettings): rate, pose_timeout, along/{kp, ki, kd,
-// integral_max}, cross/{kp, ki, integral_max}, heading/kp, limit_margin, v_max, w_max
-// (default limit_margin x the robot's s_max, omega_max), goal_tolerance,
-// projection_window. Besides them only robot_id and scenario_file may be set: a
-// misspelt gain is refused, not ignored. Throws ParameterError.
+// The validator for a robot of these limits (the loader's and live tuning's).
+auto followerCheck(const scenario::Limits& limits) {
+  return [limits](const control::FollowerSettings& s) {
+    return control::checkFollowerSettings(s, limits);
+  };
+}
+
+// Throws ParameterError.
 control::FollowerSettings loadFollowerSettings(const ros::NodeHandle& nh,
                                                const scenario::Limits& limits) {
-  refuseUnknownParams(nh);
+  const auto fields = control::followerSettingFields(limits);
+  refuseUnknownParams(nh, fields);
   const double margin = loadBoundedParam(nh, "limit_margin", control::kLimitMargin, 1.0, 3.0);
-  control::FollowerSettings s = control::followerSettingsFor(limits, margin);
-  s.rate = loadBoundedParam(nh, "rate", s.rate, 1.0, 1000.0);
-  s.pose_timeout = loadBoundedParam(nh, "pose_timeout", s.pose_timeout, 0.01, 10.0);
-  control::FollowerGains& g = s.gains;
-  g.along_kp = loadBoundedParam(nh, "along/kp", g.along_kp, 0.0, 100.0);
-  g.along_ki = loadBoundedParam(nh, "along/ki", g.along_ki, 0.0, 100.0);
-  g.along_kd = loadBoundedParam(nh, "along/kd", g.along_kd, 0.0, 10.0);
-  g.along_integral_max =
-      loadBoundedParam(nh, "along/integral_max", g.along_integral_max, 0.0, 10.0);
-  g.cross_kp = loadBoundedParam(nh, "cross/kp", g.cross_kp, 0.0, 1e4);
-  g.cross_ki = loadBoundedParam(nh, "cross/ki", g.cross_ki, 0.0, 1e6);
-  g.cross_integral_max =
-      loadBoundedParam(nh, "cross/integral_max", g.cross_integral_max, 0.0, 100.0);
-  g.heading_kp = loadBoundedParam(nh, "heading/kp", g.heading_kp, 0.0, 1e3);
-  // Steering is third order in distance travelled (trajectory_follower.cpp): stable only
-  // for ki < kh kc.
-  if (g.cross_ki > 0.0 && g.cross_ki >= g.heading_kp * g.cross_kp)
-    throw ParameterError("parameter " + nh.resolveName("cross/ki") + " = " +
-                         std::to_string(g.cross_ki) + " must be below heading/kp x cross/kp = " +
-                         std::to_string(g.heading_kp * g.cross_kp) +
-                         " (otherwise the cross-track loop is unstable)");
-  // Limits below the scenario's would make the plans themselves unreachable.
-  s.v_max = loadBoundedParam(nh, "v_max", s.v_max, limits.s_max, 10.0);
-  s.w_max = loadBoundedParam(nh, "w_max", s.w_max, limits.omega_max, 50.0);
-  s.goal_tolerance = loadBoundedParam(nh, "goal_tolerance", s.goal_tolerance, 0.0, 1.0);
-  s.projection_window =
-      loadBoundedParam(nh, "projection_window", s.projection_window, 0.01, 10.0);
-  return s;
+  return loadSettingParams(nh, fields, control::followerSettingsFor(limits, margin),
+                           followerCheck(limits));
 }
 
 class FollowerNode {
@@ -99,7 +87,13 @@ class FollowerNode {
                const scenario::Scenario& scenario, int robot_id)
       : robot_id_(robot_id),
         follower_(scenario.robot(robot_id),
-                  loadFollowerSettings(private_nh, scenario.robot(robot_id).limits)) {
+                  loadFollowerSettings(private_nh, scenario.robot(robot_id).limits)),
+        live_(private_nh, control::followerSettingFields(scenario.robot(robot_id).limits),
+              follower_.settings(), followerCheck(scenario.robot(robot_id).limits),
+              [this](const control::FollowerSettings& s) {
+                follower_.setSettings(s);
+                timer_.setPeriod(ros::Duration(1.0 / s.rate));
+              }) {
     const std::string ns = "/robot_" + std::to_string(robot_id) + "/";
     const control::FollowerSettings& s = follower_.settings();
     cmd_pub_ = nh.advertise<geometry_msgs::Twist>(ns + "cmd_vel", 1);
@@ -204,6 +198,7 @@ class FollowerNode {
 
   int robot_id_;
   control::TrajectoryFollower follower_;
+  LiveSettings<mvpc_testbed::FollowerConfig, control::FollowerSettings> live_;
   ros::Publisher cmd_pub_, reference_pub_;
   ros::Subscriber pose_sub_, plan_sub_, estop_sub_;
   ros::Timer timer_;

@@ -10,7 +10,9 @@
 // lost_after) — the files localise_frames reads too, so both run the same — and
 // queue_size (frames queued per camera; 1, the default, always takes the newest frame;
 // a replay that must drop no frame sets it large), and reference_tags_file (optional:
-// the arena's fixed tags, not warned of as unknown).
+// the arena's fixed tags, not warned of as unknown). The detector, tracking and fusion
+// numbers and lost_after can be tuned live (live_settings.h, cfg/Localiser.cfg); a change
+// applies from the next frame.
 #include <geometry_msgs/TransformStamped.h>
 #include <ros/ros.h>
 #include <tf2_ros/static_transform_broadcaster.h>
@@ -21,6 +23,8 @@
 #include <memory>
 
 #include "camera_conversions.h"
+#include "live_settings.h"
+#include "mvpc_testbed/LocaliserConfig.h"
 #include "mvpc_testbed/localisation/localiser_config.h"
 #include "mvpc_testbed/localisation/robot_localiser.h"
 #include "node_params.h"
@@ -54,7 +58,13 @@ class LocaliserNode {
         queue_size_(static_cast<int>(loadBoundedParam(pnh, "queue_size", 1, 1, 100000))),
         reference_tags_(referenceTagIds(pnh)),
         localiser_(scenario_, localisation::loadCameraModels(cameras_), config_.detector,
-                   config_.tracking, config_.fusion) {
+                   config_.tracking, config_.fusion),
+        live_(pnh, localisation::localiserSettingFields(), config_,
+              localisation::checkLocaliserConfig,
+              [this](const localisation::LocaliserConfig& c) {
+                config_ = c;
+                localiser_.setSettings(c.detector, c.tracking, c.fusion);
+              }) {
     std::vector<geometry_msgs::TransformStamped> optical;
     for (size_t c = 0; c < cameras_.size(); ++c) {
       const localisation::CameraConfig& camera = cameras_[c];
@@ -176,6 +186,7 @@ class LocaliserNode {
   int queue_size_;
   std::set<int> reference_tags_;  // fixed arena tags: seen, expected, not warned of
   localisation::RobotLocaliser localiser_;
+  LiveSettings<mvpc_testbed::LocaliserConfig, localisation::LocaliserConfig> live_;
   std::vector<ros::Subscriber> image_subs_;
   std::map<int, ros::Publisher> pose_pubs_;
   std::map<int, ros::Time> last_seen_;

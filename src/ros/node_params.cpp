@@ -34,12 +34,17 @@ int loadRobotIdParam(const ros::NodeHandle& private_nh, const scenario::Scenario
   return id;
 }
 
+double loadNumberParam(const ros::NodeHandle& nh, const std::string& name, double fallback) {
+  double value = fallback;
+  if (nh.hasParam(name) && (!nh.getParam(name, value) || !std::isfinite(value)))
+    throw ParameterError("parameter " + nh.resolveName(name) + " must be a finite number");
+  return value;
+}
+
 double loadBoundedParam(const ros::NodeHandle& nh, const std::string& name, double fallback,
                         double min, double max) {
-  double value = fallback;
-  if (nh.hasParam(name) && !nh.getParam(name, value))
-    throw ParameterError("parameter " + nh.resolveName(name) + " must be a number");
-  if (!std::isfinite(value) || value < min || value > max)
+  const double value = loadNumberParam(nh, name, fallback);
+  if (value < min || value > max)
     throw ParameterError("parameter " + nh.resolveName(name) + " = " + std::to_string(value) +
                          " is outside [" + std::to_string(min) + ", " + std::to_string(max) +
                          "]");

@@ -6,10 +6,13 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "mvpc_testbed/scenario/scenario.h"
+#include "mvpc_testbed/scenario/setting_fields.h"
 
 namespace mvpc::ros_adapters {
 
@@ -26,10 +29,29 @@ scenario::Scenario loadScenarioParam(const ros::NodeHandle& private_nh);
 // `~robot_id`: required, and must be one of the scenario's ids. Throws ParameterError.
 int loadRobotIdParam(const ros::NodeHandle& private_nh, const scenario::Scenario& scenario);
 
+// A finite number from `nh` (default when unset). Throws ParameterError naming the
+// resolved parameter.
+double loadNumberParam(const ros::NodeHandle& nh, const std::string& name, double fallback);
+
 // A number from `nh` (default when unset) that must lie in [min, max]. Throws
 // ParameterError naming the resolved parameter.
 double loadBoundedParam(const ros::NodeHandle& nh, const std::string& name, double fallback,
                         double min, double max);
+
+// Settings from `nh`: every field of the table read from the parameter of its name
+// (unset: the value in `settings`), then `check`ed — the validator live tuning runs too.
+// Throws ParameterError naming the resolved parameter of the first problem.
+template <typename Settings, typename Check>
+Settings loadSettingParams(const ros::NodeHandle& nh,
+                           const std::vector<scenario::SettingField<Settings>>& fields,
+                           Settings settings, Check check) {
+  for (const scenario::SettingField<Settings>& f : fields)
+    f.set(settings, loadNumberParam(nh, f.name, f.get(settings)));
+  if (const std::optional<scenario::SettingProblem> problem = check(settings))
+    throw ParameterError("parameter " + nh.resolveName(problem->name) + " = " +
+                         problem->valueAndWhat());
+  return settings;
+}
 
 // A node's main: ros::init, then `make` loads and validates the settings and builds the
 // node object (kept alive while spinning). A ParameterError or ScenarioError from `make`

@@ -20,6 +20,9 @@
 // on the parameter server (/run_epoch), so that a planner restarted mid-run resumes it:
 // once every robot has a fresh pose on its path (not all of them at their starts) it plans
 // from rest where they stand, for the next step of the same epoch.
+//
+// The time budgets (~max_cpu_time, ~robot_time_budget, ~round_time_budget) can be tuned
+// live (live_settings.h, cfg/Planner.cfg); a change applies from the next round.
 #include <ros/ros.h>
 #include <std_msgs/Bool.h>
 #include <std_msgs/Empty.h>
@@ -32,8 +35,10 @@
 #include <memory>
 #include <sstream>
 
+#include "mvpc_testbed/PlannerConfig.h"
 #include "mvpc_testbed/eval/statistics.h"
 #include "mvpc_testbed/planner/live_state.h"
+#include "live_settings.h"
 #include "node_params.h"
 #include "plan_conversions.h"
 #include "pose_conversions.h"
@@ -54,8 +59,13 @@ struct PlannerNodeSettings {
   double goal_tolerance = 0.02;   // m and m/s: this near the goal at rest counts as there
   double wait_budget = 0.6;       // x dt: distributed wait for earlier robots' plans
   double plan_lifetime = 2.5;     // x dt: a plan expires this long after it takes effect
-  planner::PlannerOptions options;  // ~robot_time_budget, ~max_cpu_time
+  planner::PlannerOptions options;  // ~max_cpu_time, ~robot_time_budget, ~round_time_budget
 };
+
+// The time budgets' validator for a scenario step of dt s (the loader's and live tuning's).
+auto budgetCheck(double dt) {
+  return [dt](const planner::PlannerOptions& o) { return planner::checkTimeBudgets(o, dt); };
+}
 
 PlannerNodeSettings loadSettings(const ros::NodeHandle& pnh, const scenario::Scenario& sc) {
   PlannerNodeSettings s;
@@ -66,7 +76,6 @@ PlannerNodeSettings loadSettings(const ros::NodeHandle& pnh, const scenario::Sce
   s.distributed = mode == "distributed";
   if (s.distributed) s.robot_id = loadRobotIdParam(pnh, sc);
   s.auto_start = pnh.param("auto_start", s.auto_start);
-  const double dt = sc.planner.dt;
   s.pose_timeout = loadBoundedParam(pnh, "pose_timeout", s.pose_timeout, 1e-3, 10.0);
   s.start_tolerance = loadBoundedParam(pnh, "start_tolerance", s.start_tolerance, 1e-3, 1.0);
   s.projection_window =
@@ -76,11 +85,8 @@ PlannerNodeSettings loadSettings(const ros::NodeHandle& pnh, const scenario::Sce
   // At least one step, or every plan would expire before the next replaces it.
   s.plan_lifetime = loadBoundedParam(pnh, "plan_lifetime", s.plan_lifetime, 1.0,
                                      static_cast<double>(sc.planner.horizon));
-  // The whole round must fit in one dt; one robot's solve in a share of it.
-  s.options.robot_time_budget = loadBoundedParam(pnh, "robot_time_budget",
-                                                 s.options.robot_time_budget, 1e-3, dt);
-  s.options.max_cpu_time =
-      loadBoundedParam(pnh, "max_cpu_time", s.options.max_cpu_time, 1e-3, dt);
+  s.options =
+      loadSettingParams(pnh, planner::timeBudgetFields(), s.options, budgetCheck(sc.planner.dt));
   return s;
 }
 
@@ -99,7 +105,10 @@ class PlannerNode {
   PlannerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
       : scenario_(loadScenarioParam(pnh)),
         settings_(loadSettings(pnh, scenario_)),
-        planner_(scenario_, settings_.options) {
+        planner_(scenario_, settings_.options),
+        live_(pnh, planner::timeBudgetFields(), settings_.options,
+              budgetCheck(scenario_.planner.dt),
+              [this](const planner::PlannerOptions& o) { planner_.setTimeBudgets(o); }) {
     const std::vector<int> priority = scenario_.planner.order.random
                                           ? scenario_.robotIds()
                                           : scenario_.planner.order.ids;
@@ -413,6 +422,7 @@ class PlannerNode {
   scenario::Scenario scenario_;
   PlannerNodeSettings settings_;
   planner::SequentialPlanner planner_;
+  LiveSettings<mvpc_testbed::PlannerConfig, planner::PlannerOptions> live_;  // the budgets
   ros::NodeHandle nh_;
   bool leader_ = true;
   std::map<int, MeasuredRobot> robots_;

@@ -82,3 +82,25 @@ INSTANTIATE_TEST_SUITE_P(
         BadSettings{"settings_cameras_key_not_a_name.yaml", "cameras[0]",
                     "a key must be a plain name"},
         BadSettings{"no_such_cameras.yaml", "(file)", "cannot be opened"}));
+
+// The validator the loader runs is the one live tuning runs: it names the field as the
+// settings file does.
+TEST(LocaliserConfig, CheckNamesTheField) {
+  mvpc::localisation::LocaliserConfig c;
+  EXPECT_FALSE(mvpc::localisation::checkLocaliserConfig(c));
+  c.detector.decimation = 0.5;
+  auto problem = mvpc::localisation::checkLocaliserConfig(c);
+  ASSERT_TRUE(problem);
+  EXPECT_EQ(problem->text(), "detector.decimation = 0.5 is outside [1, 8]");
+  c = mvpc::localisation::LocaliserConfig();
+  c.tracking.threads = 65;
+  problem = mvpc::localisation::checkLocaliserConfig(c);
+  ASSERT_TRUE(problem);
+  EXPECT_EQ(problem->text(), "tracking.threads = 65 is outside [1, 64]");
+  c = mvpc::localisation::LocaliserConfig();
+  c.fusion.max_age = 0.1;
+  c.detector.refine_edges = false;
+  EXPECT_EQ(mvpc::scenario::describeChanges(mvpc::localisation::localiserSettingFields(),
+                                            mvpc::localisation::LocaliserConfig(), c),
+            "detector.refine_edges 1 -> 0, fusion.max_age 0.05 -> 0.1");
+}

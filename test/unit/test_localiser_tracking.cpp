@@ -268,3 +268,35 @@ TEST(LocaliserTracking, BadInputIsRefused) {
 }
 
 }  // namespace
+
+// Live tuning: full scans every 1 s; at 10.5 s a window frame. New settings scan every 0.2 s:
+// the frame at 10.6 s, 0.6 s after the last scan, is a full scan (with 1 s it would not
+// be); then every 100 s, and the tracks were kept: 10.7 s is a window frame again.
+TEST(LocaliserTracking, NewSettingsApplyFromTheNextFrameAndKeepTheTracks) {
+  const auto scenario = robotsWithTags({0, 1, 2, 3, 4});
+  const loc::CameraModel camera = downwardCamera();
+  loc::TrackingSettings tracking;
+  tracking.full_scan_interval = 1.0;
+  loc::Localiser localiser(scenario, {camera}, loc::DetectorSettings{}, tracking);
+  const cv::Mat image = frame(camera, fiveRobots(scenario));
+  EXPECT_TRUE(localiser.processFrame(0, image, 10.0).stats.full_scan);
+  EXPECT_FALSE(localiser.processFrame(0, image, 10.5).stats.full_scan);
+  tracking.full_scan_interval = 0.2;
+  loc::DetectorSettings detector;
+  detector.blur = 0.8;
+  localiser.setSettings(detector, tracking);
+  EXPECT_EQ(localiser.detectorSettings().blur, 0.8);
+  EXPECT_EQ(localiser.trackingSettings().full_scan_interval, 0.2);
+  const loc::LocalisedFrame scanned = localiser.processFrame(0, image, 10.6);
+  EXPECT_TRUE(scanned.stats.full_scan);
+  EXPECT_EQ(scanned.observations.size(), 5u);
+  tracking.full_scan_interval = 100.0;
+  localiser.setSettings(detector, tracking);
+  const loc::LocalisedFrame windowed = localiser.processFrame(0, image, 10.7);
+  EXPECT_FALSE(windowed.stats.full_scan);
+  EXPECT_EQ(windowed.observations.size(), 5u);
+  // Bad settings are refused and change nothing.
+  tracking.threads = 0;
+  EXPECT_THROW(localiser.setSettings(detector, tracking), std::invalid_argument);
+  EXPECT_EQ(localiser.trackingSettings().full_scan_interval, 100.0);
+}

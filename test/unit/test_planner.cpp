@@ -935,3 +935,40 @@ TEST(IpoptClock, IpoptTimesWithTheMonotonicClock) {
   EXPECT_GE(Ipopt::CpuTime() - before, 0.05);
   EXPECT_EQ(Ipopt::SysTime(), 0.0);
 }
+
+// --- live tuning of the time budgets ---
+
+TEST(TimeBudgets, CheckNamesTheBudgetAndTheBound) {
+  planner::PlannerOptions o;  // 0.1 s per NLP, 0.25 s per robot, 0.9 dt per round
+  EXPECT_FALSE(planner::checkTimeBudgets(o, 1.0));
+  // dt 0.2 s: the robot's 0.25 s no longer fits in a step.
+  auto problem = planner::checkTimeBudgets(o, 0.2);
+  ASSERT_TRUE(problem);
+  EXPECT_EQ(problem->text(), "robot_time_budget = 0.25 s must be at most the scenario's dt = 0.2 s");
+  o.max_cpu_time = 0.0;
+  problem = planner::checkTimeBudgets(o, 1.0);
+  ASSERT_TRUE(problem);
+  EXPECT_EQ(problem->text(), "max_cpu_time = 0 is outside [0.001, 60]");
+  o = planner::PlannerOptions();
+  o.round_time_budget = 1.5;  // plans would go out after they take effect
+  problem = planner::checkTimeBudgets(o, 1.0);
+  ASSERT_TRUE(problem);
+  EXPECT_EQ(problem->text(), "round_time_budget = 1.5 is outside [0.1, 1]");
+}
+
+TEST(TimeBudgets, SetTimeBudgetsChangesTheBudgetsOnly) {
+  const scenario::Scenario sc = scenario::loadScenario(
+      kSource + "/config/scenarios/two_robots_crossing.yaml");
+  planner::PlannerOptions constructed;
+  constructed.tolerance = 1e-5;
+  planner::SequentialPlanner planner(sc, constructed);
+  planner::PlannerOptions tuned;  // tolerance 1e-6: not a budget, must not be taken
+  tuned.max_cpu_time = 0.05;
+  tuned.robot_time_budget = 0.2;
+  tuned.round_time_budget = 0.5;
+  planner.setTimeBudgets(tuned);
+  EXPECT_EQ(planner.options().max_cpu_time, 0.05);
+  EXPECT_EQ(planner.options().robot_time_budget, 0.2);
+  EXPECT_EQ(planner.options().round_time_budget, 0.5);
+  EXPECT_EQ(planner.options().tolerance, 1e-5);
+}

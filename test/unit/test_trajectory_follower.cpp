@@ -512,3 +512,115 @@ TEST(TrajectoryFollower, ProjectionKeepsItsBranchThroughACrossing) {
     ASSERT_NEAR(out.heading_error, 0.0, 1e-4) << "t " << t;
   }
 }
+
+// --- live tuning: the one validator, the change log, new settings at the next tick ---
+
+TEST(FollowerSettingsCheck, NamesTheFieldAndWhatIsWrong) {
+  const mvpc::scenario::Limits limits;  // s_max 0.2 m/s, omega_max 1 rad/s
+  FollowerSettings s = mvpc::control::followerSettingsFor(limits);
+  EXPECT_FALSE(mvpc::control::checkFollowerSettings(s, limits));
+  s.gains.along_kp = 120.0;
+  auto problem = mvpc::control::checkFollowerSettings(s, limits);
+  ASSERT_TRUE(problem);
+  EXPECT_EQ(problem->text(), "along/kp = 120 is outside [0, 100]");
+  s = mvpc::control::followerSettingsFor(limits);
+  s.v_max = 0.1;  // below the robot's s_max: the plans would be out of reach
+  problem = mvpc::control::checkFollowerSettings(s, limits);
+  ASSERT_TRUE(problem);
+  EXPECT_EQ(problem->text(), "v_max = 0.1 is outside [0.2, 10]");
+  // Stable only for cross ki < heading kp x cross kp = 20 x 100 = 2000.
+  s = mvpc::control::followerSettingsFor(limits);
+  s.gains.cross_ki = 1999.0;
+  EXPECT_FALSE(mvpc::control::checkFollowerSettings(s, limits));
+  s.gains.cross_ki = 2000.0;
+  problem = mvpc::control::checkFollowerSettings(s, limits);
+  ASSERT_TRUE(problem);
+  EXPECT_EQ(problem->name, "cross/ki");
+  EXPECT_EQ(problem->text(),
+            "cross/ki = 2000 must be below heading/kp x cross/kp = 2000 (otherwise the "
+            "cross-track loop is unstable)");
+  s.gains.cross_ki = std::numeric_limits<double>::quiet_NaN();
+  problem = mvpc::control::checkFollowerSettings(s, limits);
+  ASSERT_TRUE(problem);
+  EXPECT_EQ(problem->text(), "cross/ki = nan is outside [0, 1e+06]");
+}
+
+TEST(FollowerSettingsCheck, DescribesWhatChangedOldToNew) {
+  const auto fields = mvpc::control::followerSettingFields(mvpc::scenario::Limits());
+  const FollowerSettings before;
+  FollowerSettings after = before;
+  EXPECT_EQ(mvpc::scenario::describeChanges(fields, before, after), "");
+  after.rate = 100.0;
+  after.gains.along_kp = 1.2;
+  EXPECT_EQ(mvpc::scenario::describeChanges(fields, before, after),
+            "rate 50 -> 100, along/kp 2 -> 1.2");
+}
+
+namespace {
+
+// Straight path, plan from u 1 at a steady 0.1 m/s (in force from t = 0), no along-track
+// integral or derivative: a pose 5 cm behind the reference gets v = 0.1 + kp * 0.05.
+struct SteadyAlongTrack {
+  Robot robot = straightRobot(4.0);
+  FollowerSettings settings;
+  TrajectoryFollower follower;
+  explicit SteadyAlongTrack(double along_ki)
+      : settings(withAlongKi(along_ki)), follower(robot, settings) {
+    addPlan(&follower, makePlan(robot.path, 1.0, 0.1, std::vector<double>(10, 0.1)), 0.0);
+  }
+  static FollowerSettings withAlongKi(double ki) {
+    FollowerSettings s;
+    s.gains.along_ki = ki;
+    return s;
+  }
+  // A pose 5 cm behind the reference at t (u = x on this path), ticked at t.
+  FollowerOutput tick(double t) {
+    follower.setPose({1.0 + 0.1 * t - 0.05, 0.0, 0.0}, t);
+    return follower.update(t);
+  }
+};
+
+}  // namespace
+
+TEST(TrajectoryFollowerTuning, NewProportionalGainActsAtTheNextTick) {
+  SteadyAlongTrack run(0.0);
+  FollowerOutput out = run.tick(1.0);
+  EXPECT_NEAR(out.along_error, 0.05, 1e-9);
+  EXPECT_NEAR(out.v, 0.1 + 2.0 * 0.05, 1e-9);  // 0.2
+  EXPECT_NEAR(out.w, 0.0, 1e-9);
+  FollowerSettings tuned = run.follower.settings();
+  tuned.gains.along_kp = 1.0;
+  run.follower.setSettings(tuned);
+  out = run.follower.update(1.0);
+  EXPECT_NEAR(out.v, 0.1 + 1.0 * 0.05, 1e-9);  // 0.15
+  EXPECT_EQ(run.follower.settings().gains.along_kp, 1.0);
+}
+
+// ki 1: after one 0.1 s tick 5 cm behind, I = 0.05 * 0.1 = 0.005 m s and the term ki I
+// = 0.005 m/s. kp 0 isolates it: v = 0.1 + 0.005.
+TEST(TrajectoryFollowerTuning, IntegralTermIsCarriedOverAGainChange) {
+  SteadyAlongTrack run(1.0);
+  FollowerSettings tuned = run.follower.settings();
+  tuned.gains.along_kp = 0.0;
+  run.follower.setSettings(tuned);
+  EXPECT_NEAR(run.tick(1.0).v, 0.1, 1e-12);    // first tick: nothing integrated yet
+  EXPECT_NEAR(run.tick(1.1).v, 0.105, 1e-12);  // I = 0.005
+  // ki 1 -> 2: I becomes 0.0025, the term stays 0.005 (ticked again at 1.1: dt = 0).
+  tuned.gains.along_ki = 2.0;
+  run.follower.setSettings(tuned);
+  EXPECT_NEAR(run.follower.update(1.1).v, 0.105, 1e-12);
+  // The new gain acts on what is integrated from now: I = 0.0025 + 0.005, v = 0.1 + 2 I.
+  EXPECT_NEAR(run.tick(1.2).v, 0.1 + 2.0 * 0.0075, 1e-12);
+  // A lower bound on the term clamps it at the next tick: 0.01 m/s.
+  tuned.gains.along_integral_max = 0.01;
+  run.follower.setSettings(tuned);
+  EXPECT_NEAR(run.follower.update(1.2).v, 0.11, 1e-12);
+  // Off, then on again: the integral restarts from zero.
+  tuned.gains.along_ki = 0.0;
+  run.follower.setSettings(tuned);
+  EXPECT_NEAR(run.follower.update(1.2).v, 0.1, 1e-12);
+  tuned.gains.along_ki = 2.0;
+  run.follower.setSettings(tuned);
+  EXPECT_NEAR(run.follower.update(1.2).v, 0.1, 1e-12);
+  EXPECT_NEAR(run.tick(1.3).v, 0.1 + 2.0 * 0.005, 1e-12);
+}

@@ -11,11 +11,14 @@
 
 #include <limits>
 #include <map>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "mvpc_testbed/path/planar_pose.h"
 #include "mvpc_testbed/planner/robot_plan.h"
 #include "mvpc_testbed/scenario/scenario.h"
+#include "mvpc_testbed/scenario/setting_fields.h"
 
 namespace mvpc::control {
 
@@ -53,6 +56,18 @@ constexpr double kLimitMargin = 1.2;
 // Defaults with v_max, w_max = margin x the robot's s_max, omega_max.
 FollowerSettings followerSettingsFor(const scenario::Limits& limits,
                                      double margin = kLimitMargin);
+
+// Every numeric setting, named as in config/follower.yaml, with its bounds (v_max and w_max
+// from the robot's s_max and omega_max up: limits below the scenario's would make the plans
+// unreachable). cfg/Follower.cfg offers the ones safe to tune live under the same names
+// with '/' as '_' and the same bounds (test_live_settings holds them equal).
+std::vector<scenario::SettingField<FollowerSettings>> followerSettingFields(
+    const scenario::Limits& limits);
+
+// The one check of a follower's settings, for the node's loader and live tuning alike: every
+// field in bounds, and the cross-track loop stable. The first problem, or none.
+std::optional<scenario::SettingProblem> checkFollowerSettings(const FollowerSettings& settings,
+                                                             const scenario::Limits& limits);
 
 enum class FollowerStatus {
   kTracking,     // following the plan in force
@@ -103,6 +118,11 @@ class TrajectoryFollower {
   FollowerOutput update(double now);
 
   const FollowerSettings& settings() const { return settings_; }
+  // New (valid) settings from the next tick on, keeping the feedback state: an integral
+  // whose gain stays on is rescaled so that its term (gain x integral) is unchanged, a
+  // bumpless switch; one whose gain goes off, or comes on, restarts from zero (what it
+  // summed while off never acted).
+  void setSettings(const FollowerSettings& settings);
 
  private:
   struct Errors {

@@ -38,6 +38,8 @@ class PoseFusion {
   std::optional<FusedPose> fused(int robot_id, double now) const;
 
   const FusionSettings& settings() const { return settings_; }
+  // New settings from the next fused() on; the views are kept. Throws as the constructor.
+  void setSettings(const FusionSettings& settings);
 
  private:
   FusionSettings settings_;

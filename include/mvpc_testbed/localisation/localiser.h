@@ -60,6 +60,12 @@ class Localiser {
   // drops that camera's tracks and scans the full frame.
   LocalisedFrame processFrame(int camera, const cv::Mat& grey, double stamp);
 
+  // New settings from the next frame on; the tracks are kept. Throws std::invalid_argument
+  // on bad settings, changing nothing.
+  void setSettings(const DetectorSettings& detector, const TrackingSettings& tracking);
+  const DetectorSettings& detectorSettings() const { return full_detector_->settings(); }
+  const TrackingSettings& trackingSettings() const { return tracking_; }
+
   const std::vector<CameraModel>& cameras() const { return cameras_; }
   // Tag ids tracked in `camera` now.
   std::vector<int> trackedTags(int camera) const;

@@ -7,12 +7,14 @@
 // Loading validates every field and throws CalibrationError naming the file and field.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "mvpc_testbed/localisation/camera_model.h"
 #include "mvpc_testbed/localisation/fusion.h"
 #include "mvpc_testbed/localisation/localiser.h"
+#include "mvpc_testbed/scenario/setting_fields.h"
 
 namespace mvpc::localisation {
 
@@ -36,6 +38,15 @@ struct LocaliserConfig {
   FusionSettings fusion;
   double lost_after = 1.0;  // s without a sighting before a robot is warned of
 };
+
+// The numeric settings, named as in config/localiser.yaml (section.key), with their bounds;
+// cfg/Localiser.cfg offers those safe to change live under the same names with '.' as '_'
+// and the same bounds (test_live_settings holds them equal).
+std::vector<scenario::SettingField<LocaliserConfig>> localiserSettingFields();
+
+// The one check of the settings, for the loader and live tuning alike: every field in bounds
+// (the family name the loader checks as it reads it). The first problem, or none.
+std::optional<scenario::SettingProblem> checkLocaliserConfig(const LocaliserConfig& config);
 
 LocaliserConfig loadLocaliserConfig(const std::string& file);
 

@@ -27,6 +27,12 @@ class RobotLocaliser {
   std::vector<LocalisedRobot> processFrame(int camera, const cv::Mat& grey, double stamp,
                                            FrameStats* stats = nullptr);
   const std::vector<CameraModel>& cameras() const { return tracker_.cameras(); }
+  // New settings from the next frame on (Localiser::setSettings, PoseFusion::setSettings);
+  // valid ones (checkLocaliserConfig), or it may throw half-way.
+  void setSettings(const DetectorSettings& detector, const TrackingSettings& tracking,
+                   const FusionSettings& fusion);
+  const Localiser& tracker() const { return tracker_; }
+  const PoseFusion& fusion() const { return fusion_; }
 
  private:
   Localiser tracker_;

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <map>
 #include <memory>
+#include <optional>
 #include <random>
 #include <set>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "mvpc_testbed/planner/robot_plan.h"
 #include "mvpc_testbed/planner/turn_rate_cap.h"
 #include "mvpc_testbed/scenario/scenario.h"
+#include "mvpc_testbed/scenario/setting_fields.h"
 
 namespace mvpc::planner {
 
@@ -47,6 +49,16 @@ struct PlannerOptions {
                                    // (DESIGN.md; off only to show what it prevents)
   double arrival_tolerance = 1e-3; // m and m/s: at the goal and at rest
 };
+
+// The time budgets (max_cpu_time, robot_time_budget, round_time_budget), the options that
+// may change between rounds, named as in config/planner.yaml, with their fixed bounds.
+// cfg/Planner.cfg offers them under the same names and bounds.
+std::vector<scenario::SettingField<PlannerOptions>> timeBudgetFields();
+
+// The one check of the time budgets, for planner_node's loader and live tuning alike: in
+// their bounds, and one NLP's and one robot's budget within the scenario's step dt (s).
+std::optional<scenario::SettingProblem> checkTimeBudgets(const PlannerOptions& options,
+                                                         double dt);
 
 struct RobotState {
   double u = 0.0;  // m along the path (unwrapped for loops)
@@ -100,6 +112,8 @@ class RobotSolver {
   // A fresh plan, or the request's previous plan shifted (fallback) when no solve
   // succeeds in time. Never returns a plan that violates the robot's own limits.
   RobotPlan solve(const PlanRequest& request);
+  // The time budgets of `options` (timeBudgetFields) from the next solve on.
+  void setTimeBudgets(const PlannerOptions& options);
 
   // For the derivative-checker test: Ipopt's own derivative test on the fast-path NLP,
   // or (relaxed) on the branch-and-bound root with every C_j(k) free. Returns Ipopt's
@@ -149,6 +163,10 @@ class SequentialPlanner {
   const std::map<int, RobotPlan>& plans() const { return plans_; }
   const RobotPlan& plan(int robot_id) const { return plans_.at(robot_id); }
   bool atGoal(int robot_id, const RobotState& state) const;
+  // The time budgets of `options` (valid: checkTimeBudgets) from the next round on; the
+  // other options stay as constructed.
+  void setTimeBudgets(const PlannerOptions& options);
+  const PlannerOptions& options() const { return options_; }
   // Order to use at `step` (the scenario's, or a seeded random permutation).
   std::vector<int> decisionOrder(long step) const;
 
