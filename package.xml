@@ -31,6 +31,7 @@
   <depend>diagnostic_updater</depend>
   <depend>diagnostic_msgs</depend>
   <exec_depend>diagnostic_aggregator</exec_depend>
+  <depend>dynamic_reconfigure</depend>
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>
   <!-- launch/visualiser.launch rviz:=true (Debian's rviz: scripts/testbed's screenshot list) -->

@@ -13,6 +13,8 @@
 // the arena's fixed tags, not warned of as unknown), and latency_budget (0.2 s) and
 // future_tolerance (0.25 s), the frames' stamp check (README "Diagnostics"; the poses keep
 // the frame's stamp either way, and their consumers check it against their own clocks).
+// The detector, tracking and fusion numbers and lost_after can be tuned live
+// (live_settings.h, cfg/Localiser.cfg); a change applies from the next frame.
 #include <diagnostic_updater/update_functions.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <ros/ros.h>
@@ -24,6 +26,8 @@
 #include <memory>
 
 #include "camera_conversions.h"
+#include "live_settings.h"
+#include "mvpc_testbed/LocaliserConfig.h"
 #include "mvpc_testbed/localisation/localiser_config.h"
 #include "mvpc_testbed/localisation/robot_localiser.h"
 #include "node_diagnostics.h"
@@ -76,6 +80,12 @@ class LocaliserNode {
         image_stamps_(loadStampCheckSettings(pnh, health::StampCheckSettings())),
         localiser_(scenario_, localisation::loadCameraModels(cameras_), config_.detector,
                    config_.tracking, config_.fusion),
+        live_(pnh, localisation::localiserSettingFields(), config_,
+              localisation::checkLocaliserConfig,
+              [this](const localisation::LocaliserConfig& c) {
+                config_ = c;
+                localiser_.setSettings(c.detector, c.tracking, c.fusion);
+              }),
         diagnostics_(nh) {
     std::vector<geometry_msgs::TransformStamped> optical;
     for (size_t c = 0; c < cameras_.size(); ++c) {
@@ -246,6 +256,7 @@ class LocaliserNode {
   std::set<int> reference_tags_;  // fixed arena tags: seen, expected, not warned of
   health::StampCheckSettings image_stamps_;
   localisation::RobotLocaliser localiser_;
+  LiveSettings<mvpc_testbed::LocaliserConfig, localisation::LocaliserConfig> live_;
   std::vector<ros::Subscriber> image_subs_;
   std::map<int, ros::Publisher> pose_pubs_;
   std::map<int, ros::Time> last_seen_;
