@@ -38,8 +38,8 @@ constexpr double kSpeedBias = 1.03;  // true / believed wheel speed
 struct RobotResult {
   std::string label;
   std::vector<double> pose_us, timer_us;  // compute per tick
-  double rms_mm = -1.0;  // -1: not measured
-  double seconds = 0.0;  // simulated
+  double rms_mm = -1.0;                   // -1: not measured
+  double seconds = 0.0;                   // simulated
 };
 
 // The plan in force from step k: the executed motion (u, s) from k on, H steps, at rest
@@ -89,8 +89,7 @@ RobotResult runRobot(const scenario::Scenario& sc, const planner::OfflineRun& ru
   while (t <= end) {
     // Plans arrive before they take effect, as from the planner node.
     while (next_step < static_cast<long>(u.size()) && next_step * dt <= t + 0.5 * dt) {
-      if (!follower.addPlan(planAt(robot, u, s, next_step, horizon, dt), next_step * dt,
-                            &error))
+      if (!follower.addPlan(planAt(robot, u, s, next_step, horizon, dt), next_step * dt, &error))
         throw std::runtime_error(result.label + ": " + error);
       ++next_step;
     }
@@ -172,15 +171,15 @@ int main(int argc, char** argv) {
           scenario::parseScenario(scenario::generateScenarioYaml(loops), "generated loops"),
           loop_steps);
     }
-    std::printf("compute per control tick (TrajectoryFollower::update), us; poses at %.0f Hz, "
-                "timer at 50 Hz between them; sim noise 2 mm/sqrt(s), speed bias %.2f\n\n",
-                kPoseRate, kSpeedBias);
-    std::printf("%-32s %7s %8s %8s %8s %9s %9s %8s\n", "robot", "ticks", "median", "p99",
-                "max", "pose_med", "timer_med", "rms_mm");
+    std::printf(
+        "compute per control tick (TrajectoryFollower::update), us; poses at %.0f Hz, "
+        "timer at 50 Hz between them; sim noise 2 mm/sqrt(s), speed bias %.2f\n\n",
+        kPoseRate, kSpeedBias);
+    std::printf("%-32s %7s %8s %8s %8s %9s %9s %8s\n", "robot", "ticks", "median", "p99", "max",
+                "pose_med", "timer_med", "rms_mm");
     std::vector<double> pose_all, timer_all;
     for (const auto& [sc, max_steps] : cases) {
-      const planner::OfflineRun run = planner::runOffline(sc, planner::PlannerOptions(),
-                                                          max_steps);
+      const planner::OfflineRun run = planner::runOffline(sc, planner::PlannerOptions(), max_steps);
       for (std::size_t i = 0; i < run.robot_ids.size(); ++i) {
         const RobotResult r = runRobot(sc, run, i, sc.name);
         printRow(r);

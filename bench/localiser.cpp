@@ -59,8 +59,8 @@ struct Robot {
   double phase = 0.0;  // rad
 };
 
-constexpr double kAmplitude = 0.1;              // m
-constexpr double kRate = kSpeed / kAmplitude;   // rad/s
+constexpr double kAmplitude = 0.1;             // m
+constexpr double kRate = kSpeed / kAmplitude;  // rad/s
 
 std::vector<Robot> placeRobots(int count, unsigned seed) {
   std::mt19937 rng(seed);
@@ -109,8 +109,7 @@ void printRow(const std::string& label, const Sample& s) {
     return;
   }
   std::printf("  %-28s %8.2f %8.2f %6zu %9.1f %9.2f\n", label.c_str(), percentile(s.ms, 0.5),
-              percentile(s.ms, 0.99), s.ms.size(),
-              s.expected ? 100.0 * s.poses / s.expected : 0.0,
+              percentile(s.ms, 0.99), s.ms.size(), s.expected ? 100.0 * s.poses / s.expected : 0.0,
               s.poses ? 1e3 * std::sqrt(s.sum_sq / s.poses) : -1.0);
 }
 
@@ -148,7 +147,7 @@ void runCase(int width, int height, int robot_count, int frames, double margin) 
   Sample raw_1, raw_2, tracked, scanned;
   double worst_window_px = 0.0;
   long compared = 0, within = 0;  // tags compared, and with all corners within 0.05 px
-  constexpr int kRawEvery = 10;  // full-frame raw detection on every 10th frame (slow)
+  constexpr int kRawEvery = 10;   // full-frame raw detection on every 10th frame (slow)
   for (int k = 0; k < frames; ++k) {
     moveTo(robots, k / kFrameRate);
     std::vector<sim::RobotView> views;
@@ -191,8 +190,8 @@ void runCase(int width, int height, int robot_count, int frames, double margin) 
   }
   std::printf("\n%dx%d, %d robots, %d frames at %.0f Hz, window margin %.0f px\n", width, height,
               robot_count, frames, kFrameRate, margin);
-  std::printf("  %-28s %8s %8s %6s %9s %9s\n", "per frame", "median", "p99", "frames",
-              "found %", "pos RMS");
+  std::printf("  %-28s %8s %8s %6s %9s %9s\n", "per frame", "median", "p99", "frames", "found %",
+              "pos RMS");
   std::printf("  %-28s %8s %8s %6s %9s %9s\n", "", "ms", "ms", "", "", "mm");
   printRow("full frame, decimation 1", raw_1);
   printRow("full frame, decimation 2", raw_2);

@@ -41,8 +41,6 @@ void usage(std::ostream& out) {
          "2,5,10,20,50; horizons 5,10,20; max-steps 400; seed 1; linear solver dense).\n";
 }
 
-
-
 // "2,5,10" -> {2, 5, 10}; every item an integer in [lo, hi].
 bool parseList(const std::string& text, long lo, long hi, std::vector<int>* out) {
   std::vector<int> values;
@@ -79,8 +77,8 @@ struct CaseResult {
   int fallbacks = 0;
   double completion = -1.0;  // s, -1: not complete
   long steps = 0;
-  double case_s = 0.0;       // wall time of the whole case (generation, run, audit)
-  std::string error;         // set when the case could not run
+  double case_s = 0.0;  // wall time of the whole case (generation, run, audit)
+  std::string error;    // set when the case could not run
 };
 
 CaseResult runCase(int robots, int horizon, unsigned seed, long max_steps,
@@ -94,9 +92,9 @@ CaseResult runCase(int robots, int horizon, unsigned seed, long max_steps,
     gen.robots = robots;
     gen.horizon = horizon;
     gen.seed = seed;
-    const std::string label =
-        "generated(N=" + std::to_string(robots) + ",H=" + std::to_string(horizon) +
-        ",seed=" + std::to_string(seed) + ")";
+    const std::string label = "generated(N=" + std::to_string(robots) +
+                              ",H=" + std::to_string(horizon) + ",seed=" + std::to_string(seed) +
+                              ")";
     const scenario::Scenario sc =
         scenario::parseScenario(scenario::generateScenarioYaml(gen), label);
 
@@ -135,11 +133,10 @@ CaseResult runCase(int robots, int horizon, unsigned seed, long max_steps,
 }
 
 void printHeader() {
-  std::printf("%4s %3s %7s %11s %11s %11s %11s %9s %9s %10s %6s\n", "N", "H", "solves",
-              "solve_med", "solve_p99", "round_med", "round_p99", "ipopt_it", "fallbacks",
-              "complete", "steps");
-  std::printf("%4s %3s %7s %11s %11s %11s %11s %9s %9s %10s %6s\n", "", "", "", "ms", "ms",
-              "ms", "ms", "median", "", "s", "");
+  std::printf("%4s %3s %7s %11s %11s %11s %11s %9s %9s %10s %6s\n", "N", "H", "solves", "solve_med",
+              "solve_p99", "round_med", "round_p99", "ipopt_it", "fallbacks", "complete", "steps");
+  std::printf("%4s %3s %7s %11s %11s %11s %11s %9s %9s %10s %6s\n", "", "", "", "ms", "ms", "ms",
+              "ms", "median", "", "s", "");
 }
 
 void printRow(const CaseResult& c) {
@@ -153,9 +150,9 @@ void printRow(const CaseResult& c) {
   } else {
     std::snprintf(completion, sizeof completion, "-");
   }
-  std::printf("%4d %3d %7zu %11.2f %11.2f %11.2f %11.2f %9.1f %9d %10s %6ld\n", c.robots,
-              c.horizon, c.solves, c.solve_med, c.solve_p99, c.round_med, c.round_p99,
-              c.iter_med, c.fallbacks, completion, c.steps);
+  std::printf("%4d %3d %7zu %11.2f %11.2f %11.2f %11.2f %9.1f %9d %10s %6ld\n", c.robots, c.horizon,
+              c.solves, c.solve_med, c.solve_p99, c.round_med, c.round_p99, c.iter_med, c.fallbacks,
+              completion, c.steps);
 }
 
 }  // namespace
@@ -216,12 +213,14 @@ int main(int argc, char** argv) {
     }
   }
 
-  std::printf("machine: nproc %u; build: %s; planner single-threaded, default PlannerOptions, "
-              "linear solver %s\n",
-              std::thread::hardware_concurrency(), buildNote(),
-              linear_solver == planner::LinearSolver::kDense ? "dense" : "mumps");
-  std::printf("generated scenarios, seed %ld, max-steps %ld; solve stats over robot solves not at goal\n\n",
-              seed, max_steps);
+  std::printf(
+      "machine: nproc %u; build: %s; planner single-threaded, default PlannerOptions, "
+      "linear solver %s\n",
+      std::thread::hardware_concurrency(), buildNote(),
+      linear_solver == planner::LinearSolver::kDense ? "dense" : "mumps");
+  std::printf(
+      "generated scenarios, seed %ld, max-steps %ld; solve stats over robot solves not at goal\n\n",
+      seed, max_steps);
   printHeader();
   std::fflush(stdout);
 

@@ -11,7 +11,6 @@ namespace {
 
 using mvpc::fuzz::number;
 
-
 geometry_msgs::PoseStamped decodePose(FuzzedDataProvider& in) {
   geometry_msgs::PoseStamped msg;
   msg.header.stamp.sec = in.ConsumeIntegral<uint32_t>();

@@ -40,7 +40,8 @@ inline double number(FuzzedDataProvider& in, double lo, double hi) {
 // ros::Time, from the wall or from /clock).
 inline double clockTime(FuzzedDataProvider& in, double around, double lo, double hi) {
   if (in.ConsumeIntegralInRange<int>(0, 3) == 0)
-    return in.ConsumeIntegral<uint32_t>() + 1e-9 * in.ConsumeIntegralInRange<uint32_t>(0, 999999999);
+    return in.ConsumeIntegral<uint32_t>() +
+           1e-9 * in.ConsumeIntegralInRange<uint32_t>(0, 999999999);
   return around + in.ConsumeFloatingPointInRange(lo, hi);
 }
 
@@ -73,8 +74,8 @@ inline void checkCommand(const control::FollowerOutput& out, const control::Foll
                   out.v <= s.v_max && std::abs(out.w) <= s.w_max &&
                   (tracking || (out.v == 0.0 && out.w == 0.0));
   if (!ok) {
-    std::fprintf(stderr, "bad command at t=%.17g: v=%.17g w=%.17g (status %s, limits %g %g)\n",
-                 now, out.v, out.w, control::toString(out.status), s.v_max, s.w_max);
+    std::fprintf(stderr, "bad command at t=%.17g: v=%.17g w=%.17g (status %s, limits %g %g)\n", now,
+                 out.v, out.w, control::toString(out.status), s.v_max, s.w_max);
     std::abort();
   }
 }

@@ -30,15 +30,24 @@ double carriedIntegral(double integral, double before, double after) {
 
 const char* toString(FollowerStatus status) {
   switch (status) {
-    case FollowerStatus::kTracking: return "tracking";
-    case FollowerStatus::kNoPlan: return "no plan";
-    case FollowerStatus::kPlanStale: return "plan stale (past its horizon)";
-    case FollowerStatus::kPlanExpired: return "plan expired (not replaced in time)";
-    case FollowerStatus::kNoPose: return "no pose";
-    case FollowerStatus::kPoseStale: return "pose stale";
-    case FollowerStatus::kPoseInvalid: return "pose invalid (not finite)";
-    case FollowerStatus::kAtGoal: return "at goal";
-    case FollowerStatus::kEstop: return "emergency stop";
+    case FollowerStatus::kTracking:
+      return "tracking";
+    case FollowerStatus::kNoPlan:
+      return "no plan";
+    case FollowerStatus::kPlanStale:
+      return "plan stale (past its horizon)";
+    case FollowerStatus::kPlanExpired:
+      return "plan expired (not replaced in time)";
+    case FollowerStatus::kNoPose:
+      return "no pose";
+    case FollowerStatus::kPoseStale:
+      return "pose stale";
+    case FollowerStatus::kPoseInvalid:
+      return "pose invalid (not finite)";
+    case FollowerStatus::kAtGoal:
+      return "at goal";
+    case FollowerStatus::kEstop:
+      return "emergency stop";
   }
   return "?";
 }
@@ -55,29 +64,41 @@ std::vector<scenario::SettingField<FollowerSettings>> followerSettingFields(
   using scenario::settingField;
   using S = FollowerSettings;
   return {
-      settingField<S>("rate", 1.0, 1000.0, [](auto& s) -> auto& { return s.rate; }),
-      settingField<S>("pose_timeout", 0.01, 10.0, [](auto& s) -> auto& { return s.pose_timeout; }),
-      settingField<S>("along/kp", 0.0, 100.0, [](auto& s) -> auto& { return s.gains.along_kp; }),
-      settingField<S>("along/ki", 0.0, 100.0, [](auto& s) -> auto& { return s.gains.along_ki; }),
-      settingField<S>("along/kd", 0.0, 10.0, [](auto& s) -> auto& { return s.gains.along_kd; }),
-      settingField<S>("along/integral_max", 0.0, 10.0,
-                      [](auto& s) -> auto& { return s.gains.along_integral_max; }),
-      settingField<S>("cross/kp", 0.0, 1e4, [](auto& s) -> auto& { return s.gains.cross_kp; }),
-      settingField<S>("cross/ki", 0.0, 1e6, [](auto& s) -> auto& { return s.gains.cross_ki; }),
-      settingField<S>("cross/integral_max", 0.0, 100.0,
-                      [](auto& s) -> auto& { return s.gains.cross_integral_max; }),
-      settingField<S>("heading/kp", 0.0, 1e3, [](auto& s) -> auto& { return s.gains.heading_kp; }),
-      settingField<S>("v_max", limits.s_max, 10.0, [](auto& s) -> auto& { return s.v_max; }),
-      settingField<S>("w_max", limits.omega_max, 50.0, [](auto& s) -> auto& { return s.w_max; }),
-      settingField<S>("goal_tolerance", 0.0, 1.0,
-                      [](auto& s) -> auto& { return s.goal_tolerance; }),
-      settingField<S>("projection_window", 0.01, 10.0,
-                      [](auto& s) -> auto& { return s.projection_window; }),
+      settingField<S>(
+          "rate", 1.0, 1000.0, [](auto& s) -> auto& { return s.rate; }),
+      settingField<S>(
+          "pose_timeout", 0.01, 10.0, [](auto& s) -> auto& { return s.pose_timeout; }),
+      settingField<S>(
+          "along/kp", 0.0, 100.0, [](auto& s) -> auto& { return s.gains.along_kp; }),
+      settingField<S>(
+          "along/ki", 0.0, 100.0, [](auto& s) -> auto& { return s.gains.along_ki; }),
+      settingField<S>(
+          "along/kd", 0.0, 10.0, [](auto& s) -> auto& { return s.gains.along_kd; }),
+      settingField<S>(
+          "along/integral_max", 0.0, 10.0,
+          [](auto& s) -> auto& { return s.gains.along_integral_max; }),
+      settingField<S>(
+          "cross/kp", 0.0, 1e4, [](auto& s) -> auto& { return s.gains.cross_kp; }),
+      settingField<S>(
+          "cross/ki", 0.0, 1e6, [](auto& s) -> auto& { return s.gains.cross_ki; }),
+      settingField<S>(
+          "cross/integral_max", 0.0, 100.0,
+          [](auto& s) -> auto& { return s.gains.cross_integral_max; }),
+      settingField<S>(
+          "heading/kp", 0.0, 1e3, [](auto& s) -> auto& { return s.gains.heading_kp; }),
+      settingField<S>(
+          "v_max", limits.s_max, 10.0, [](auto& s) -> auto& { return s.v_max; }),
+      settingField<S>(
+          "w_max", limits.omega_max, 50.0, [](auto& s) -> auto& { return s.w_max; }),
+      settingField<S>(
+          "goal_tolerance", 0.0, 1.0, [](auto& s) -> auto& { return s.goal_tolerance; }),
+      settingField<S>(
+          "projection_window", 0.01, 10.0, [](auto& s) -> auto& { return s.projection_window; }),
   };
 }
 
 std::optional<scenario::SettingProblem> checkFollowerSettings(const FollowerSettings& settings,
-                                                             const scenario::Limits& limits) {
+                                                              const scenario::Limits& limits) {
   if (auto problem = scenario::checkBounds(followerSettingFields(limits), settings)) return problem;
   // Steering is third order in distance travelled (update()): stable only for ki < kh kc.
   const FollowerGains& g = settings.gains;
@@ -237,9 +258,8 @@ FollowerOutput TrajectoryFollower::update(double now) {
   const FollowerGains& g = settings_.gains;
   // Integrate over the time since the last tick (none on the first tick after a stop);
   // a gap longer than the pose timeout cannot occur while tracking.
-  const double dt = has_previous_tick_ ? std::clamp(now - previous_tick_, 0.0,
-                                                    settings_.pose_timeout)
-                                       : 0.0;
+  const double dt =
+      has_previous_tick_ ? std::clamp(now - previous_tick_, 0.0, settings_.pose_timeout) : 0.0;
   has_previous_tick_ = true;
   previous_tick_ = now;
   // d(along error)/dt between distinct poses only: timer ticks repeat the last pose.

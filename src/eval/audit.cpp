@@ -30,8 +30,8 @@ AuditResult audit(const scenario::Scenario& sc, const std::vector<ExecutedTrajec
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t k = 0; k + 1 < instants; ++k) {
       for (int j = 0; j < m; ++j) {
-        const double u = arcLengthWithinStep(runs[i].u[k], runs[i].s[k], runs[i].s[k + 1], dt,
-                                             dt * j / m);
+        const double u =
+            arcLengthWithinStep(runs[i].u[k], runs[i].s[k], runs[i].s[k + 1], dt, dt * j / m);
         pos[i][k * m + j] = robots[i]->path.position(u);
       }
     }
@@ -61,7 +61,8 @@ AuditResult audit(const scenario::Scenario& sc, const std::vector<ExecutedTrajec
     for (std::size_t a = 0; a < n; ++a) {
       int neighbours = 0;
       for (std::size_t b = 0; b < n; ++b) {
-        if (a != b && (pos[a][k * m] - pos[b][k * m]).norm() <= sc.planner.eta_d + settings.tolerance) {
+        if (a != b &&
+            (pos[a][k * m] - pos[b][k * m]).norm() <= sc.planner.eta_d + settings.tolerance) {
           ++neighbours;
         }
       }

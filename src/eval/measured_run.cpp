@@ -8,8 +8,7 @@
 namespace mvpc::eval {
 
 bool PositionTrack::add(double t, const Eigen::Vector2d& p) {
-  if (!std::isfinite(t) || !p.allFinite() || (!times_.empty() && t <= times_.back()))
-    return false;
+  if (!std::isfinite(t) || !p.allFinite() || (!times_.empty() && t <= times_.back())) return false;
   times_.push_back(t);
   points_.push_back(p);
   return true;
@@ -25,9 +24,8 @@ Eigen::Vector2d PositionTrack::at(double t) const {
 }
 
 MeasuredAudit auditTracks(const scenario::Scenario& scenario,
-                          const std::map<int, PositionTrack>& tracks, double epoch,
-                          double from, double to, double sample_period,
-                          double connectivity_tolerance) {
+                          const std::map<int, PositionTrack>& tracks, double epoch, double from,
+                          double to, double sample_period, double connectivity_tolerance) {
   assert(sample_period > 0.0);
   MeasuredAudit result;
   result.min_pair_distance = std::numeric_limits<double>::infinity();

@@ -118,8 +118,9 @@ void trackRobot(const scenario::Robot& robot, const std::vector<TimedPlan>& plan
         speedAt(track, a.t, settings.speed_window) <= settings.rest_speed)
       report->arrival = a.t;
     // The plan in force: the last (of equal stamps, the last recorded) effective by a.t.
-    const auto next = std::upper_bound(plans.begin(), plans.end(), a.t,
-                                       [](double t, const TimedPlan& q) { return t < q.effective; });
+    const auto next =
+        std::upper_bound(plans.begin(), plans.end(), a.t,
+                         [](double t, const TimedPlan& q) { return t < q.effective; });
     if (next == plans.begin()) continue;  // before the first plan: nothing desired yet
     const TimedPlan& in_force = *(next - 1);
     TrackingSample s;
@@ -184,7 +185,8 @@ void sampleLinks(const scenario::Scenario& audited, const std::map<int, Position
   const long samples = static_cast<long>(std::floor((audit->to - audit->from) / period + 1e-9));
   for (long n = 0; n <= samples; ++n) {
     const double t = audit->from + n * period;
-    const double weight = std::min(audit->to, t + 0.5 * period) - std::max(audit->from, t - 0.5 * period);
+    const double weight =
+        std::min(audit->to, t + 0.5 * period) - std::max(audit->from, t - 0.5 * period);
     std::vector<Eigen::Vector2d> p;
     for (int id : ids) p.push_back(tracks.at(id).at(t));
     std::vector<double> d;
@@ -210,8 +212,9 @@ void sampleLinks(const scenario::Scenario& audited, const std::map<int, Position
   }
 }
 
-void auditRun(const scenario::Scenario& scenario, const std::map<int, std::vector<TimedPose>>& actual,
-              const ReportSettings& settings, RunReport* report) {
+void auditRun(const scenario::Scenario& scenario,
+              const std::map<int, std::vector<TimedPose>>& actual, const ReportSettings& settings,
+              RunReport* report) {
   RunAudit& audit = report->audit;
   scenario::Scenario audited = scenario;
   audited.robots.clear();
@@ -228,8 +231,9 @@ void auditRun(const scenario::Scenario& scenario, const std::map<int, std::vecto
     audit.to = std::min(audit.to, samples.back().t);
   }
   if (audit.robot_ids.size() < 2 || !(audit.to > audit.from)) {
-    report->warnings.push_back("no constraint audit: fewer than two robots have actual poses "
-                               "over a common interval in the window");
+    report->warnings.push_back(
+        "no constraint audit: fewer than two robots have actual poses "
+        "over a common interval in the window");
     return;
   }
   if (audit.robot_ids.size() < scenario.robots.size())
@@ -237,8 +241,8 @@ void auditRun(const scenario::Scenario& scenario, const std::map<int, std::vecto
                                " of the scenario's " + std::to_string(scenario.robots.size()) +
                                " robots (the others have no actual poses)");
   audit.audited = true;
-  audit.measured = auditTracks(audited, tracks, 0.0, audit.from, audit.to,
-                               settings.audit_period, settings.connectivity_tolerance);
+  audit.measured = auditTracks(audited, tracks, 0.0, audit.from, audit.to, settings.audit_period,
+                               settings.connectivity_tolerance);
   sampleLinks(audited, tracks, settings, &audit);
 }
 
@@ -261,8 +265,9 @@ RunReport makeRunReport(const scenario::Scenario& scenario, const RunRecording& 
     r.robot_id = robot.id;
     std::vector<TimedPlan> plans = rec.plans;
     for (TimedPlan& p : plans) p.effective -= recording.epoch;
-    std::stable_sort(plans.begin(), plans.end(),
-                     [](const TimedPlan& a, const TimedPlan& b) { return a.effective < b.effective; });
+    std::stable_sort(plans.begin(), plans.end(), [](const TimedPlan& a, const TimedPlan& b) {
+      return a.effective < b.effective;
+    });
     r.plans = static_cast<int>(plans.size());
     for (const TimedPlan& p : plans) {
       r.fallbacks += isFallback(p.plan);

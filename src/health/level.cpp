@@ -8,9 +8,12 @@ namespace mvpc::health {
 
 const char* toString(Level level) {
   switch (level) {
-    case Level::kOk: return "OK";
-    case Level::kWarn: return "WARN";
-    case Level::kError: return "ERROR";
+    case Level::kOk:
+      return "OK";
+    case Level::kWarn:
+      return "WARN";
+    case Level::kError:
+      return "ERROR";
   }
   return "?";
 }

@@ -7,9 +7,12 @@ namespace mvpc::health {
 
 const char* toString(StampVerdict verdict) {
   switch (verdict) {
-    case StampVerdict::kOk: return "ok";
-    case StampVerdict::kFuture: return "in the future";
-    case StampVerdict::kLate: return "late";
+    case StampVerdict::kOk:
+      return "ok";
+    case StampVerdict::kFuture:
+      return "in the future";
+    case StampVerdict::kLate:
+      return "late";
   }
   return "?";
 }
@@ -45,8 +48,8 @@ StampReport StampCheck::report(double now) const {
     r.message = text;
   }
   if (recent(last_late_, now)) {
-    std::snprintf(text, sizeof text, "stamp %.3f s old on arrival (budget %.3f s)",
-                  last_late_.age, settings_.latency_budget);
+    std::snprintf(text, sizeof text, "stamp %.3f s old on arrival (budget %.3f s)", last_late_.age,
+                  settings_.latency_budget);
     r.message += (r.message.empty() ? "" : "; ") + std::string(text);
   }
   if (!r.message.empty()) {

@@ -66,8 +66,7 @@ ArenaCalibration calibrateArena(const std::vector<std::vector<TagDetection>>& im
     std::vector<int> ids;
     for (const auto& [id, tag] : seen) ids.push_back(id);
     result.reason = "needs at least " + std::to_string(settings.min_tags) +
-                    " reference tags, saw " + std::to_string(seen.size()) + ": ids " +
-                    idList(ids);
+                    " reference tags, saw " + std::to_string(seen.size()) + ": ids " + idList(ids);
     return result;
   }
 
@@ -90,9 +89,9 @@ ArenaCalibration calibrateArena(const std::vector<std::vector<TagDetection>>& im
     result.reason = "cv::solvePnP found no camera pose";
     return result;
   }
-  cv::solvePnPRefineLM(object, pixels, K, distortion, rvec, tvec,
-                       cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100,
-                                        1e-14));
+  cv::solvePnPRefineLM(
+      object, pixels, K, distortion, rvec, tvec,
+      cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100, 1e-14));
 
   std::vector<cv::Point2d> reprojected;
   cv::projectPoints(object, rvec, tvec, K, distortion, reprojected);

@@ -16,8 +16,8 @@ using scenario::YamlReader;
 YamlReader reader(const std::string& file) { return YamlReader::throwing<CalibrationError>(file); }
 
 // A ROS camera_calibration matrix section {rows, cols, data}, row-major.
-std::vector<double> readMatrix(const YamlReader& in, const YAML::Node& root,
-                               const std::string& key, int rows, int cols) {
+std::vector<double> readMatrix(const YamlReader& in, const YAML::Node& root, const std::string& key,
+                               int rows, int cols) {
   const YAML::Node node = in.map(root, key, "", true);
   in.onlyKeys(node, key, {"rows", "cols", "data"});
   const long long r = in.integer(node, "rows", key, std::nullopt);
@@ -87,8 +87,9 @@ CameraIntrinsics loadIntrinsics(const std::string& file) {
 CameraExtrinsics loadExtrinsics(const std::string& file) {
   const YamlReader in = reader(file);
   const YAML::Node root = in.loadMap();
-  in.onlyKeys(root, "", {"camera_name", "parent_frame", "child_frame", "translation", "rotation",
-                         "reprojection_rms_px"});
+  in.onlyKeys(root, "",
+              {"camera_name", "parent_frame", "child_frame", "translation", "rotation",
+               "reprojection_rms_px"});
   CameraExtrinsics e;
   e.camera_name = in.string(root, "camera_name", "", std::nullopt);
   if (e.camera_name.empty()) in.fail("camera_name", "must not be empty");
@@ -96,15 +97,15 @@ CameraExtrinsics loadExtrinsics(const std::string& file) {
   if (parent != "arena") in.fail("parent_frame", "must be 'arena', got '" + parent + "'");
   const std::string child = in.string(root, "child_frame", "", std::nullopt);
   if (child != e.opticalFrame()) {
-    in.fail("child_frame", "must be '" + e.opticalFrame() + "' (camera_name + '_optical'), got '" +
-                               child + "'");
+    in.fail("child_frame",
+            "must be '" + e.opticalFrame() + "' (camera_name + '_optical'), got '" + child + "'");
   }
   const std::vector<double> t = in.numbers(root, "translation", "", 3);
   const std::vector<double> q = in.numbers(root, "rotation", "", 4);
   Eigen::Quaterniond rotation(q[3], q[0], q[1], q[2]);  // file order x y z w
   if (std::abs(rotation.norm() - 1.0) > 1e-6) {
-    in.fail("rotation", "quaternion norm is " + formatNumber(rotation.norm()) +
-                            ", must be 1 within 1e-6");
+    in.fail("rotation",
+            "quaternion norm is " + formatNumber(rotation.norm()) + ", must be 1 within 1e-6");
   }
   rotation.normalize();
   e.arena_from_optical = Eigen::Isometry3d::Identity();
@@ -169,8 +170,10 @@ ArenaTags loadArenaTags(const std::string& file) {
     a.tags.push_back(t);
   }
   if (a.tags.size() < 2) {
-    in.fail("tags", "needs at least 2 reference tags (a camera pose from one tag is ambiguous), "
-                    "got " + std::to_string(a.tags.size()));
+    in.fail("tags",
+            "needs at least 2 reference tags (a camera pose from one tag is ambiguous), "
+            "got " +
+                std::to_string(a.tags.size()));
   }
   return a;
 }

@@ -52,8 +52,7 @@ CameraModel::CameraModel(const CameraIntrinsics& intrinsics, const CameraExtrins
 
 Eigen::Vector2d CameraModel::undistort(const Eigen::Vector2d& pixel) const {
   const Eigen::Matrix3d& K = intrinsics_.camera_matrix;
-  const Eigen::Vector2d distorted((pixel.x() - K(0, 2)) / K(0, 0),
-                                  (pixel.y() - K(1, 2)) / K(1, 1));
+  const Eigen::Vector2d distorted((pixel.x() - K(0, 2)) / K(0, 0), (pixel.y() - K(1, 2)) / K(1, 1));
   const PlumbBob c = coefficients(intrinsics_.distortion);
   Eigen::Vector2d u = distorted;
   constexpr double kTolerance = 1e-12;
@@ -70,8 +69,8 @@ Eigen::Vector2d CameraModel::undistort(const Eigen::Vector2d& pixel) const {
 
 Eigen::Vector2d CameraModel::projectOptical(const Eigen::Vector3d& point_optical) const {
   const Eigen::Matrix3d& K = intrinsics_.camera_matrix;
-  const Eigen::Vector2d d = distort(coefficients(intrinsics_.distortion),
-                                    point_optical.head<2>() / point_optical.z());
+  const Eigen::Vector2d d =
+      distort(coefficients(intrinsics_.distortion), point_optical.head<2>() / point_optical.z());
   return Eigen::Vector2d(K(0, 0) * d.x() + K(0, 2), K(1, 1) * d.y() + K(1, 2));
 }
 

@@ -30,8 +30,7 @@ std::array<Eigen::Vector3d, 4> tagCorners(const scenario::TagMount& mount,
   return corners;
 }
 
-std::optional<FloorPose> robotPoseFromTag(const CameraModel& camera,
-                                          const TagDetection& detection,
+std::optional<FloorPose> robotPoseFromTag(const CameraModel& camera, const TagDetection& detection,
                                           const scenario::TagMount& mount) {
   std::array<Eigen::Vector2d, 4> floor;  // the corners' rays on the tag's plane
   for (int i = 0; i < 4; ++i) {

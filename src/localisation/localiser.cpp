@@ -64,8 +64,7 @@ void validate(const TrackingSettings& s) {
   if (!(s.full_scan_interval >= 0.0))
     throw std::invalid_argument("full_scan_interval: must be >= 0 s");
   if (!(s.window_margin >= 0.0)) throw std::invalid_argument("window_margin: must be >= 0 px");
-  if (!(s.max_velocity_gap >= 0.0))
-    throw std::invalid_argument("max_velocity_gap: must be >= 0 s");
+  if (!(s.max_velocity_gap >= 0.0)) throw std::invalid_argument("max_velocity_gap: must be >= 0 s");
   if (!(s.max_speed >= 0.0)) throw std::invalid_argument("max_speed: must be >= 0 m/s");
   if (s.threads < 1) throw std::invalid_argument("threads: must be >= 1");
 }
@@ -184,10 +183,10 @@ LocalisedFrame Localiser::processFrame(int camera, const cv::Mat& grey, double s
     throw std::invalid_argument("Localiser: frame must be CV_8UC1 (8-bit grey)");
   const CameraIntrinsics& intrinsics = cameras_[camera].intrinsics();
   if (grey.cols != intrinsics.width || grey.rows != intrinsics.height)
-    throw std::invalid_argument(
-        "Localiser: camera " + intrinsics.camera_name + " is calibrated for " +
-        std::to_string(intrinsics.width) + "x" + std::to_string(intrinsics.height) +
-        ", frame is " + std::to_string(grey.cols) + "x" + std::to_string(grey.rows));
+    throw std::invalid_argument("Localiser: camera " + intrinsics.camera_name +
+                                " is calibrated for " + std::to_string(intrinsics.width) + "x" +
+                                std::to_string(intrinsics.height) + ", frame is " +
+                                std::to_string(grey.cols) + "x" + std::to_string(grey.rows));
 
   CameraState& state = states_[camera];
   if (state.last_stamp && stamp <= *state.last_stamp) state = CameraState{};
@@ -197,8 +196,8 @@ LocalisedFrame Localiser::processFrame(int camera, const cv::Mat& grey, double s
   FrameStats& stats = result.stats;
   std::map<int, TagDetection> seen;  // by tag id
   std::set<int> missed;              // tracked tags their windows did not find
-  bool scan = !state.last_full_scan ||
-              stamp - *state.last_full_scan >= tracking_.full_scan_interval;
+  bool scan =
+      !state.last_full_scan || stamp - *state.last_full_scan >= tracking_.full_scan_interval;
   if (!scan && !state.tracks.empty()) {
     std::vector<int> ids;
     std::vector<cv::Rect> windows;
@@ -256,10 +255,9 @@ LocalisedFrame Localiser::processFrame(int camera, const cv::Mat& grey, double s
   for (const auto& [id, track] : state.tracks)
     if (!tracks.count(id)) stats.lost.push_back(id);
   state.tracks = std::move(tracks);
-  std::sort(result.observations.begin(), result.observations.end(),
-            [](const RobotObservation& a, const RobotObservation& b) {
-              return a.robot_id < b.robot_id;
-            });
+  std::sort(
+      result.observations.begin(), result.observations.end(),
+      [](const RobotObservation& a, const RobotObservation& b) { return a.robot_id < b.robot_id; });
   stats.tags_seen = static_cast<int>(result.observations.size());
   stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;

@@ -86,28 +86,33 @@ std::vector<scenario::SettingField<LocaliserConfig>> localiserSettingFields() {
   using scenario::settingField;
   using C = LocaliserConfig;
   return {
-      settingField<C>("detector.decimation", 1, 8,
-                      [](auto& c) -> auto& { return c.detector.decimation; }),
-      settingField<C>("detector.blur", -5, 5, [](auto& c) -> auto& { return c.detector.blur; }),
-      settingField<C>("detector.threads", 1, 64,
-                      [](auto& c) -> auto& { return c.detector.threads; }),
-      settingField<C>("detector.refine_edges", 0, 1,
-                      [](auto& c) -> auto& { return c.detector.refine_edges; }),
-      settingField<C>("detector.max_hamming", 0, 2,
-                      [](auto& c) -> auto& { return c.detector.max_hamming; }),
-      settingField<C>("tracking.full_scan_interval", 0, 3600,
-                      [](auto& c) -> auto& { return c.tracking.full_scan_interval; }),
-      settingField<C>("tracking.window_margin", 1, 500,
-                      [](auto& c) -> auto& { return c.tracking.window_margin; }),
-      settingField<C>("tracking.max_velocity_gap", 0, 10,
-                      [](auto& c) -> auto& { return c.tracking.max_velocity_gap; }),
-      settingField<C>("tracking.max_speed", 0.01, 100,
-                      [](auto& c) -> auto& { return c.tracking.max_speed; }),
-      settingField<C>("tracking.threads", 1, 64,
-                      [](auto& c) -> auto& { return c.tracking.threads; }),
-      settingField<C>("fusion.max_age", 1e-3, 10,
-                      [](auto& c) -> auto& { return c.fusion.max_age; }),
-      settingField<C>("lost_after", 0.01, 3600, [](auto& c) -> auto& { return c.lost_after; }),
+      settingField<C>(
+          "detector.decimation", 1, 8, [](auto& c) -> auto& { return c.detector.decimation; }),
+      settingField<C>(
+          "detector.blur", -5, 5, [](auto& c) -> auto& { return c.detector.blur; }),
+      settingField<C>(
+          "detector.threads", 1, 64, [](auto& c) -> auto& { return c.detector.threads; }),
+      settingField<C>(
+          "detector.refine_edges", 0, 1, [](auto& c) -> auto& { return c.detector.refine_edges; }),
+      settingField<C>(
+          "detector.max_hamming", 0, 2, [](auto& c) -> auto& { return c.detector.max_hamming; }),
+      settingField<C>(
+          "tracking.full_scan_interval", 0, 3600,
+          [](auto& c) -> auto& { return c.tracking.full_scan_interval; }),
+      settingField<C>(
+          "tracking.window_margin", 1, 500,
+          [](auto& c) -> auto& { return c.tracking.window_margin; }),
+      settingField<C>(
+          "tracking.max_velocity_gap", 0, 10,
+          [](auto& c) -> auto& { return c.tracking.max_velocity_gap; }),
+      settingField<C>(
+          "tracking.max_speed", 0.01, 100, [](auto& c) -> auto& { return c.tracking.max_speed; }),
+      settingField<C>(
+          "tracking.threads", 1, 64, [](auto& c) -> auto& { return c.tracking.threads; }),
+      settingField<C>(
+          "fusion.max_age", 1e-3, 10, [](auto& c) -> auto& { return c.fusion.max_age; }),
+      settingField<C>(
+          "lost_after", 0.01, 3600, [](auto& c) -> auto& { return c.lost_after; }),
   };
 }
 
@@ -140,8 +145,9 @@ LocaliserConfig loadLocaliserConfig(const std::string& file) {
   }
   const YAML::Node trk = in.map(root, "tracking", "", false);
   if (trk) {
-    in.onlyKeys(trk, "tracking",
-                {"full_scan_interval", "window_margin", "max_velocity_gap", "max_speed", "threads"});
+    in.onlyKeys(
+        trk, "tracking",
+        {"full_scan_interval", "window_margin", "max_velocity_gap", "max_speed", "threads"});
     c.tracking.full_scan_interval =
         in.number(trk, "full_scan_interval", "tracking", c.tracking.full_scan_interval);
     c.tracking.window_margin =

@@ -2,14 +2,13 @@
 
 namespace mvpc::localisation {
 
-RobotLocaliser::RobotLocaliser(const scenario::Scenario& scenario,
-                               std::vector<CameraModel> cameras,
-                               const DetectorSettings& detector,
-                               const TrackingSettings& tracking, const FusionSettings& fusion)
+RobotLocaliser::RobotLocaliser(const scenario::Scenario& scenario, std::vector<CameraModel> cameras,
+                               const DetectorSettings& detector, const TrackingSettings& tracking,
+                               const FusionSettings& fusion)
     : tracker_(scenario, std::move(cameras), detector, tracking), fusion_(fusion) {}
 
-void RobotLocaliser::setSettings(const DetectorSettings& detector,
-                                 const TrackingSettings& tracking, const FusionSettings& fusion) {
+void RobotLocaliser::setSettings(const DetectorSettings& detector, const TrackingSettings& tracking,
+                                 const FusionSettings& fusion) {
   fusion_.setSettings(fusion);
   tracker_.setSettings(detector, tracking);
 }

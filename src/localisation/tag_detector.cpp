@@ -88,16 +88,13 @@ TagDetector::TagDetector(const DetectorSettings& settings) : impl_(std::make_uni
   apriltag_detector_add_family_bits(impl_->detector, impl_->family->get(), settings.max_hamming);
 }
 
-TagDetector::~TagDetector() {
-  apriltag_detector_destroy(impl_->detector);
-}
+TagDetector::~TagDetector() { apriltag_detector_destroy(impl_->detector); }
 
 std::vector<TagDetection> TagDetector::detect(const cv::Mat& grey) {
   return impl_->run(grey, Eigen::Vector2d::Zero());
 }
 
-std::vector<TagDetection> TagDetector::detectInWindow(const cv::Mat& grey,
-                                                      const cv::Rect& window) {
+std::vector<TagDetection> TagDetector::detectInWindow(const cv::Mat& grey, const cv::Rect& window) {
   const cv::Rect roi = alignToTileGrid(window, grey.size());
   if (roi.empty()) return {};
   // A ROI header on the same pixels; its step is the full image's, which AprilTag's stride takes.

@@ -57,7 +57,8 @@ class ChordalCurve {
       const Eigen::Vector2d d1(x_.derivative(t), y_.derivative(t));
       const Eigen::Vector2d d2(x_.secondDerivative(t), y_.secondDerivative(t));
       const double speed = d1.norm();
-      worst = std::max(worst, std::abs(d1.x() * d2.y() - d1.y() * d2.x()) / (speed * speed * speed));
+      worst =
+          std::max(worst, std::abs(d1.x() * d2.y() - d1.y() * d2.x()) / (speed * speed * speed));
     }
     return worst;
   }
@@ -138,8 +139,9 @@ SplinePath::SplinePath(const std::vector<Eigen::Vector2d>& waypoints, bool close
   }
   if (closed_) {
     if (waypoints_.size() < 4) {
-      throw std::invalid_argument("closed path needs at least 3 distinct waypoints plus the "
-                                  "closing one");
+      throw std::invalid_argument(
+          "closed path needs at least 3 distinct waypoints plus the "
+          "closing one");
     }
     if ((waypoints_.front() - waypoints_.back()).norm() > 1e-6) {
       throw std::invalid_argument("closed path: last waypoint must equal the first");
@@ -159,19 +161,18 @@ SplinePath::SplinePath(const std::vector<Eigen::Vector2d>& waypoints, bool close
   for (std::size_t s = 0; s < segments; ++s) {
     const double kappa = curve.maxCurvature(s);
     if (kappa > kMaxCurvature) {
-      throw std::invalid_argument(
-          "path turns with radius " + std::to_string(1.0 / kappa) + " m between waypoints " +
-          std::to_string(s) + " and " + std::to_string(s + 1) +
-          " (tighter than " + std::to_string(1.0 / kMaxCurvature) +
-          " m: the spline nearly cusps; space the waypoints more evenly)");
+      throw std::invalid_argument("path turns with radius " + std::to_string(1.0 / kappa) +
+                                  " m between waypoints " + std::to_string(s) + " and " +
+                                  std::to_string(s + 1) + " (tighter than " +
+                                  std::to_string(1.0 / kMaxCurvature) +
+                                  " m: the spline nearly cusps; space the waypoints more evenly)");
     }
     const double spacing = std::min(0.02, 0.1 / std::max(kappa, 1e-9));
     const double seg_len = waypoint_u_[s + 1] - waypoint_u_[s];
     pieces[s] = std::max<std::size_t>(2, static_cast<std::size_t>(std::ceil(seg_len / spacing)));
   }
   const Eigen::Vector2d start_tangent = curve.velocity(0.0).normalized();
-  const Eigen::Vector2d end_tangent =
-      curve.velocity(curve.parameterAt(length_)).normalized();
+  const Eigen::Vector2d end_tangent = curve.velocity(curve.parameterAt(length_)).normalized();
   for (int round = 0;; ++round) {
     std::vector<double> us, xs, ys;
     for (std::size_t s = 0; s < segments; ++s) {

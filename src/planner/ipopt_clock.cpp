@@ -15,8 +15,7 @@
 namespace Ipopt {
 
 Number CpuTime() {
-  return std::chrono::duration<Number>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<Number>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 Number SysTime() { return 0.0; }

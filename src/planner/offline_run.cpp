@@ -4,10 +4,9 @@
 
 namespace mvpc::planner {
 
-OfflineRun runOffline(const scenario::Scenario& sc, const PlannerOptions& options,
-                      long max_steps,
-                      const std::function<void(const RoundReport&, const SequentialPlanner&)>&
-                          on_round) {
+OfflineRun runOffline(
+    const scenario::Scenario& sc, const PlannerOptions& options, long max_steps,
+    const std::function<void(const RoundReport&, const SequentialPlanner&)>& on_round) {
   SequentialPlanner planner(sc, options);
   OfflineRun run;
   std::map<int, RobotState> state;

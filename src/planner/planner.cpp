@@ -1,24 +1,24 @@
 #include "mvpc_testbed/planner/planner.h"
 
-#include <Eigen/Geometry>
 #include <HSLLoader.h>
+#include <dlfcn.h>
+#include <unistd.h>
+#include <Eigen/Geometry>
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 #include <algorithm>
 #include <cassert>
 #include <chrono>
-#include <cstdio>
-#include <dlfcn.h>
-#include <fstream>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <limits>
 #include <numeric>
 #include <set>
-#include <tuple>
-#include <utility>
 #include <sstream>
 #include <string>
-#include <unistd.h>
+#include <tuple>
+#include <utility>
 
 #include "speed_profile_nlp.h"
 
@@ -44,8 +44,8 @@ using Links = std::vector<std::vector<int>>;
 
 }  // namespace
 
-std::vector<ConflictZone> conflictZones(const scenario::Robot& robot,
-                                        const scenario::Robot& other, double distance) {
+std::vector<ConflictZone> conflictZones(const scenario::Robot& robot, const scenario::Robot& other,
+                                        double distance) {
   std::vector<ConflictZone> zones;
   const double step = 0.02;
   const auto samples = [step](const path::SplinePath& p) {
@@ -154,25 +154,25 @@ std::vector<scenario::SettingField<PlannerOptions>> timeBudgetFields() {
   using scenario::settingField;
   using O = PlannerOptions;
   return {
-      settingField<O>("max_cpu_time", 1e-3, 60.0, [](auto& o) -> auto& { return o.max_cpu_time; }),
-      settingField<O>("robot_time_budget", 1e-3, 60.0,
-                      [](auto& o) -> auto& { return o.robot_time_budget; }),
+      settingField<O>(
+          "max_cpu_time", 1e-3, 60.0, [](auto& o) -> auto& { return o.max_cpu_time; }),
+      settingField<O>(
+          "robot_time_budget", 1e-3, 60.0, [](auto& o) -> auto& { return o.robot_time_budget; }),
       // x dt; above 1 the plans would go out after they take effect.
-      settingField<O>("round_time_budget", 0.1, 1.0,
-                      [](auto& o) -> auto& { return o.round_time_budget; }),
+      settingField<O>(
+          "round_time_budget", 0.1, 1.0, [](auto& o) -> auto& { return o.round_time_budget; }),
   };
 }
 
-std::optional<scenario::SettingProblem> checkTimeBudgets(const PlannerOptions& options,
-                                                         double dt) {
+std::optional<scenario::SettingProblem> checkTimeBudgets(const PlannerOptions& options, double dt) {
   if (auto problem = scenario::checkBounds(timeBudgetFields(), options)) return problem;
   // A round comes every dt: neither one NLP nor one robot may take longer.
   const auto within_step = [dt](const char* name, double value) {
-    return value <= dt ? std::nullopt
-                       : std::optional<scenario::SettingProblem>(scenario::SettingProblem{
-                             name, value,
-                             "s must be at most the scenario's dt = " +
-                                 scenario::formatNumber(dt) + " s"});
+    return value <= dt
+               ? std::nullopt
+               : std::optional<scenario::SettingProblem>(scenario::SettingProblem{
+                     name, value,
+                     "s must be at most the scenario's dt = " + scenario::formatNumber(dt) + " s"});
   };
   if (auto problem = within_step("max_cpu_time", options.max_cpu_time)) return problem;
   return within_step("robot_time_budget", options.robot_time_budget);
@@ -346,7 +346,8 @@ struct RobotSolver::Impl {
     // Warm start: own previous plan shifted (always feasible for the robot's own limits).
     spec.start.assign(h, 0.0);
     if (rq.previous != nullptr && rq.previous->horizon() == h) {
-      for (int k = 0; k < h; ++k) spec.start[k] = std::clamp(rq.previous->speeds[k], 0.0, spec.s_max);
+      for (int k = 0; k < h; ++k)
+        spec.start[k] = std::clamp(rq.previous->speeds[k], 0.0, spec.s_max);
     }
   }
 
@@ -425,7 +426,8 @@ struct RobotSolver::Impl {
         for (int id : (*preferred)[k - 1]) {
           if (static_cast<int>(chosen.size()) >= need) break;
           for (std::size_t n = 0; n < rq.others.size(); ++n) {
-            if (rq.others[n].robot->id == id && !has(id) && near_guess(n) <= eta) chosen.push_back(id);
+            if (rq.others[n].robot->id == id && !has(id) && near_guess(n) <= eta)
+              chosen.push_back(id);
           }
         }
       }
@@ -466,7 +468,8 @@ struct RobotSolver::Impl {
     integrate(rq.robot->path, &free);
     if (!rq.robot->loop) {
       for (int k = 0; k < h; ++k) {
-        free.points[k] = rq.robot->path.position(std::min(free.arc_lengths[k], rq.robot->path.length()));
+        free.points[k] =
+            rq.robot->path.position(std::min(free.arc_lengths[k], rq.robot->path.length()));
       }
     }
     return free;
@@ -543,7 +546,8 @@ struct RobotSolver::Impl {
     std::vector<std::pair<double, double>> blocked;
     for (const ConflictZone& z : *rq.zones) {
       for (const Neighbour& nb : rq.others) {
-        if (nb.robot->id == z.other && nb.plan->start_u < z.other_until) blocked.emplace_back(z.from, z.to);
+        if (nb.robot->id == z.other && nb.plan->start_u < z.other_until)
+          blocked.emplace_back(z.from, z.to);
       }
     }
     std::sort(blocked.begin(), blocked.end());
@@ -620,8 +624,7 @@ struct RobotSolver::Impl {
 
   // The relaxation at a node: node[b] = 0 or 1 fixes binary b, -1 leaves it in [0, 1]
   // (starting at the heuristic choice, so from a point the fixed-link NLP would accept).
-  void setRelaxedNode(const PlanRequest& rq, const Links& must,
-                      const std::vector<Binary>& binaries,
+  void setRelaxedNode(const PlanRequest& rq, const Links& must, const std::vector<Binary>& binaries,
                       const std::vector<CardinalityConstraint>& rows,
                       const std::vector<signed char>& node, const Links& heuristic) {
     const int m = options.safety_subsamples;
@@ -670,7 +673,7 @@ struct RobotSolver::Impl {
       ++stats->bb_nodes;
       setRelaxedNode(rq, must, binaries, rows, node, heuristic);
       NlpResult relaxed;
-      if (!runNlp(deadline, stats, &relaxed)) continue;             // infeasible: prune
+      if (!runNlp(deadline, stats, &relaxed)) continue;                    // infeasible: prune
       if (found && relaxed.objective >= best->objective - 1e-9) continue;  // bound: prune
       int branch = -1;
       double most = 1e-6;
@@ -865,9 +868,9 @@ SequentialPlanner::SequentialPlanner(const scenario::Scenario& scenario,
     std::vector<ConflictZone>& zones = zones_[r.id];
     for (const scenario::Robot& other : scenario_.robots) {
       if (rank(other.id) >= rank(r.id)) continue;
-      const double d = effectiveSafeDistance(scenario_.planner.d_safe, r.limits.s_max,
-                                             other.limits.s_max, scenario_.planner.dt,
-                                             options_.safety_subsamples);
+      const double d =
+          effectiveSafeDistance(scenario_.planner.d_safe, r.limits.s_max, other.limits.s_max,
+                                scenario_.planner.dt, options_.safety_subsamples);
       for (const ConflictZone& z : conflictZones(r, other, d + 0.02)) zones.push_back(z);
     }
   }
@@ -883,8 +886,8 @@ RobotPlan SequentialPlanner::holdAtGoal(const scenario::Robot& robot, long step,
                                         const std::vector<Neighbour>& others) const {
   const scenario::PlannerSettings& settings = scenario_.planner;
   const int h = settings.horizon;
-  RobotPlan hold = restingPlan(robot.path, robot.id, step, settings.dt, h, robot.path.length(),
-                               0.0, robot.limits.a_min);
+  RobotPlan hold = restingPlan(robot.path, robot.id, step, settings.dt, h, robot.path.length(), 0.0,
+                               robot.limits.a_min);
   hold.fallback = false;
   // An arrived robot still needs n_conn neighbours. It counts on those that already count
   // on it, then on robots at rest at their goals, then on the nearest others whose plans
@@ -927,8 +930,8 @@ std::map<int, RobotPlan> SequentialPlanner::shiftedPlans(
       previous.emplace(r.id, shifted(r.path, it->second));
     } else {
       const RobotState& s = start.at(r.id);
-      previous.emplace(r.id, restingPlan(r.path, r.id, step, settings.dt, settings.horizon,
-                                         s.u, s.s, r.limits.a_min));
+      previous.emplace(r.id, restingPlan(r.path, r.id, step, settings.dt, settings.horizon, s.u,
+                                         s.s, r.limits.a_min));
     }
   }
   return previous;
@@ -984,7 +987,10 @@ RobotPlan SequentialPlanner::planRobot(int id, long step, const RobotState& star
 
 void SequentialPlanner::setFrozen(int robot_id, bool frozen) {
   assert(scenario_.hasRobot(robot_id));
-  if (frozen) frozen_.insert(robot_id); else frozen_.erase(robot_id);
+  if (frozen)
+    frozen_.insert(robot_id);
+  else
+    frozen_.erase(robot_id);
 }
 
 void SequentialPlanner::recordPlan(const RobotPlan& plan) {
@@ -995,15 +1001,15 @@ void SequentialPlanner::recordPlan(const RobotPlan& plan) {
 std::map<int, RobotPlan> SequentialPlanner::solveRound(long step,
                                                        const std::map<int, RobotState>& start,
                                                        const std::vector<int>& order,
-                                                       Clock::time_point deadline,
-                                                       int* fallbacks) {
+                                                       Clock::time_point deadline, int* fallbacks) {
   const std::map<int, RobotPlan> previous = shiftedPlans(step, start);
   std::map<int, RobotPlan> fresh;
   *fallbacks = 0;
   for (int id : order) {
     // What is left of the round's budget bounds this robot's solve; once it is spent the
     // robot keeps its shifted plan (the solver gives up at once).
-    const double left = std::max(0.0, std::chrono::duration<double>(deadline - Clock::now()).count());
+    const double left =
+        std::max(0.0, std::chrono::duration<double>(deadline - Clock::now()).count());
     RobotPlan plan = planRobot(id, step, start.at(id), fresh, previous, left);
     if (plan.fallback) ++*fallbacks;
     fresh.emplace(id, std::move(plan));
@@ -1031,10 +1037,12 @@ RoundReport SequentialPlanner::plan(long step, const std::map<int, RobotState>& 
   if (fallbacks > 0 && options_.reorder_on_fallback && Clock::now() < deadline) {
     std::vector<int> reordered;
     for (int id : report.order) {
-      if (round.at(id).fallback && round.at(id).stats.path == SolvePath::kFallback) reordered.push_back(id);
+      if (round.at(id).fallback && round.at(id).stats.path == SolvePath::kFallback)
+        reordered.push_back(id);
     }
     for (int id : report.order) {
-      if (std::find(reordered.begin(), reordered.end(), id) == reordered.end()) reordered.push_back(id);
+      if (std::find(reordered.begin(), reordered.end(), id) == reordered.end())
+        reordered.push_back(id);
     }
     if (reordered != report.order) {
       report.retried = true;

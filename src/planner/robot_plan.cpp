@@ -8,12 +8,18 @@ namespace mvpc::planner {
 
 const char* toString(SolvePath path) {
   switch (path) {
-    case SolvePath::kAtGoal: return "at-goal";
-    case SolvePath::kFixedLinks: return "fixed-links";
-    case SolvePath::kNearestLinks: return "nearest-links";
-    case SolvePath::kBranchAndBound: return "branch-and-bound";
-    case SolvePath::kFallback: return "fallback";
-    case SolvePath::kFrozen: return "frozen";
+    case SolvePath::kAtGoal:
+      return "at-goal";
+    case SolvePath::kFixedLinks:
+      return "fixed-links";
+    case SolvePath::kNearestLinks:
+      return "nearest-links";
+    case SolvePath::kBranchAndBound:
+      return "branch-and-bound";
+    case SolvePath::kFallback:
+      return "fallback";
+    case SolvePath::kFrozen:
+      return "frozen";
   }
   return "?";
 }
@@ -72,8 +78,8 @@ RobotPlan shifted(const path::SplinePath& path, const RobotPlan& plan) {
   return next;
 }
 
-RobotPlan restingPlan(const path::SplinePath& path, int robot_id, long step, double dt,
-                      int horizon, double u, double s, double a_min) {
+RobotPlan restingPlan(const path::SplinePath& path, int robot_id, long step, double dt, int horizon,
+                      double u, double s, double a_min) {
   RobotPlan plan;
   plan.robot_id = robot_id;
   plan.step = step;

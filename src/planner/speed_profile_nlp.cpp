@@ -22,12 +22,15 @@ SpeedProfileNlp::SpeedProfileNlp(const NlpSpec& spec) : spec_(spec) {
   m_ = cardinality_begin_ + static_cast<int>(spec_.cardinalities.size());
 
   nnz_jac_ = 2 * h - 1;
-  for (int k = 0; k < progress_rows_; ++k) nnz_jac_ += static_cast<int>(spec_.step_arcs[k].w.size());
-  for (int i = 1; i <= cap_rows_; ++i) nnz_jac_ += static_cast<int>(spec_.step_arcs[i - 1].w.size()) + 1;
+  for (int k = 0; k < progress_rows_; ++k)
+    nnz_jac_ += static_cast<int>(spec_.step_arcs[k].w.size());
+  for (int i = 1; i <= cap_rows_; ++i)
+    nnz_jac_ += static_cast<int>(spec_.step_arcs[i - 1].w.size()) + 1;
   for (const DistanceConstraint& d : spec_.distances) {
     nnz_jac_ += static_cast<int>(spec_.samples[d.sample].w.size()) + (d.relaxed >= 0 ? 1 : 0);
   }
-  for (const CardinalityConstraint& c : spec_.cardinalities) nnz_jac_ += static_cast<int>(c.indices.size());
+  for (const CardinalityConstraint& c : spec_.cardinalities)
+    nnz_jac_ += static_cast<int>(c.indices.size());
   nnz_hess_ = h * (h + 1) / 2 + nc_;
 
   sample_eval_.resize(spec_.samples.size());
@@ -182,10 +185,12 @@ bool SpeedProfileNlp::eval_jac_g(Index, const Number* x, bool new_x, Index, Inde
       put(accelRow(k), k);
     }
     for (int k = 0; k < progress_rows_; ++k) {
-      for (std::size_t m = 0; m < spec_.step_arcs[k].w.size(); ++m) put(progressRow(k), static_cast<int>(m));
+      for (std::size_t m = 0; m < spec_.step_arcs[k].w.size(); ++m)
+        put(progressRow(k), static_cast<int>(m));
     }
     for (int i = 1; i <= cap_rows_; ++i) {
-      for (std::size_t m = 0; m < spec_.step_arcs[i - 1].w.size(); ++m) put(capRow(i), static_cast<int>(m));
+      for (std::size_t m = 0; m < spec_.step_arcs[i - 1].w.size(); ++m)
+        put(capRow(i), static_cast<int>(m));
       put(capRow(i), i);
     }
     for (std::size_t i = 0; i < spec_.distances.size(); ++i) {
@@ -258,7 +263,8 @@ bool SpeedProfileNlp::eval_h(Index, const Number* x, bool new_x, Number, Index,
   const auto add_outer = [&](const std::vector<double>& w, double scale) {
     for (std::size_t r = 0; r < w.size(); ++r) {
       const double wr = scale * w[r];
-      for (std::size_t c = 0; c <= r; ++c) values[lower(static_cast<int>(r), static_cast<int>(c))] += wr * w[c];
+      for (std::size_t c = 0; c <= r; ++c)
+        values[lower(static_cast<int>(r), static_cast<int>(c))] += wr * w[c];
     }
   };
   for (int i = 1; i <= cap_rows_; ++i) {
@@ -280,20 +286,33 @@ bool SpeedProfileNlp::eval_h(Index, const Number* x, bool new_x, Number, Index,
 
 void SpeedProfileNlp::finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x,
                                         const Number*, const Number*, Index, const Number*,
-                                        const Number*, Number obj_value,
-                                        const Ipopt::IpoptData*,
+                                        const Number*, Number obj_value, const Ipopt::IpoptData*,
                                         Ipopt::IpoptCalculatedQuantities*) {
   result_.x.assign(x, x + n);
   result_.objective = obj_value;
   result_.solved = status == Ipopt::SUCCESS || status == Ipopt::STOP_AT_ACCEPTABLE_POINT;
   switch (status) {
-    case Ipopt::SUCCESS: result_.status = "solved"; break;
-    case Ipopt::STOP_AT_ACCEPTABLE_POINT: result_.status = "acceptable"; break;
-    case Ipopt::LOCAL_INFEASIBILITY: result_.status = "locally infeasible"; break;
-    case Ipopt::MAXITER_EXCEEDED: result_.status = "iteration limit"; break;
-    case Ipopt::CPUTIME_EXCEEDED: result_.status = "time budget exceeded"; break;
-    case Ipopt::RESTORATION_FAILURE: result_.status = "restoration failed"; break;
-    default: result_.status = "ipopt status " + std::to_string(static_cast<int>(status)); break;
+    case Ipopt::SUCCESS:
+      result_.status = "solved";
+      break;
+    case Ipopt::STOP_AT_ACCEPTABLE_POINT:
+      result_.status = "acceptable";
+      break;
+    case Ipopt::LOCAL_INFEASIBILITY:
+      result_.status = "locally infeasible";
+      break;
+    case Ipopt::MAXITER_EXCEEDED:
+      result_.status = "iteration limit";
+      break;
+    case Ipopt::CPUTIME_EXCEEDED:
+      result_.status = "time budget exceeded";
+      break;
+    case Ipopt::RESTORATION_FAILURE:
+      result_.status = "restoration failed";
+      break;
+    default:
+      result_.status = "ipopt status " + std::to_string(static_cast<int>(status));
+      break;
   }
 }
 

@@ -50,7 +50,7 @@ struct NlpSpec {
   double start_s = 0.0;
   double s_max = 0.0;
   double a_min = 0.0, a_max = 0.0;
-  double u_max = kInfinity;          // path length for an open path
+  double u_max = kInfinity;  // path length for an open path
   // Where the plan may come to rest: terminal_lo <= u(H) <= terminal_hi (open paths).
   double terminal_lo = -kInfinity, terminal_hi = kInfinity;
   bool end_at_rest = true;
@@ -58,8 +58,8 @@ struct NlpSpec {
   std::vector<AffineArc> samples;    // positions the distance constraints use
   std::vector<DistanceConstraint> distances;
   std::vector<CardinalityConstraint> cardinalities;
-  std::vector<double> c_lo, c_hi;    // bounds of the relaxed binaries
-  std::vector<double> start;         // initial point, size H + nc
+  std::vector<double> c_lo, c_hi;  // bounds of the relaxed binaries
+  std::vector<double> start;       // initial point, size H + nc
 };
 
 struct NlpResult {
@@ -83,8 +83,8 @@ class SpeedProfileNlp : public Ipopt::TNLP {
   bool get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index m,
                        Ipopt::Number* g_l, Ipopt::Number* g_u) override;
   bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z,
-                          Ipopt::Number* z_L, Ipopt::Number* z_U, Ipopt::Index m,
-                          bool init_lambda, Ipopt::Number* lambda) override;
+                          Ipopt::Number* z_L, Ipopt::Number* z_U, Ipopt::Index m, bool init_lambda,
+                          Ipopt::Number* lambda) override;
   bool eval_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x,
               Ipopt::Number& obj_value) override;
   bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x,
@@ -95,9 +95,8 @@ class SpeedProfileNlp : public Ipopt::TNLP {
                   Ipopt::Index nele_jac, Ipopt::Index* iRow, Ipopt::Index* jCol,
                   Ipopt::Number* values) override;
   bool eval_h(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Number obj_factor,
-              Ipopt::Index m, const Ipopt::Number* lambda, bool new_lambda,
-              Ipopt::Index nele_hess, Ipopt::Index* iRow, Ipopt::Index* jCol,
-              Ipopt::Number* values) override;
+              Ipopt::Index m, const Ipopt::Number* lambda, bool new_lambda, Ipopt::Index nele_hess,
+              Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) override;
   void finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number* x,
                          const Ipopt::Number* z_L, const Ipopt::Number* z_U, Ipopt::Index m,
                          const Ipopt::Number* g, const Ipopt::Number* lambda,

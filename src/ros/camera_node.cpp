@@ -30,13 +30,13 @@ namespace {
 
 struct CameraNodeSettings {
   std::string camera_name = "overhead";  // topics /<camera_name>/image_raw, camera_info
-  std::string device;        // V4L2 device: an index ("0") or a path (/dev/video0) ...
-  std::string video_file;    // ... or a recorded video file (exactly one of the two)
-  bool loop = false;         // video file: start again at its end
-  int width = 0, height = 0; // device resolution (0: the device's default)
-  double fps = 0.0;          // device frame rate (0: the device's default)
-  std::string encoding = "mono8";  // mono8 (what the localiser reads) or bgr8
-  std::string intrinsics;    // camera_calibration YAML; its size must match the frames
+  std::string device;                    // V4L2 device: an index ("0") or a path (/dev/video0) ...
+  std::string video_file;                // ... or a recorded video file (exactly one of the two)
+  bool loop = false;                     // video file: start again at its end
+  int width = 0, height = 0;             // device resolution (0: the device's default)
+  double fps = 0.0;                      // device frame rate (0: the device's default)
+  std::string encoding = "mono8";        // mono8 (what the localiser reads) or bgr8
+  std::string intrinsics;                // camera_calibration YAML; its size must match the frames
 };
 
 CameraNodeSettings loadSettings(const ros::NodeHandle& pnh) {
@@ -68,7 +68,8 @@ CameraNodeSettings loadSettings(const ros::NodeHandle& pnh) {
 class CameraNode {
  public:
   CameraNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
-      : settings_(loadSettings(pnh)), intrinsics_(localisation::loadIntrinsics(settings_.intrinsics)),
+      : settings_(loadSettings(pnh)),
+        intrinsics_(localisation::loadIntrinsics(settings_.intrinsics)),
         diagnostics_(nh) {
     open();
     frame_rate_ = std::make_unique<diagnostic_updater::FrequencyStatus>(
@@ -131,7 +132,8 @@ class CameraNode {
         continue;
       }
       if (frame.cols != intrinsics_.width || frame.rows != intrinsics_.height) {
-        ROS_WARN_THROTTLE(5.0, "camera_node: %s: frames are %dx%d but %s is for %dx%d; not published",
+        ROS_WARN_THROTTLE(5.0,
+                          "camera_node: %s: frames are %dx%d but %s is for %dx%d; not published",
                           settings_.camera_name.c_str(), frame.cols, frame.rows,
                           settings_.intrinsics.c_str(), intrinsics_.width, intrinsics_.height);
         continue;
@@ -149,7 +151,10 @@ class CameraNode {
       if (!settings_.video_file.empty()) {  // a file plays at its recorded rate
         next += ros::WallDuration(period_);
         const ros::WallTime now = ros::WallTime::now();
-        if (next > now) (next - now).sleep(); else next = now;
+        if (next > now)
+          (next - now).sleep();
+        else
+          next = now;
       }
     }
   }
@@ -159,7 +164,7 @@ class CameraNode {
   localisation::CameraIntrinsics intrinsics_;
   NodeDiagnostics diagnostics_;
   double min_fps_ = 0.0;  // Hz, the expected frame rate; FrequencyStatus points at it
-  double max_fps_ = std::numeric_limits<double>::infinity();  // faster is fine
+  double max_fps_ = std::numeric_limits<double>::infinity();         // faster is fine
   std::unique_ptr<diagnostic_updater::FrequencyStatus> frame_rate_;  // published frames
   cv::VideoCapture capture_;
   double period_ = 0.0;

@@ -25,12 +25,12 @@
 #include <string>
 #include <vector>
 
+#include "live_settings.h"
 #include "mvpc_testbed/FollowerConfig.h"
 #include "mvpc_testbed/RobotPlan.h"
 #include "mvpc_testbed/control/trajectory_follower.h"
 #include "mvpc_testbed/health/level.h"
 #include "node_diagnostics.h"
-#include "live_settings.h"
 #include "node_params.h"
 #include "plan_conversions.h"
 #include "pose_conversions.h"
@@ -68,8 +68,8 @@ void refuseUnknownParams(
     if (name.compare(0, prefix.size(), prefix) != 0) continue;
     const std::string relative = name.substr(prefix.size());
     if (std::find(known.begin(), known.end(), relative) == known.end())
-      throw ParameterError("parameter " + name + " is not a follower setting (known: " +
-                           settings + ")");
+      throw ParameterError("parameter " + name + " is not a follower setting (known: " + settings +
+                           ")");
   }
 }
 
@@ -93,10 +93,10 @@ control::FollowerSettings loadFollowerSettings(const ros::NodeHandle& nh,
 // The diagnostics' thresholds (config/follower.yaml): peak tracking errors over a
 // diagnostic period above *_warn are WARN, above *_error ERROR; the poses' stamp check.
 struct FollowerDiagnosticsSettings {
-  double tracking_warn = 0.05;   // m, along- or cross-track
-  double tracking_error = 0.15;  // m
-  double heading_warn = 0.3;     // rad
-  double heading_error = 0.6;    // rad
+  double tracking_warn = 0.05;             // m, along- or cross-track
+  double tracking_error = 0.15;            // m
+  double heading_warn = 0.3;               // rad
+  double heading_error = 0.6;              // rad
   health::StampCheckSettings pose_stamps;  // latency_budget 0.2 s, future_tolerance 0.25 s
 };
 
@@ -105,7 +105,8 @@ struct FollowerDiagnosticsSettings {
 FollowerDiagnosticsSettings loadFollowerDiagnosticsSettings(const ros::NodeHandle& nh) {
   FollowerDiagnosticsSettings d;
   d.tracking_warn = loadBoundedParam(nh, "tracking_warn", d.tracking_warn, 1e-3, 10.0);
-  d.tracking_error = loadBoundedParam(nh, "tracking_error", d.tracking_error, d.tracking_warn, 10.0);
+  d.tracking_error =
+      loadBoundedParam(nh, "tracking_error", d.tracking_error, d.tracking_warn, 10.0);
   d.heading_warn = loadBoundedParam(nh, "heading_warn", d.heading_warn, 1e-3, M_PI);
   d.heading_error = loadBoundedParam(nh, "heading_error", d.heading_error, d.heading_warn, M_PI);
   d.pose_stamps = loadStampCheckSettings(nh, d.pose_stamps);
@@ -137,14 +138,15 @@ class FollowerNode {
                              ros::TransportHints().tcpNoDelay());
     plan_sub_ = nh.subscribe(ns + "plan", 10, &FollowerNode::onPlan, this);
     // Latched: a follower started while the stop is engaged holds from its first tick.
-    estop_sub_ = nh.subscribe("/estop", 1, &FollowerNode::onEstop, this,
-                              ros::TransportHints().tcpNoDelay());
+    estop_sub_ =
+        nh.subscribe("/estop", 1, &FollowerNode::onEstop, this, ros::TransportHints().tcpNoDelay());
     timer_ = nh.createTimer(ros::Duration(1.0 / s.rate), &FollowerNode::onTimer, this);
     setUpDiagnostics();
-    ROS_INFO("follower robot %d: %s at %.0f Hz, pose timeout %.3f s, v_max %.3f m/s, "
-             "w_max %.3f rad/s",
-             robot_id, (ns + "{pose,plan} -> cmd_vel, reference").c_str(), s.rate,
-             s.pose_timeout, s.v_max, s.w_max);
+    ROS_INFO(
+        "follower robot %d: %s at %.0f Hz, pose timeout %.3f s, v_max %.3f m/s, "
+        "w_max %.3f rad/s",
+        robot_id, (ns + "{pose,plan} -> cmd_vel, reference").c_str(), s.rate, s.pose_timeout,
+        s.v_max, s.w_max);
   }
 
  private:
@@ -164,10 +166,9 @@ class FollowerNode {
   void onPlan(const mvpc_testbed::RobotPlan& msg) {
     planner::RobotPlan plan;
     std::string error;
-    if (!fromMsg(msg, &plan, &error) ||
-        !follower_.addPlan(plan, msg.header.stamp.toSec(), &error))
-      ROS_WARN_THROTTLE(kWarnPeriod, "follower robot %d: plan (step %ld) rejected: %s",
-                        robot_id_, static_cast<long>(msg.step), error.c_str());
+    if (!fromMsg(msg, &plan, &error) || !follower_.addPlan(plan, msg.header.stamp.toSec(), &error))
+      ROS_WARN_THROTTLE(kWarnPeriod, "follower robot %d: plan (step %ld) rejected: %s", robot_id_,
+                        static_cast<long>(msg.step), error.c_str());
   }
 
   void onEstop(const std_msgs::Bool& msg) {
@@ -222,8 +223,8 @@ class FollowerNode {
           health::worst(health::levelAbove(*along, d.tracking_warn, d.tracking_error),
                         health::levelAbove(*cross, d.tracking_warn, d.tracking_error)),
           health::levelAbove(*heading, d.heading_warn, d.heading_error));
-      summarisef(status, level, "peak errors: along %.3f m, cross %.3f m, heading %.3f rad",
-                 *along, *cross, *heading);
+      summarisef(status, level, "peak errors: along %.3f m, cross %.3f m, heading %.3f rad", *along,
+                 *cross, *heading);
       status.addf("along-track error peak (m)", "%.4f", *along);
       status.addf("cross-track error peak (m)", "%.4f", *cross);
       status.addf("heading error peak (rad)", "%.4f", *heading);

@@ -47,8 +47,8 @@ std::vector<LinkPair> loadLinks(const ros::NodeHandle& pnh) {
                            "] must be [from, to], two topic names");
     links.push_back({static_cast<std::string>(pair[0]), static_cast<std::string>(pair[1])});
     if (links.back().from == links.back().to)
-      throw ParameterError("parameter " + name + "[" + std::to_string(i) + "]: from and to are both " +
-                           links.back().from);
+      throw ParameterError("parameter " + name + "[" + std::to_string(i) +
+                           "]: from and to are both " + links.back().from);
   }
   return links;
 }
@@ -70,19 +70,20 @@ class LinkRelayNode {
           pair.from, 10, [this, link](const Message& m) { onMessage(link, m); },
           ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
     }
-    switch_sub_ = nh.subscribe<std_msgs::Bool>("/sim/links_degraded", 1,
-                                               [this](const std_msgs::BoolConstPtr& m) {
-      if (m->data == degraded_) return;
-      degraded_ = m->data;
-      if (degraded_) {
-        ROS_WARN("link_relay: links degraded (fault injected): latency, jitter and loss on");
-      } else {
-        ROS_WARN("link_relay: links restored; messages in flight delivered now");
-        for (auto& link : links_)
-          for (const Message& msg : link->fault.deliver(std::numeric_limits<double>::infinity()))
-            forward(link.get(), msg);
-      }
-    });
+    switch_sub_ = nh.subscribe<std_msgs::Bool>(
+        "/sim/links_degraded", 1, [this](const std_msgs::BoolConstPtr& m) {
+          if (m->data == degraded_) return;
+          degraded_ = m->data;
+          if (degraded_) {
+            ROS_WARN("link_relay: links degraded (fault injected): latency, jitter and loss on");
+          } else {
+            ROS_WARN("link_relay: links restored; messages in flight delivered now");
+            for (auto& link : links_)
+              for (const Message& msg :
+                   link->fault.deliver(std::numeric_limits<double>::infinity()))
+                forward(link.get(), msg);
+          }
+        });
     timer_ = nh.createTimer(ros::Duration(0.002), [this](const ros::TimerEvent&) {
       const double now = ros::Time::now().toSec();
       for (auto& link : links_)
@@ -92,11 +93,13 @@ class LinkRelayNode {
       summarise(status, degraded_ ? health::Level::kWarn : health::Level::kOk,
                 degraded_ ? "degraded (fault injected)" : "passing every message at once");
       for (const auto& link : links_)
-        status.addf(link->pair.from + " -> " + link->pair.to, "%ld lost, %zu in flight",
-                    link->lost, link->fault.inFlight());
+        status.addf(link->pair.from + " -> " + link->pair.to, "%ld lost, %zu in flight", link->lost,
+                    link->fault.inFlight());
     });
-    ROS_INFO("link_relay: %zu links; degraded on /sim/links_degraded: latency %.3f s, jitter "
-             "%.3f s, loss %.2f", links_.size(), fault.latency, fault.jitter, fault.loss);
+    ROS_INFO(
+        "link_relay: %zu links; degraded on /sim/links_degraded: latency %.3f s, jitter "
+        "%.3f s, loss %.2f",
+        links_.size(), fault.latency, fault.jitter, fault.loss);
   }
 
  private:

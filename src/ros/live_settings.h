@@ -35,7 +35,8 @@ namespace mvpc::ros_adapters {
 
 // The .cfg name of a settings field: '/' and '.' become '_'.
 inline std::string cfgName(std::string name) {
-  std::replace_if(name.begin(), name.end(), [](char c) { return c == '/' || c == '.'; }, '_');
+  std::replace_if(
+      name.begin(), name.end(), [](char c) { return c == '/' || c == '.'; }, '_');
   return name;
 }
 

@@ -22,8 +22,8 @@
 #include <tf2_ros/transform_broadcaster.h>
 
 #include <map>
-#include <set>
 #include <memory>
+#include <set>
 
 #include "camera_conversions.h"
 #include "live_settings.h"
@@ -39,7 +39,8 @@ namespace {
 
 std::string requiredFile(const ros::NodeHandle& pnh, const std::string& name) {
   const std::string file = pnh.param<std::string>(name, "");
-  if (file.empty()) throw ParameterError("parameter " + pnh.resolveName(name) + " (a file) is required");
+  if (file.empty())
+    throw ParameterError("parameter " + pnh.resolveName(name) + " (a file) is required");
   return file;
 }
 
@@ -59,11 +60,10 @@ struct CameraHealth {
   CameraHealth(const localisation::CameraConfig& camera,
                const health::StampCheckSettings& stamp_settings)
       : rate(camera.rate),
-        frequency(diagnostic_updater::FrequencyStatusParam(&rate, &rate, kRateTolerance),
-                  "frames"),
+        frequency(diagnostic_updater::FrequencyStatusParam(&rate, &rate, kRateTolerance), "frames"),
         stamps("frames", stamp_settings, FutureStamps::kUse) {}
   static constexpr double kRateTolerance = 0.1;  // below 90 % of the rate: WARN
-  double rate;  // Hz, what FrequencyStatus points at
+  double rate;                                   // Hz, what FrequencyStatus points at
   diagnostic_updater::FrequencyStatus frequency;
   StampMonitor stamps;
   long frames = 0, sightings = 0;  // since the last report
@@ -98,8 +98,10 @@ class LocaliserNode {
             [this, c](const sensor_msgs::CompressedImageConstPtr& m) {
               cv::Mat grey;
               std::string error;
-              if (toGrey(*m, &grey, &error)) onFrame(c, grey, m->header.stamp);
-              else reject(c, error);
+              if (toGrey(*m, &grey, &error))
+                onFrame(c, grey, m->header.stamp);
+              else
+                reject(c, error);
             }));
       } else {
         camera_health_.push_back(std::make_unique<CameraHealth>(camera, image_stamps_));
@@ -107,8 +109,10 @@ class LocaliserNode {
             topic, queue_size_, [this, c](const sensor_msgs::ImageConstPtr& m) {
               cv::Mat grey;
               std::string error;
-              if (toGrey(m, &grey, &error)) onFrame(c, grey, m->header.stamp);
-              else reject(c, error);
+              if (toGrey(m, &grey, &error))
+                onFrame(c, grey, m->header.stamp);
+              else
+                reject(c, error);
             }));
       }
       const Eigen::Isometry3d& pose = localiser_.cameras()[c].extrinsics().arena_from_optical;
@@ -129,17 +133,17 @@ class LocaliserNode {
     }
     static_tf_.sendTransform(optical);
     for (const scenario::Robot& r : scenario_.robots) {
-      pose_pubs_[r.id] = nh.advertise<geometry_msgs::PoseStamped>(
-          "/robot_" + std::to_string(r.id) + "/pose", 10);
+      pose_pubs_[r.id] =
+          nh.advertise<geometry_msgs::PoseStamped>("/robot_" + std::to_string(r.id) + "/pose", 10);
       last_seen_[r.id] = ros::Time();
     }
     setUpDiagnostics();
-    lost_timer_ = nh.createWallTimer(ros::WallDuration(0.5), [this](const ros::WallTimerEvent&) {
-      checkLost();
-    });
-    ROS_INFO("localiser_node: %zu camera(s), %zu robots, %s decimation %.1f, full scan every %.1f s",
-             cameras_.size(), scenario_.robots.size(), config_.detector.family.c_str(),
-             config_.detector.decimation, config_.tracking.full_scan_interval);
+    lost_timer_ = nh.createWallTimer(ros::WallDuration(0.5),
+                                     [this](const ros::WallTimerEvent&) { checkLost(); });
+    ROS_INFO(
+        "localiser_node: %zu camera(s), %zu robots, %s decimation %.1f, full scan every %.1f s",
+        cameras_.size(), scenario_.robots.size(), config_.detector.family.c_str(),
+        config_.detector.decimation, config_.tracking.full_scan_interval);
   }
 
  private:
@@ -178,7 +182,8 @@ class LocaliserNode {
     camera_health.sightings += static_cast<long>(robots.size());
     for (int tag : stats.unknown) {
       if (reference_tags_.count(tag)) continue;  // the arena's fixed calibration tags
-      ROS_WARN_THROTTLE(5.0, "localiser_node: camera %s: tag %d belongs to no robot of the scenario",
+      ROS_WARN_THROTTLE(5.0,
+                        "localiser_node: camera %s: tag %d belongs to no robot of the scenario",
                         camera.name.c_str(), tag);
       break;
     }
@@ -223,9 +228,9 @@ class LocaliserNode {
           mergeSummary(status, health::Level::kWarn,
                        "no robot tag seen in " + std::to_string(camera.frames) + " frames");
         status.add("frames localised in the period", camera.frames);
-        status.addf("robots seen per frame", "%.2f",
-                    camera.frames > 0 ? static_cast<double>(camera.sightings) / camera.frames
-                                      : 0.0);
+        status.addf(
+            "robots seen per frame", "%.2f",
+            camera.frames > 0 ? static_cast<double>(camera.sightings) / camera.frames : 0.0);
         camera.stamps.report(status);
         camera.frames = camera.sightings = 0;
       });
@@ -233,19 +238,19 @@ class LocaliserNode {
     for (const auto& [robot_id, seen] : last_seen_) {
       u.add("robot " + std::to_string(robot_id) + " sightings",
             [this, id = robot_id](DiagnosticStatusWrapper& status) {
-        const ros::Time seen = last_seen_.at(id);
-        if (seen.isZero()) {
-          summarise(status, health::Level::kError, "not seen yet");
-          return;
-        }
-        const double age = (ros::Time::now() - seen).toSec();
-        const health::Level level =
-            health::levelAbove(age, image_stamps_.latency_budget, config_.lost_after);
-        summarisef(status, level, "last seen %.3f s ago%s", age,
-                   level == health::Level::kError ? ": lost" : "");
-        status.addf("last seen age (s)", "%.3f", age);
-        status.addf("lost after (s)", "%.3f", config_.lost_after);
-      });
+              const ros::Time seen = last_seen_.at(id);
+              if (seen.isZero()) {
+                summarise(status, health::Level::kError, "not seen yet");
+                return;
+              }
+              const double age = (ros::Time::now() - seen).toSec();
+              const health::Level level =
+                  health::levelAbove(age, image_stamps_.latency_budget, config_.lost_after);
+              summarisef(status, level, "last seen %.3f s ago%s", age,
+                         level == health::Level::kError ? ": lost" : "");
+              status.addf("last seen age (s)", "%.3f", age);
+              status.addf("lost after (s)", "%.3f", config_.lost_after);
+            });
     }
   }
 

@@ -9,12 +9,18 @@ using visualization_msgs::Marker;
 
 int toMarkerType(viz::Shape shape) {
   switch (shape) {
-    case viz::Shape::kLineStrip: return Marker::LINE_STRIP;
-    case viz::Shape::kLineList: return Marker::LINE_LIST;
-    case viz::Shape::kSphereList: return Marker::SPHERE_LIST;
-    case viz::Shape::kCylinder: return Marker::CYLINDER;
-    case viz::Shape::kCube: return Marker::CUBE;
-    case viz::Shape::kText: return Marker::TEXT_VIEW_FACING;
+    case viz::Shape::kLineStrip:
+      return Marker::LINE_STRIP;
+    case viz::Shape::kLineList:
+      return Marker::LINE_LIST;
+    case viz::Shape::kSphereList:
+      return Marker::SPHERE_LIST;
+    case viz::Shape::kCylinder:
+      return Marker::CYLINDER;
+    case viz::Shape::kCube:
+      return Marker::CUBE;
+    case viz::Shape::kText:
+      return Marker::TEXT_VIEW_FACING;
   }
   return Marker::LINE_STRIP;  // unreachable: every Shape is listed
 }

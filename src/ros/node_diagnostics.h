@@ -48,8 +48,7 @@ enum class FutureStamps {
 // stream (a shared throttle would let one robot's warnings hide another's).
 class StampMonitor {
  public:
-  StampMonitor(std::string stream, const health::StampCheckSettings& settings,
-               FutureStamps future);
+  StampMonitor(std::string stream, const health::StampCheckSettings& settings, FutureStamps future);
   // False when the message is to be dropped (FutureStamps::kDrop and a future stamp).
   bool accept(const ros::Time& stamp);
   // Merges the check's level and message (prefixed with the stream) into `status` and

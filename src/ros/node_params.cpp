@@ -46,8 +46,7 @@ double loadBoundedParam(const ros::NodeHandle& nh, const std::string& name, doub
   const double value = loadNumberParam(nh, name, fallback);
   if (value < min || value > max)
     throw ParameterError("parameter " + nh.resolveName(name) + " = " + std::to_string(value) +
-                         " is outside [" + std::to_string(min) + ", " + std::to_string(max) +
-                         "]");
+                         " is outside [" + std::to_string(min) + ", " + std::to_string(max) + "]");
   return value;
 }
 

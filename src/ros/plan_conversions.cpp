@@ -10,8 +10,8 @@ namespace {
 // integration (u0 + s f + a f^2 / 2, a = ds / dt) stays finite: finite but absurd plans
 // (speeds of 1e300 m/s, a dt of 1e-300 s) gave a NaN reference, undefined behaviour in the
 // path projection (fuzz_plan_message), or full-speed commands towards no sane point.
-constexpr double kMaxMetres = 1e6;           // |arc length|, |x|, |y|
-constexpr double kMaxSpeed = 100.0;          // m/s
+constexpr double kMaxMetres = 1e6;             // |arc length|, |x|, |y|
+constexpr double kMaxSpeed = 100.0;            // m/s
 constexpr double kMinDt = 1e-3, kMaxDt = 1e3;  // s
 
 bool finiteWithin(double v, double bound) { return std::isfinite(v) && std::abs(v) <= bound; }
@@ -58,8 +58,8 @@ bool fromMsg(const mvpc_testbed::RobotPlan& msg, planner::RobotPlan* plan, std::
       (!msg.links.empty() && msg.links.size() != h))
     return fail("mis-sized plan: " + std::to_string(h) + " speeds, " +
                 std::to_string(msg.arc_lengths.size()) + " arc lengths, " +
-                std::to_string(msg.points.size()) + " points, " +
-                std::to_string(msg.links.size()) + " link sets");
+                std::to_string(msg.points.size()) + " points, " + std::to_string(msg.links.size()) +
+                " link sets");
   if (!(msg.dt >= kMinDt && msg.dt <= kMaxDt)) return fail("dt must be in [0.001, 1000] s");
   if (msg.expires <= msg.header.stamp) return fail("expires is not after header.stamp");
   if (!finiteWithin(msg.start_u, kMaxMetres) || !finiteWithin(msg.start_s, kMaxSpeed) ||

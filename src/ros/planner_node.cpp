@@ -36,10 +36,10 @@
 #include <memory>
 #include <sstream>
 
+#include "live_settings.h"
 #include "mvpc_testbed/PlannerConfig.h"
 #include "mvpc_testbed/eval/statistics.h"
 #include "mvpc_testbed/planner/live_state.h"
-#include "live_settings.h"
 #include "node_diagnostics.h"
 #include "node_params.h"
 #include "plan_conversions.h"
@@ -52,22 +52,22 @@ namespace {
 constexpr const char* kEpochParam = "/run_epoch";
 
 struct PlannerNodeSettings {
-  bool distributed = false;       // ~mode: centralised | distributed
-  int robot_id = -1;              // ~robot_id: the robot a distributed node plans
-  bool auto_start = false;        // start once armed, without waiting for /start
-  double pose_timeout = 0.5;      // s: older poses do not arm the run (and are warned of)
-  double start_tolerance = 0.10;  // m: a robot this close to its path start is ready
-  double projection_window = 0.3; // m either side of the last progress along the path
-  double goal_tolerance = 0.02;   // m and m/s: this near the goal at rest counts as there
-  double wait_budget = 0.6;       // x dt: distributed wait for earlier robots' plans
-  double plan_lifetime = 2.5;     // x dt: a plan expires this long after it takes effect
+  bool distributed = false;         // ~mode: centralised | distributed
+  int robot_id = -1;                // ~robot_id: the robot a distributed node plans
+  bool auto_start = false;          // start once armed, without waiting for /start
+  double pose_timeout = 0.5;        // s: older poses do not arm the run (and are warned of)
+  double start_tolerance = 0.10;    // m: a robot this close to its path start is ready
+  double projection_window = 0.3;   // m either side of the last progress along the path
+  double goal_tolerance = 0.02;     // m and m/s: this near the goal at rest counts as there
+  double wait_budget = 0.6;         // x dt: distributed wait for earlier robots' plans
+  double plan_lifetime = 2.5;       // x dt: a plan expires this long after it takes effect
   planner::PlannerOptions options;  // ~max_cpu_time, ~robot_time_budget, ~round_time_budget
   // Diagnostics: a round longer than round_warn x dt is WARN, longer than dt ERROR (its
   // plans are late); a robot that kept its shifted plan (4.18) more than
   // fallback_warn_rounds rounds in a row is WARN. Poses older than the stamp check's
   // latency_budget on arrival, or last seen longer ago, are WARN; ahead of this clock by
   // more than future_tolerance WARN and dropped.
-  double round_warn = 0.8;        // x dt
+  double round_warn = 0.8;  // x dt
   int fallback_warn_rounds = 2;
   health::StampCheckSettings pose_stamps;  // latency_budget 0.2 s, future_tolerance 0.25 s
 };
@@ -88,8 +88,7 @@ PlannerNodeSettings loadSettings(const ros::NodeHandle& pnh, const scenario::Sce
   s.auto_start = pnh.param("auto_start", s.auto_start);
   s.pose_timeout = loadBoundedParam(pnh, "pose_timeout", s.pose_timeout, 1e-3, 10.0);
   s.start_tolerance = loadBoundedParam(pnh, "start_tolerance", s.start_tolerance, 1e-3, 1.0);
-  s.projection_window =
-      loadBoundedParam(pnh, "projection_window", s.projection_window, 0.01, 5.0);
+  s.projection_window = loadBoundedParam(pnh, "projection_window", s.projection_window, 0.01, 5.0);
   s.goal_tolerance = loadBoundedParam(pnh, "goal_tolerance", s.goal_tolerance, 1e-4, 0.2);
   s.wait_budget = loadBoundedParam(pnh, "wait_budget", s.wait_budget, 0.05, 0.95);
   // At least one step, or every plan would expire before the next replaces it.
@@ -128,9 +127,8 @@ class PlannerNode {
         live_(pnh, planner::timeBudgetFields(), settings_.options,
               budgetCheck(scenario_.planner.dt),
               [this](const planner::PlannerOptions& o) { planner_.setTimeBudgets(o); }) {
-    const std::vector<int> priority = scenario_.planner.order.random
-                                          ? scenario_.robotIds()
-                                          : scenario_.planner.order.ids;
+    const std::vector<int> priority =
+        scenario_.planner.order.random ? scenario_.robotIds() : scenario_.planner.order.ids;
     leader_ = !settings_.distributed || settings_.robot_id == priority.front();
     for (const scenario::Robot& r : scenario_.robots) {
       robots_.emplace(r.id, MeasuredRobot(r, settings_.projection_window));
@@ -138,16 +136,14 @@ class PlannerNode {
                                               settings_.pose_stamps, FutureStamps::kDrop));
       const std::string ns = "/robot_" + std::to_string(r.id) + "/";
       pose_subs_.push_back(nh.subscribe<geometry_msgs::PoseStamped>(
-          ns + "pose", 1, [this, id = r.id](const geometry_msgs::PoseStampedConstPtr& m) {
-            onPose(id, *m);
-          }));
+          ns + "pose", 1,
+          [this, id = r.id](const geometry_msgs::PoseStampedConstPtr& m) { onPose(id, *m); }));
       if (!settings_.distributed || r.id == settings_.robot_id) {
         plan_pubs_[r.id] = nh.advertise<mvpc_testbed::RobotPlan>(ns + "plan", 1, true);
       } else {
         plan_subs_.push_back(nh.subscribe<mvpc_testbed::RobotPlan>(
-            ns + "plan", 10, [this, id = r.id](const mvpc_testbed::RobotPlanConstPtr& m) {
-              onPlan(id, *m);
-            }));
+            ns + "plan", 10,
+            [this, id = r.id](const mvpc_testbed::RobotPlanConstPtr& m) { onPlan(id, *m); }));
       }
     }
     if (leader_) {
@@ -155,39 +151,41 @@ class PlannerNode {
       scenario_pub_ = nh.advertise<std_msgs::String>("/scenario", 1, true);
       std_msgs::String text;
       std::ostringstream head;
-      head << "# scenario " << scenario_.source << "; eta_d: " << scenario_.planner.eta_d
-           << " m\n";
+      head << "# scenario " << scenario_.source << "; eta_d: " << scenario_.planner.eta_d << " m\n";
       text.data = head.str() + scenario_.text;
       scenario_pub_.publish(text);
-      start_sub_ = nh.subscribe<std_msgs::Empty>("/start", 1, [this](const std_msgs::EmptyConstPtr&) {
-        start_requested_ = true;
-        tryStart();
-      });
+      start_sub_ =
+          nh.subscribe<std_msgs::Empty>("/start", 1, [this](const std_msgs::EmptyConstPtr&) {
+            start_requested_ = true;
+            tryStart();
+          });
       arm_timer_ = nh.createWallTimer(ros::WallDuration(0.1),
                                       [this](const ros::WallTimerEvent&) { tryStart(); });
     } else {
-      epoch_sub_ = nh.subscribe<std_msgs::Time>("/run_epoch", 1, [this](const std_msgs::TimeConstPtr& m) {
-        if (epoch_.isZero() && !m->data.isZero()) begin(m->data);
-      });
+      epoch_sub_ =
+          nh.subscribe<std_msgs::Time>("/run_epoch", 1, [this](const std_msgs::TimeConstPtr& m) {
+            if (epoch_.isZero() && !m->data.isZero()) begin(m->data);
+          });
     }
     // While the emergency stop holds the robots, they do not follow their plans: the next
     // plans start from rest where they stand, so that a release resumes from the truth.
     estop_sub_ = nh.subscribe<std_msgs::Bool>("/estop", 1, [this](const std_msgs::BoolConstPtr& m) {
       if (m->data != estop_)
-        ROS_WARN("planner_node: emergency stop %s", m->data ? "engaged: planning from rest"
-                                                             : "released");
+        ROS_WARN("planner_node: emergency stop %s",
+                 m->data ? "engaged: planning from rest" : "released");
       estop_ = m->data;
     });
     nh_ = nh;
     setUpDiagnostics();
-    ROS_INFO("planner_node: %s%s, scenario %s: %zu robots, dt %.3f s, H %d, n_conn %d, "
-             "eta_d %.3f m; %s",
-             settings_.distributed ? "distributed, robot " : "centralised",
-             settings_.distributed ? std::to_string(settings_.robot_id).c_str() : "",
-             scenario_.source.c_str(), scenario_.robots.size(), scenario_.planner.dt,
-             scenario_.planner.horizon, scenario_.planner.n_conn, scenario_.planner.eta_d,
-             leader_ ? (settings_.auto_start ? "starts once armed" : "starts on /start once armed")
-                     : "starts on the leader's /run_epoch");
+    ROS_INFO(
+        "planner_node: %s%s, scenario %s: %zu robots, dt %.3f s, H %d, n_conn %d, "
+        "eta_d %.3f m; %s",
+        settings_.distributed ? "distributed, robot " : "centralised",
+        settings_.distributed ? std::to_string(settings_.robot_id).c_str() : "",
+        scenario_.source.c_str(), scenario_.robots.size(), scenario_.planner.dt,
+        scenario_.planner.horizon, scenario_.planner.n_conn, scenario_.planner.eta_d,
+        leader_ ? (settings_.auto_start ? "starts once armed" : "starts on /start once armed")
+                : "starts on the leader's /run_epoch");
   }
 
  private:
@@ -236,8 +234,8 @@ class PlannerNode {
   bool armed(std::string* waiting_for, bool* resume) const {
     const ros::Time now = ros::Time::now();
     double epoch = 0.0;
-    const bool run_under_way = ros::param::get(kEpochParam, epoch) && epoch > 0.0 &&
-                               epoch < now.toSec();
+    const bool run_under_way =
+        ros::param::get(kEpochParam, epoch) && epoch > 0.0 && epoch < now.toSec();
     bool all_at_start = true;
     for (const auto& [id, m] : robots_) {
       if (m.stamp.isZero() || (now - m.stamp).toSec() > settings_.pose_timeout) {
@@ -278,8 +276,7 @@ class PlannerNode {
       double epoch = 0.0;
       ros::param::get(kEpochParam, epoch);
       t0.fromSec(epoch);
-      ROS_WARN("planner_node: resuming the run of epoch %.3f s from where the robots stand",
-               epoch);
+      ROS_WARN("planner_node: resuming the run of epoch %.3f s from where the robots stand", epoch);
     } else {
       ros::param::set(kEpochParam, t0.toSec());
     }
@@ -295,12 +292,13 @@ class PlannerNode {
   void begin(const ros::Time& t0) {
     if (ros::Time::now().isZero()) {  // a follower node may hear the epoch before /clock
       pending_epoch_ = t0;
-      epoch_wait_ = nh_.createWallTimer(ros::WallDuration(0.01), [this](const ros::WallTimerEvent&) {
-        if (!ros::Time::now().isZero() && epoch_.isZero()) {
-          epoch_wait_.stop();
-          begin(pending_epoch_);
-        }
-      });
+      epoch_wait_ =
+          nh_.createWallTimer(ros::WallDuration(0.01), [this](const ros::WallTimerEvent&) {
+            if (!ros::Time::now().isZero() && epoch_.isZero()) {
+              epoch_wait_.stop();
+              begin(pending_epoch_);
+            }
+          });
       return;
     }
     epoch_ = t0;
@@ -311,12 +309,14 @@ class PlannerNode {
     planStep(first);
     // The round of step first + 1 starts when step `first` takes effect.
     const ros::Duration to_next = stepTime(first) - ros::Time::now();
-    round_timer_ = nh_.createTimer(std::max(to_next, ros::Duration(1e-3)),
-                                   [this](const ros::TimerEvent&) { startRounds(); }, true);
+    round_timer_ = nh_.createTimer(
+        std::max(to_next, ros::Duration(1e-3)), [this](const ros::TimerEvent&) { startRounds(); },
+        true);
   }
 
   void startRounds() {
-    const long next = std::lround(std::floor((ros::Time::now() - epoch_).toSec() / dt() + 1e-6)) + 1;
+    const long next =
+        std::lround(std::floor((ros::Time::now() - epoch_).toSec() / dt() + 1e-6)) + 1;
     planStep(next);
     round_timer_ = nh_.createTimer(ros::Duration(dt()), [this](const ros::TimerEvent& e) {
       planStep(std::lround((e.current_expected - epoch_).toSec() / dt()) + 1);
@@ -342,23 +342,27 @@ class PlannerNode {
       }
       const auto plan = planner_.plans().find(id);
       const bool follows_plan = plan != planner_.plans().end() && !estop_ && !stale;
-      start[id] = planner::predictStart(
-          *m.robot, follows_plan ? &plan->second : nullptr,
-          follows_plan ? stepTime(plan->second.step).toSec() : 0.0, m.progress.u(),
-          m.stamp.toSec(), at.toSec(), settings_.goal_tolerance);
+      start[id] = planner::predictStart(*m.robot, follows_plan ? &plan->second : nullptr,
+                                        follows_plan ? stepTime(plan->second.step).toSec() : 0.0,
+                                        m.progress.u(), m.stamp.toSec(), at.toSec(),
+                                        settings_.goal_tolerance);
     }
     return start;
   }
 
   void planStep(long step) {
     if (settings_.distributed) {
-      if (pending_step_ >= 0) publishOwnFallback("still waiting for step " + std::to_string(pending_step_));
+      if (pending_step_ >= 0)
+        publishOwnFallback("still waiting for step " + std::to_string(pending_step_));
       pending_step_ = step;
       pending_start_ = startStates(step);
       const ros::Duration budget(settings_.wait_budget * dt());
-      deadline_timer_ = nh_.createTimer(budget, [this, step](const ros::TimerEvent&) {
-        if (pending_step_ == step) publishOwnFallback("earlier robots' plans late");
-      }, true);
+      deadline_timer_ = nh_.createTimer(
+          budget,
+          [this, step](const ros::TimerEvent&) {
+            if (pending_step_ == step) publishOwnFallback("earlier robots' plans late");
+          },
+          true);
       tryPlanOwn();
       return;
     }
@@ -366,7 +370,8 @@ class PlannerNode {
     for (const auto& [id, plan] : planner_.plans()) {
       publish(plan);
       if (plan.fallback && plan.stats.path == planner::SolvePath::kFallback)
-        ROS_WARN_THROTTLE(2.0, "planner_node: robot %d step %ld: keeping the shifted plan (4.18): %s",
+        ROS_WARN_THROTTLE(2.0,
+                          "planner_node: robot %d step %ld: keeping the shifted plan (4.18): %s",
                           id, step, plan.stats.failure.c_str());
     }
     reportRound(report.step, report.wall_ms, report.fallbacks);
@@ -387,9 +392,8 @@ class PlannerNode {
     deadline_timer_.stop();
     const auto t0 = ros::WallTime::now();
     const auto previous = planner_.shiftedPlans(step, pending_start_);
-    planner::RobotPlan own = planner_.planRobot(settings_.robot_id, step,
-                                                pending_start_.at(settings_.robot_id), fresh,
-                                                previous);
+    planner::RobotPlan own = planner_.planRobot(
+        settings_.robot_id, step, pending_start_.at(settings_.robot_id), fresh, previous);
     planner_.recordPlan(own);
     publish(own);
     if (own.fallback && own.stats.path == planner::SolvePath::kFallback)
@@ -438,11 +442,12 @@ class PlannerNode {
       all_at_goal = all_at_goal && plan.stats.path == planner::SolvePath::kAtGoal;
     if (all_at_goal && !finished_) {
       finished_ = true;
-      ROS_INFO("planner_node: every robot at its goal at step %ld (t0 + %.1f s); %s round "
-               "time median %.1f ms, p99 %.1f ms, max %.1f ms over %zu rounds",
-               step, step * dt(), settings_.distributed ? "own" : "whole",
-               eval::percentile(round_ms_, 0.5), eval::percentile(round_ms_, 0.99),
-               eval::percentile(round_ms_, 1.0), round_ms_.size());
+      ROS_INFO(
+          "planner_node: every robot at its goal at step %ld (t0 + %.1f s); %s round "
+          "time median %.1f ms, p99 %.1f ms, max %.1f ms over %zu rounds",
+          step, step * dt(), settings_.distributed ? "own" : "whole",
+          eval::percentile(round_ms_, 0.5), eval::percentile(round_ms_, 0.99),
+          eval::percentile(round_ms_, 1.0), round_ms_.size());
     }
   }
 
@@ -480,19 +485,19 @@ class PlannerNode {
     for (const auto& [robot_id, measured] : robots_) {
       u.add("robot " + std::to_string(robot_id) + " pose",
             [this, id = robot_id](DiagnosticStatusWrapper& status) {
-        const MeasuredRobot& m = robots_.at(id);
-        if (m.stamp.isZero()) {
-          summarise(status, health::Level::kError, "no pose yet");
-        } else {
-          const double age = (ros::Time::now() - m.stamp).toSec();
-          const health::Level level = health::levelAbove(
-              age, settings_.pose_stamps.latency_budget, settings_.pose_timeout);
-          summarisef(status, level, "last pose %.3f s ago%s", age,
-                     level == health::Level::kError ? ": frozen where last seen" : "");
-          status.addf("last pose age (s)", "%.3f", age);
-        }
-        pose_stamps_.at(id).report(status);
-      });
+              const MeasuredRobot& m = robots_.at(id);
+              if (m.stamp.isZero()) {
+                summarise(status, health::Level::kError, "no pose yet");
+              } else {
+                const double age = (ros::Time::now() - m.stamp).toSec();
+                const health::Level level = health::levelAbove(
+                    age, settings_.pose_stamps.latency_budget, settings_.pose_timeout);
+                summarisef(status, level, "last pose %.3f s ago%s", age,
+                           level == health::Level::kError ? ": frozen where last seen" : "");
+                status.addf("last pose age (s)", "%.3f", age);
+              }
+              pose_stamps_.at(id).report(status);
+            });
     }
   }
 
@@ -524,7 +529,7 @@ class PlannerNode {
   bool finished_ = false;
   ros::Time epoch_;
   std::vector<double> round_ms_;  // wall time of each round until every robot arrived
-  long pending_step_ = -1;  // distributed: the step waiting for earlier robots' plans
+  long pending_step_ = -1;        // distributed: the step waiting for earlier robots' plans
   std::map<int, planner::RobotState> pending_start_;
 };
 

@@ -37,8 +37,7 @@ bool RunMonitor::allArrived() {
   bool all = true;
   for (const scenario::Robot& r : scenario_.robots) {
     RobotLog& log = logs_.at(r.id);
-    if (log.arrived_at < 0.0 && !log.actual.empty() &&
-        log.actual.back() > epoch_.toSec() + 1.0) {
+    if (log.arrived_at < 0.0 && !log.actual.empty() && log.actual.back() > epoch_.toSec() + 1.0) {
       const double t = log.actual.back();
       const Eigen::Vector2d here = log.actual.at(t);
       if ((here - r.goal()).norm() < settings_.goal_tolerance &&
@@ -67,8 +66,8 @@ RunSummary RunMonitor::summarise() const {
     summary.rms_error[id] = eval::rmsError(log.reference, log.actual);
   }
   summary.sim_seconds = end - t0;
-  summary.audit = eval::auditTracks(scenario_, tracks, t0, t0, end, 0.01,
-                                    settings_.connectivity_tolerance);
+  summary.audit =
+      eval::auditTracks(scenario_, tracks, t0, t0, end, 0.01, settings_.connectivity_tolerance);
   char line[200];
   std::string& out = summary.table;
   std::snprintf(line, sizeof line, "robot  arrival_s  rms_tracking_m (reference vs %s)\n",

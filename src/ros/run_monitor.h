@@ -22,11 +22,11 @@ struct RunMonitorSettings {
 };
 
 struct RunSummary {
-  double sim_seconds = 0.0;             // epoch to the last arrival
-  std::map<int, double> arrival;        // s after the epoch
-  std::map<int, double> rms_error;      // m, reference vs actual (-1: no overlap)
+  double sim_seconds = 0.0;         // epoch to the last arrival
+  std::map<int, double> arrival;    // s after the epoch
+  std::map<int, double> rms_error;  // m, reference vs actual (-1: no overlap)
   eval::MeasuredAudit audit;
-  std::string table;                    // printable, one line per robot and the audit
+  std::string table;  // printable, one line per robot and the audit
 };
 
 class RunMonitor {
@@ -34,7 +34,7 @@ class RunMonitor {
   RunMonitor(ros::NodeHandle& nh, const scenario::Scenario& scenario,
              const RunMonitorSettings& settings);
   bool started() const { return !epoch_.isZero(); }
-  double sinceEpoch() const;                // sim s; 0 before the start
+  double sinceEpoch() const;  // sim s; 0 before the start
   // Updates arrivals from the latest poses; true once every robot rests at its goal.
   bool allArrived();
   int arrivedCount() const;

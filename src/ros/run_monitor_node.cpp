@@ -22,8 +22,7 @@ int main(int argc, char** argv) {
     if (settings.actual_topic != "ground_truth" && settings.actual_topic != "pose")
       throw ros_adapters::ParameterError("parameter " + pnh.resolveName("actual") +
                                          " must be ground_truth or pose");
-    const double limit =
-        ros_adapters::loadBoundedParam(pnh, "sim_time_limit", 300.0, 1.0, 86400.0);
+    const double limit = ros_adapters::loadBoundedParam(pnh, "sim_time_limit", 300.0, 1.0, 86400.0);
     ros_adapters::RunMonitor monitor(nh, sc, settings);
     ros_adapters::NodeDiagnostics diagnostics(nh);
     diagnostics.updater().add("run", [&](ros_adapters::DiagnosticStatusWrapper& status) {
@@ -32,8 +31,8 @@ int main(int argc, char** argv) {
         return;
       }
       ros_adapters::summarisef(status, health::levelAbove(monitor.sinceEpoch(), limit, limit),
-                               "t0 + %.0f s: %d of %zu robots at their goals",
-                               monitor.sinceEpoch(), monitor.arrivedCount(), sc.robots.size());
+                               "t0 + %.0f s: %d of %zu robots at their goals", monitor.sinceEpoch(),
+                               monitor.arrivedCount(), sc.robots.size());
       status.addf("sim time limit (s after t0)", "%.0f", limit);
     });
     const ros::WallTime wall_start = ros::WallTime::now();
@@ -44,9 +43,8 @@ int main(int argc, char** argv) {
       if ((ros::WallTime::now() - last_line).toSec() >= 5.0) {
         last_line = ros::WallTime::now();
         std::printf("[run] %s: t0 + %.0f s, %d of %zu robots at their goals (wall %.0f s)\n",
-                    monitor.started() ? "running" : "waiting for the start",
-                    monitor.sinceEpoch(), monitor.arrivedCount(), sc.robots.size(),
-                    (last_line - wall_start).toSec());
+                    monitor.started() ? "running" : "waiting for the start", monitor.sinceEpoch(),
+                    monitor.arrivedCount(), sc.robots.size(), (last_line - wall_start).toSec());
         std::fflush(stdout);
       }
       if (monitor.sinceEpoch() > limit) {
@@ -57,10 +55,11 @@ int main(int argc, char** argv) {
     }
     if (!ros::ok()) return 1;
     const ros_adapters::RunSummary summary = monitor.summarise();
-    std::printf("\n[run] %s finished: every robot at its goal %.1f s after the epoch "
-                "(wall %.1f s)\n%s\n",
-                sc.source.c_str(), summary.sim_seconds,
-                (ros::WallTime::now() - wall_start).toSec(), summary.table.c_str());
+    std::printf(
+        "\n[run] %s finished: every robot at its goal %.1f s after the epoch "
+        "(wall %.1f s)\n%s\n",
+        sc.source.c_str(), summary.sim_seconds, (ros::WallTime::now() - wall_start).toSec(),
+        summary.table.c_str());
     std::fflush(stdout);
   } catch (const std::exception& e) {
     ROS_FATAL("run_monitor: refusing to start: %s", e.what());

@@ -34,12 +34,11 @@ class SafetyMonitorNode {
         pose_stamps_(loadStampCheckSettings(pnh, health::StampCheckSettings())),
         diagnostics_(nh) {
     estop_pub_ = nh.advertise<std_msgs::Bool>("/estop", 1, true);
-    estop_sub_ = nh.subscribe<std_msgs::Bool>("/estop", 1, [this](const std_msgs::BoolConstPtr& m) {
-      engaged_ = m->data;
-    });
+    estop_sub_ = nh.subscribe<std_msgs::Bool>(
+        "/estop", 1, [this](const std_msgs::BoolConstPtr& m) { engaged_ = m->data; });
     for (const scenario::Robot& r : scenario_.robots) {
-      stamps_.emplace(r.id, StampMonitor("robot " + std::to_string(r.id) + " pose",
-                                         pose_stamps_, FutureStamps::kDrop));
+      stamps_.emplace(r.id, StampMonitor("robot " + std::to_string(r.id) + " pose", pose_stamps_,
+                                         FutureStamps::kDrop));
       subs_.push_back(nh.subscribe<geometry_msgs::PoseStamped>(
           "/robot_" + std::to_string(r.id) + "/pose", 1,
           [this, id = r.id](const geometry_msgs::PoseStampedConstPtr& m) { onPose(id, *m); }));

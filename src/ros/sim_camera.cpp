@@ -12,7 +12,8 @@ sim::RenderSettings loadRenderSettings(const ros::NodeHandle& nh) {
   const ros::NodeHandle render(nh, "camera_render");
   r.blur_sigma = loadBoundedParam(render, "blur_sigma", r.blur_sigma, 0.0, 10.0);
   r.noise_sigma = loadBoundedParam(render, "noise_sigma", r.noise_sigma, 0.0, 50.0);
-  r.supersampling = static_cast<int>(loadBoundedParam(render, "supersampling", r.supersampling, 1, 16));
+  r.supersampling =
+      static_cast<int>(loadBoundedParam(render, "supersampling", r.supersampling, 1, 16));
   r.body_radius = loadBoundedParam(render, "body_radius", r.body_radius, 0.0, 1.0);
   r.distort = render.param("distort", r.distort);
   return r;
@@ -25,8 +26,8 @@ SimCameraPublisher::SimCameraPublisher(ros::NodeHandle& nh,
     : settings_(settings) {
   const localisation::CameraModel camera = localisation::loadCameraModels({settings}).front();
   const localisation::CameraIntrinsics& intrinsics = camera.intrinsics();
-  renderer_ = std::make_unique<sim::OverheadCameraRenderer>(intrinsics, camera.extrinsics(),
-                                                            render, arena);
+  renderer_ =
+      std::make_unique<sim::OverheadCameraRenderer>(intrinsics, camera.extrinsics(), render, arena);
   const std::string ns = "/" + settings.name + "/";
   image_pub_ = nh.advertise<sensor_msgs::Image>(ns + "image_raw", 2);
   info_pub_ = nh.advertise<sensor_msgs::CameraInfo>(ns + "camera_info", 2);
@@ -81,8 +82,9 @@ void SimCameraPublisher::run() {
     image_pub_.publish(cv_bridge::CvImage(header, "mono8", frame).toImageMsg());
     info_pub_.publish(toCameraInfo(renderer_->intrinsics(), shot.stamp));
     if (dropped > 0)
-      ROS_WARN_THROTTLE(5.0, "sim_node: camera %s: rendering slower than %.1f Hz; %ld frames dropped so far",
-                        settings_.name.c_str(), settings_.rate, dropped);
+      ROS_WARN_THROTTLE(
+          5.0, "sim_node: camera %s: rendering slower than %.1f Hz; %ld frames dropped so far",
+          settings_.name.c_str(), settings_.rate, dropped);
   }
 }
 

@@ -19,9 +19,9 @@
 #include <chrono>
 #include <cmath>
 #include <map>
-#include <set>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <string>
 #include <thread>
 #include <vector>
@@ -48,16 +48,15 @@ struct SimNodeSettings {
   unsigned seed = 1;                // process noise
   sim::DriveSettings drive;
   sim::NoiseSettings noise;
-  std::map<int, double> speed_bias;  // robot id -> factor; unlisted robots 1.0
+  std::map<int, double> speed_bias;                 // robot id -> factor; unlisted robots 1.0
   std::vector<localisation::CameraConfig> cameras;  // ~cameras_file (unset: no camera)
-  sim::RenderSettings render;               // how they render
+  sim::RenderSettings render;                       // how they render
 };
 
 double loadPositiveParam(const ros::NodeHandle& nh, const std::string& name, double fallback,
                          double max) {
   const double value = loadBoundedParam(nh, name, fallback, 0.0, max);
-  if (value <= 0.0)
-    throw ParameterError("parameter " + nh.resolveName(name) + " must be > 0");
+  if (value <= 0.0) throw ParameterError("parameter " + nh.resolveName(name) + " must be > 0");
   return value;
 }
 
@@ -71,8 +70,7 @@ bool loadBoolParam(const ros::NodeHandle& nh, const std::string& name, bool fall
 unsigned loadSeedParam(const ros::NodeHandle& nh) {
   int value = 1;
   if (nh.hasParam("seed") && (!nh.getParam("seed", value) || value < 0))
-    throw ParameterError("parameter " + nh.resolveName("seed") +
-                         " must be an integer >= 0");
+    throw ParameterError("parameter " + nh.resolveName("seed") + " must be an integer >= 0");
   return static_cast<unsigned>(value);
 }
 
@@ -102,8 +100,8 @@ std::map<int, double> loadSpeedBiasParam(const ros::NodeHandle& nh,
     if (!scenario.hasRobot(id)) {
       // One settings file serves every scenario: a bias for a robot this scenario does
       // not have is not an error, but it is said.
-      ROS_WARN("parameter %s: robot %s is not in scenario %s; ignored", entry.c_str(),
-               name.c_str(), scenario.source.c_str());
+      ROS_WARN("parameter %s: robot %s is not in scenario %s; ignored", entry.c_str(), name.c_str(),
+               scenario.source.c_str());
       continue;
     }
     double factor = 0.0;
@@ -139,8 +137,8 @@ SimNodeSettings loadSimSettings(const ros::NodeHandle& nh, const scenario::Scena
       loadPositiveParam(nh, "max_wheel_speed", s.drive.max_wheel_speed, 1000.0);
   s.drive.max_wheel_acceleration =
       loadPositiveParam(nh, "max_wheel_acceleration", s.drive.max_wheel_acceleration, 1e4);
-  s.drive.actuator_time_constant = loadBoundedParam(nh, "actuator_time_constant",
-                                                    s.drive.actuator_time_constant, 0.0, 1.0);
+  s.drive.actuator_time_constant =
+      loadBoundedParam(nh, "actuator_time_constant", s.drive.actuator_time_constant, 0.0, 1.0);
   s.noise.position_noise = loadBoundedParam(nh, "position_noise", s.noise.position_noise, 0.0, 1.0);
   s.noise.heading_noise = loadBoundedParam(nh, "heading_noise", s.noise.heading_noise, 0.0, 1.0);
   s.speed_bias = loadSpeedBiasParam(nh, scenario);
@@ -164,8 +162,7 @@ geometry_msgs::TransformStamped toTransform(const geometry_msgs::PoseStamped& po
 
 class SimNode {
  public:
-  SimNode(ros::NodeHandle& nh, const scenario::Scenario& scenario,
-          const SimNodeSettings& settings)
+  SimNode(ros::NodeHandle& nh, const scenario::Scenario& scenario, const SimNodeSettings& settings)
       : settings_(settings),
         sim_(settings.integration_rate, settings.drive, settings.noise, settings.seed),
         diagnostics_(nh) {
@@ -196,20 +193,24 @@ class SimNode {
       io.tag_hidden = nh.subscribe<std_msgs::Bool>(
           prefix + "/sim/tag_hidden", 1, [this, id](const std_msgs::Bool::ConstPtr& msg) {
             std::lock_guard<std::mutex> lock(mutex_);
-            if (msg->data) hidden_tags_.insert(id); else hidden_tags_.erase(id);
+            if (msg->data)
+              hidden_tags_.insert(id);
+            else
+              hidden_tags_.erase(id);
             ROS_INFO("robot_%d: tag %s the cameras", id, msg->data ? "hidden from" : "shown to");
           });
     }
     for (const localisation::CameraConfig& camera : settings.cameras)
-      cameras_.push_back(std::make_unique<SimCameraPublisher>(nh, camera, settings.render,
-                                                              scenario.arena));
+      cameras_.push_back(
+          std::make_unique<SimCameraPublisher>(nh, camera, settings.render, scenario.arena));
     for (const scenario::Robot& robot : scenario.robots) mounts_[robot.id] = robot.tag;
     clock_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 1);
-    ROS_INFO("sim_node: %zu robots, rate %.2f x real time, %.0f Hz integration, /clock %.0f Hz, "
-             "poses %.0f Hz (sim), %s",
-             robots_.size(), settings.rate, settings.integration_rate, settings.clock_rate,
-             settings.pose_rate,
-             settings.publish_pose ? "publishing pose and base_link" : "ground truth only");
+    ROS_INFO(
+        "sim_node: %zu robots, rate %.2f x real time, %.0f Hz integration, /clock %.0f Hz, "
+        "poses %.0f Hz (sim), %s",
+        robots_.size(), settings.rate, settings.integration_rate, settings.clock_rate,
+        settings.pose_rate,
+        settings.publish_pose ? "publishing pose and base_link" : "ground truth only");
     wall_start_ = Clock::now();
     setUpDiagnostics();
     loop_ = std::thread([this] { run(); });
@@ -225,10 +226,10 @@ class SimNode {
     std::string ground_truth_frame, base_link_frame;
     ros::Publisher ground_truth, pose;
     ros::Subscriber cmd_vel, blocked, tag_hidden;
-    bool moving_command = false;  // the last command was not a stop: its age is watched
-    bool wheels_blocked = false;  // fault injected: the wheels slip
-    long command_timeouts = 0;    // robot stopped for want of a fresh command
-    double command_time = 0.0;    // s of sim elapsed time it arrived
+    bool moving_command = false;     // the last command was not a stop: its age is watched
+    bool wheels_blocked = false;     // fault injected: the wheels slip
+    long command_timeouts = 0;       // robot stopped for want of a fresh command
+    double command_time = 0.0;       // s of sim elapsed time it arrived
     Clock::time_point last_warning;  // wall time, throttles this robot's warnings
   };
 
@@ -363,9 +364,8 @@ class SimNode {
       double wake = std::min(clock_due, pose_due);
       for (double due : camera_due) wake = std::min(wake, due);
       wake /= settings_.rate;
-      std::this_thread::sleep_until(
-          wall_start_ + std::chrono::duration_cast<Clock::duration>(
-                            std::chrono::duration<double>(wake)));
+      std::this_thread::sleep_until(wall_start_ + std::chrono::duration_cast<Clock::duration>(
+                                                      std::chrono::duration<double>(wake)));
     }
   }
 
@@ -386,23 +386,24 @@ class SimNode {
     for (const auto& [robot_id, io] : robots_) {
       u.add("robot " + std::to_string(robot_id) + " drive",
             [this, id = robot_id](DiagnosticStatusWrapper& status) {
-        std::lock_guard<std::mutex> lock(mutex_);
-        const RobotIo& robot = robots_.at(id);
-        const bool hidden = hidden_tags_.count(id) > 0;
-        summarise(status, health::Level::kOk, robot.moving_command ? "driving" : "at rest");
-        if (robot.wheels_blocked) mergeSummary(status, health::Level::kWarn, "blocked (fault injected)");
-        if (hidden) mergeSummary(status, health::Level::kWarn, "tag hidden (fault injected)");
-        status.add("command timeouts", robot.command_timeouts);
-        status.addf("last command age (sim s)", "%.3f", elapsed_ - robot.command_time);
-      });
+              std::lock_guard<std::mutex> lock(mutex_);
+              const RobotIo& robot = robots_.at(id);
+              const bool hidden = hidden_tags_.count(id) > 0;
+              summarise(status, health::Level::kOk, robot.moving_command ? "driving" : "at rest");
+              if (robot.wheels_blocked)
+                mergeSummary(status, health::Level::kWarn, "blocked (fault injected)");
+              if (hidden) mergeSummary(status, health::Level::kWarn, "tag hidden (fault injected)");
+              status.add("command timeouts", robot.command_timeouts);
+              status.addf("last command age (sim s)", "%.3f", elapsed_ - robot.command_time);
+            });
     }
   }
 
   const SimNodeSettings settings_;
-  std::mutex mutex_;            // guards sim_, robots_' command state and elapsed_
+  std::mutex mutex_;  // guards sim_, robots_' command state and elapsed_
   sim::FleetSimulator sim_;
   NodeDiagnostics diagnostics_;
-  double elapsed_ = 0.0;        // sim s since start the simulator has been advanced to
+  double elapsed_ = 0.0;  // sim s since start the simulator has been advanced to
   std::map<int, RobotIo> robots_;
   std::map<int, scenario::TagMount> mounts_;
   std::set<int> hidden_tags_;  // robots whose tag the cameras do not see (guarded by mutex_)

@@ -39,7 +39,8 @@ struct VisualiserSettings {
 // The optional file parameter `name` read by `load` into *out (unset: *out left as is); a
 // file that cannot be loaded is refused naming the parameter and the loader's file and field.
 template <typename T, typename Load>
-void loadOptionalFile(const ros::NodeHandle& pnh, const std::string& name, const Load& load, T* out) {
+void loadOptionalFile(const ros::NodeHandle& pnh, const std::string& name, const Load& load,
+                      T* out) {
   const std::string file = pnh.param<std::string>(name, "");
   if (file.empty()) return;
   try {
@@ -56,12 +57,16 @@ VisualiserSettings loadVisualiserSettings(const ros::NodeHandle& pnh) {
   s.scene.pose_timeout = loadBoundedParam(pnh, "pose_timeout", s.scene.pose_timeout, 0.01, 10.0);
   s.scene.body_radius = loadBoundedParam(pnh, "body_radius", s.scene.body_radius, 0.01, 1.0);
   s.scene.path_spacing = loadBoundedParam(pnh, "path_spacing", s.scene.path_spacing, 0.005, 1.0);
-  loadOptionalFile(pnh, "cameras_file", [](const std::string& file) {
-    return localisation::loadCameraModels(localisation::loadCameraList(file));
-  }, &s.fixtures.cameras);
-  loadOptionalFile(pnh, "reference_tags_file", [](const std::string& file) {
-    return localisation::loadArenaTags(file).tags;
-  }, &s.fixtures.reference_tags);
+  loadOptionalFile(
+      pnh, "cameras_file",
+      [](const std::string& file) {
+        return localisation::loadCameraModels(localisation::loadCameraList(file));
+      },
+      &s.fixtures.cameras);
+  loadOptionalFile(
+      pnh, "reference_tags_file",
+      [](const std::string& file) { return localisation::loadArenaTags(file).tags; },
+      &s.fixtures.reference_tags);
   return s;
 }
 
@@ -93,12 +98,14 @@ class VisualiserNode {
       const size_t counted = std::count_if(last_.links.begin(), last_.links.end(),
                                            [](const viz::Link& l) { return l.counted; });
       summarisef(status, last_.not_drawn.empty() ? health::Level::kOk : health::Level::kWarn,
-                 "%zu of %zu robots drawn, %zu links (%zu counted)", robots_ - last_.not_drawn.size(),
-                 robots_, last_.links.size(), counted);
+                 "%zu of %zu robots drawn, %zu links (%zu counted)",
+                 robots_ - last_.not_drawn.size(), robots_, last_.links.size(), counted);
     });
-    ROS_INFO("visualiser: %zu robots, %zu camera(s), %zu reference tags -> /visualisation/markers "
-             "at %.1f Hz", scenario.robots.size(), settings.fixtures.cameras.size(),
-             settings.fixtures.reference_tags.size(), settings.rate);
+    ROS_INFO(
+        "visualiser: %zu robots, %zu camera(s), %zu reference tags -> /visualisation/markers "
+        "at %.1f Hz",
+        scenario.robots.size(), settings.fixtures.cameras.size(),
+        settings.fixtures.reference_tags.size(), settings.rate);
   }
 
   void onPose(int id, const geometry_msgs::PoseStamped& msg) {
@@ -113,8 +120,8 @@ class VisualiserNode {
     planner::RobotPlan plan;
     std::string error;
     if (msg.robot_id != id)
-      error = "plan for robot " + std::to_string(msg.robot_id) + " on robot_" +
-              std::to_string(id) + "/plan";
+      error = "plan for robot " + std::to_string(msg.robot_id) + " on robot_" + std::to_string(id) +
+              "/plan";
     if (!error.empty() || !fromMsg(msg, &plan, &error) ||
         !scene_.addPlan(plan, msg.header.stamp.toSec(), &error))
       ROS_WARN_THROTTLE(kWarnPeriod, "visualiser: robot_%d/plan rejected: %s", id, error.c_str());
@@ -127,7 +134,8 @@ class VisualiserNode {
     if (!last_.not_drawn.empty()) {
       std::string ids;
       for (int id : last_.not_drawn) ids += (ids.empty() ? "" : ", ") + std::to_string(id);
-      ROS_WARN_THROTTLE(kWarnPeriod, "visualiser: robot(s) %s not drawn: no pose in the last %.2f s",
+      ROS_WARN_THROTTLE(kWarnPeriod,
+                        "visualiser: robot(s) %s not drawn: no pose in the last %.2f s",
                         ids.c_str(), pose_timeout_);
     }
   }

@@ -44,9 +44,8 @@ comm::RadioParameters readRadio(const YamlReader& in, const YAML::Node& node,
                                 const std::string& path) {
   in.onlyKeys(node, path,
               {"tx_power_dbm", "tx_gain_dbi", "rx_gain_dbi", "frequency_hz", "system_loss_db",
-               "reference_distance_m", "path_loss_exponent", "shadowing_std_db",
-               "temperature_k", "bandwidth_hz", "noise_figure_db", "snr_threshold_db",
-               "outage_threshold"});
+               "reference_distance_m", "path_loss_exponent", "shadowing_std_db", "temperature_k",
+               "bandwidth_hz", "noise_figure_db", "snr_threshold_db", "outage_threshold"});
   const comm::RadioParameters d;
   comm::RadioParameters r;
   r.tx_power_dbm = in.number(node, "tx_power_dbm", path, d.tx_power_dbm);
@@ -129,25 +128,23 @@ Robot readRobot(const YamlReader& in, const YAML::Node& node, std::size_t index,
   for (std::size_t i = 0; i < r.waypoints.size(); ++i) {
     const Eigen::Vector2d& p = r.waypoints[i];
     if (!(p.x() >= 0.0 && p.y() >= 0.0 && p.x() <= arena.width && p.y() <= arena.height)) {
-      in.fail(path + ".waypoints",
-              "path leaves the arena (" + formatNumber(arena.width) + " x " +
-                  formatNumber(arena.height) + " m) at waypoint " + std::to_string(i) + " (" +
-                  formatNumber(p.x()) + ", " + formatNumber(p.y()) + ")");
+      in.fail(path + ".waypoints", "path leaves the arena (" + formatNumber(arena.width) + " x " +
+                                       formatNumber(arena.height) + " m) at waypoint " +
+                                       std::to_string(i) + " (" + formatNumber(p.x()) + ", " +
+                                       formatNumber(p.y()) + ")");
     }
   }
   r.loop = in.boolean(node, "loop", path, false);
   r.start_speed = in.number(node, "start_speed", path, 0.0);
   if (r.start_speed < 0.0 || r.start_speed > r.limits.s_max) {
-    in.fail(path + ".start_speed",
-            "must be in [0, s_max = " + formatNumber(r.limits.s_max) + "], got " +
-                formatNumber(r.start_speed));
+    in.fail(path + ".start_speed", "must be in [0, s_max = " + formatNumber(r.limits.s_max) +
+                                       "], got " + formatNumber(r.start_speed));
   }
   if (r.loop) {
     const double gap = (r.waypoints.front() - r.waypoints.back()).norm();
     if (gap > 1e-3) {
-      in.fail(path + ".waypoints",
-              "loop: true but the last point is " + formatNumber(gap) +
-                  " m from the first (a loop path's ends must meet)");
+      in.fail(path + ".waypoints", "loop: true but the last point is " + formatNumber(gap) +
+                                       " m from the first (a loop path's ends must meet)");
     }
     if (r.waypoints.size() < 4) {
       in.fail(path + ".waypoints", "a loop needs at least 3 distinct points plus the closing one");
@@ -212,10 +209,10 @@ void checkFormation(const YamlReader& in, const Scenario& s, bool goals) {
       if (i == j || !counts(s.robots[j])) continue;
       const double d = (point(s.robots[i]) - point(s.robots[j])).norm();
       if (j > i && d < s.planner.d_safe) {
-        in.fail(field(s.robots[j]), std::string(what) + " point is " + formatNumber(d) +
-                                        " m from robot " + std::to_string(s.robots[i].id) +
-                                        "'s, closer than d_safe = " +
-                                        formatNumber(s.planner.d_safe) + " m");
+        in.fail(field(s.robots[j]),
+                std::string(what) + " point is " + formatNumber(d) + " m from robot " +
+                    std::to_string(s.robots[i].id) +
+                    "'s, closer than d_safe = " + formatNumber(s.planner.d_safe) + " m");
       }
       if (d <= s.planner.eta_d) ++neighbours;
     }
@@ -292,8 +289,8 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source) 
 
   const YAML::Node planner = in.map(root, "planner", "", true);
   const std::string pp = "planner";
-  in.onlyKeys(planner, pp, {"dt", "horizon", "d_safe", "eta_d", "radio", "n_conn", "order",
-                            "order_seed"});
+  in.onlyKeys(planner, pp,
+              {"dt", "horizon", "d_safe", "eta_d", "radio", "n_conn", "order", "order_seed"});
   const PlannerSettings d;
   PlannerSettings& ps = s.planner;
   ps.dt = in.number(planner, "dt", pp, d.dt);

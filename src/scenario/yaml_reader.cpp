@@ -71,8 +71,8 @@ YAML::Node YamlReader::map(const YAML::Node& parent, const std::string& key,
   return node;
 }
 
-double YamlReader::number(const YAML::Node& parent, const std::string& key,
-                          const std::string& path, std::optional<double> fallback) const {
+double YamlReader::number(const YAML::Node& parent, const std::string& key, const std::string& path,
+                          std::optional<double> fallback) const {
   const YAML::Node node = parent[key];
   const std::string field = join(path, key);
   if (!node) {
@@ -133,8 +133,8 @@ long long YamlReader::scalarInteger(const YAML::Node& node, const std::string& f
   }
 }
 
-bool YamlReader::boolean(const YAML::Node& parent, const std::string& key,
-                         const std::string& path, bool fallback) const {
+bool YamlReader::boolean(const YAML::Node& parent, const std::string& key, const std::string& path,
+                         bool fallback) const {
   const YAML::Node node = parent[key];
   if (!node) return fallback;
   if (!node.IsScalar()) fail(join(path, key), "expected true or false");

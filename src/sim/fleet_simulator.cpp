@@ -37,15 +37,13 @@ FleetSimulator::FleetSimulator(double integration_rate_hz, const DriveSettings& 
   require(positiveFinite(drive.wheel_radius), "wheel_radius must be > 0");
   require(positiveFinite(drive.max_wheel_speed), "max_wheel_speed must be > 0");
   require(positiveFinite(drive.max_wheel_acceleration), "max_wheel_acceleration must be > 0");
-  require(nonNegativeFinite(drive.actuator_time_constant),
-          "actuator_time_constant must be >= 0");
+  require(nonNegativeFinite(drive.actuator_time_constant), "actuator_time_constant must be >= 0");
   require(nonNegativeFinite(noise.position_noise), "position_noise must be >= 0");
   require(nonNegativeFinite(noise.heading_noise), "heading_noise must be >= 0");
   rate_ = integration_rate_hz;
   step_ = 1.0 / integration_rate_hz;
-  lag_decay_ = drive.actuator_time_constant > 0.0
-                   ? std::exp(-step_ / drive.actuator_time_constant)
-                   : 0.0;
+  lag_decay_ =
+      drive.actuator_time_constant > 0.0 ? std::exp(-step_ / drive.actuator_time_constant) : 0.0;
 }
 
 void FleetSimulator::addRobot(int id, const path::PlanarPose& initial, double speed_bias) {
@@ -109,8 +107,7 @@ double FleetSimulator::speed(int id) const {
 double FleetSimulator::turnRate(int id) const {
   const Robot& robot = find(id);
   if (robot.blocked) return 0.0;
-  return robot.speed_bias * drive_.wheel_radius * (robot.right - robot.left) /
-         drive_.wheel_base;
+  return robot.speed_bias * drive_.wheel_radius * (robot.right - robot.left) / drive_.wheel_base;
 }
 
 const FleetSimulator::Robot& FleetSimulator::find(int id) const {
@@ -145,7 +142,7 @@ void FleetSimulator::step(Robot& robot) {
   // Mean wheel speeds over the step: exact for the linear ramps of the acceleration
   // limit, second order in the step for the lag.
   const double scale = 0.5 * robot.speed_bias * drive_.wheel_radius;
-  const double left = scale * (left_before + robot.left);    // m/s at the wheel
+  const double left = scale * (left_before + robot.left);  // m/s at the wheel
   const double right = scale * (right_before + robot.right);
   const double v = 0.5 * (left + right);
   const double w = (right - left) / drive_.wheel_base;

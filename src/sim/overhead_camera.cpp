@@ -2,7 +2,6 @@
 
 #include "mvpc_testbed/localisation/tag_family.h"
 
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -117,7 +116,7 @@ struct OverheadCameraRenderer::Impl {
   static constexpr int kBlock = 16;
   cv::Size block_grid;
   std::vector<cv::Rect> block_image_bounds;
-  int blur_radius = 0;  // px, half the Gaussian kernel
+  int blur_radius = 0;    // px, half the Gaussian kernel
   cv::Mat static_canvas;  // CV_32F: floor and reference tags
   cv::Mat static_frame;   // CV_32F: static_canvas formed into an image (distortion, blur)
   std::vector<TagTruth> reference_truth;
@@ -156,7 +155,8 @@ struct OverheadCameraRenderer::Impl {
     std::vector<cv::Point2f> image_pixels;
     image_pixels.reserve(static_cast<size_t>(w) * h);
     for (int v = 0; v < h; ++v)
-      for (int u = 0; u < w; ++u) image_pixels.emplace_back(static_cast<float>(u), static_cast<float>(v));
+      for (int u = 0; u < w; ++u)
+        image_pixels.emplace_back(static_cast<float>(u), static_cast<float>(v));
     std::vector<cv::Point2f> undistorted;
     const cv::TermCriteria converged(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-6);
     cv::undistortPoints(image_pixels, undistorted, camera_matrix, distortion, cv::noArray(),
@@ -194,7 +194,8 @@ struct OverheadCameraRenderer::Impl {
           for (const float by : {y, y + 1.0f}) {
             const int col = std::clamp(static_cast<int>(bx) / kBlock, 0, block_grid.width - 1);
             const int row = std::clamp(static_cast<int>(by) / kBlock, 0, block_grid.height - 1);
-            cv::Rect& bounds = block_image_bounds[static_cast<size_t>(row) * block_grid.width + col];
+            cv::Rect& bounds =
+                block_image_bounds[static_cast<size_t>(row) * block_grid.width + col];
             bounds = bounds.empty() ? cv::Rect(u, v, 1, 1) : bounds | cv::Rect(u, v, 1, 1);
           }
         }
@@ -257,9 +258,9 @@ struct OverheadCameraRenderer::Impl {
                               floor.y() <= arena.height;
         const double distance = (floor.head<2>() - s.brightest_point).norm();
         const double illumination = std::max(0.2, 1.0 - s.illumination_falloff * distance);
-        const double texture = s.texture_amplitude *
-                               valueNoise(floor.x() / s.texture_cell, floor.y() / s.texture_cell,
-                                          s.texture_seed);
+        const double texture =
+            s.texture_amplitude *
+            valueNoise(floor.x() / s.texture_cell, floor.y() / s.texture_cell, s.texture_seed);
         const double level = (in_arena ? s.floor_level : s.outside_level) * illumination + texture;
         row[u] = static_cast<float>(std::clamp(level, 0.0, 255.0));
       }
@@ -296,8 +297,8 @@ struct OverheadCameraRenderer::Impl {
   // bottom-right, bottom-left (tag y points up the bitmap).
   static std::vector<cv::Point3d> squareCorners(const Eigen::Isometry3d& arena_from_tag,
                                                 double half) {
-    const Eigen::Vector3d local[4] = {{-half, half, 0.0}, {half, half, 0.0},
-                                      {half, -half, 0.0}, {-half, -half, 0.0}};
+    const Eigen::Vector3d local[4] = {
+        {-half, half, 0.0}, {half, half, 0.0}, {half, -half, 0.0}, {-half, -half, 0.0}};
     std::vector<cv::Point3d> corners;
     for (const Eigen::Vector3d& p : local) {
       const Eigen::Vector3d a = arena_from_tag * p;
@@ -311,7 +312,8 @@ struct OverheadCameraRenderer::Impl {
   cv::Rect drawTag(cv::Mat& canvas, int id, double size,
                    const Eigen::Isometry3d& arena_from_tag) const {
     const double cell = size / cells_in_square;
-    const std::vector<cv::Point3d> outer = squareCorners(arena_from_tag, 0.5 * cells_in_bitmap * cell);
+    const std::vector<cv::Point3d> outer =
+        squareCorners(arena_from_tag, 0.5 * cells_in_bitmap * cell);
     if (!inFront(outer)) return cv::Rect();
     const std::vector<cv::Point2d> projected = projectToCanvas(outer);
     double min_x = projected[0].x, max_x = min_x, min_y = projected[0].y, max_y = min_y;
@@ -319,10 +321,9 @@ struct OverheadCameraRenderer::Impl {
       min_x = std::min(min_x, p.x), max_x = std::max(max_x, p.x);
       min_y = std::min(min_y, p.y), max_y = std::max(max_y, p.y);
     }
-    const cv::Rect bounds(cv::Point(static_cast<int>(std::floor(min_x)) - 1,
-                                    static_cast<int>(std::floor(min_y)) - 1),
-                          cv::Point(static_cast<int>(std::ceil(max_x)) + 2,
-                                    static_cast<int>(std::ceil(max_y)) + 2));
+    const cv::Rect bounds(
+        cv::Point(static_cast<int>(std::floor(min_x)) - 1, static_cast<int>(std::floor(min_y)) - 1),
+        cv::Point(static_cast<int>(std::ceil(max_x)) + 2, static_cast<int>(std::ceil(max_y)) + 2));
     const cv::Rect roi = bounds & cv::Rect(0, 0, canvas.cols, canvas.rows);
     if (roi.empty()) return roi;
 
@@ -337,7 +338,8 @@ struct OverheadCameraRenderer::Impl {
     // The bitmap's outer edges in its upscaled pixels (centres at integers).
     const cv::Mat& tag_image = bitmap(id);
     const float far = static_cast<float>(tag_image.cols) - 0.5f;
-    const std::vector<cv::Point2f> source = {{-0.5f, -0.5f}, {far, -0.5f}, {far, far}, {-0.5f, far}};
+    const std::vector<cv::Point2f> source = {
+        {-0.5f, -0.5f}, {far, -0.5f}, {far, far}, {-0.5f, far}};
     const cv::Mat homography = cv::getPerspectiveTransform(source, destination);
 
     const cv::Size patch_size(roi.width * s, roi.height * s);
@@ -422,11 +424,10 @@ struct OverheadCameraRenderer::Impl {
   }
 };
 
-OverheadCameraRenderer::OverheadCameraRenderer(const localisation::CameraIntrinsics& intrinsics,
-                                               const localisation::CameraExtrinsics& extrinsics,
-                                               const RenderSettings& settings,
-                                               const scenario::Arena& arena,
-                                               const std::vector<scenario::TagMount>& reference_tags)
+OverheadCameraRenderer::OverheadCameraRenderer(
+    const localisation::CameraIntrinsics& intrinsics,
+    const localisation::CameraExtrinsics& extrinsics, const RenderSettings& settings,
+    const scenario::Arena& arena, const std::vector<scenario::TagMount>& reference_tags)
     : impl_(std::make_unique<Impl>()) {
   validate(settings);
   validate(intrinsics);
@@ -453,7 +454,8 @@ OverheadCameraRenderer::OverheadCameraRenderer(const localisation::CameraIntrins
   m.tvec = (cv::Mat_<double>(3, 1) << t.x(), t.y(), t.z());
 
   // GaussianBlur's own choice for float images: 4 sigma each side.
-  m.blur_radius = settings.blur_sigma > 0.0 ? static_cast<int>(std::ceil(4.0 * settings.blur_sigma)) : 0;
+  m.blur_radius =
+      settings.blur_sigma > 0.0 ? static_cast<int>(std::ceil(4.0 * settings.blur_sigma)) : 0;
   m.setUpCanvas();
   m.renderFloor();
   for (const scenario::TagMount& tag : reference_tags) {
@@ -463,7 +465,8 @@ OverheadCameraRenderer::OverheadCameraRenderer(const localisation::CameraIntrins
     TagTruth truth;
     if (m.truthOf(tag.id, -1, tag.size, pose, &truth)) m.reference_truth.push_back(truth);
   }
-  m.static_frame = m.formImage(m.static_canvas, cv::Rect(0, 0, intrinsics.width, intrinsics.height));
+  m.static_frame =
+      m.formImage(m.static_canvas, cv::Rect(0, 0, intrinsics.width, intrinsics.height));
 }
 
 OverheadCameraRenderer::~OverheadCameraRenderer() = default;
@@ -503,7 +506,8 @@ cv::Mat OverheadCameraRenderer::render(const std::vector<RobotView>& robots, uns
     if (rect.empty()) continue;
     // The blur spreads a change blur_radius px further and needs as much again around it.
     const int r = m.blur_radius;
-    const cv::Rect target = (m.imageRectOf(rect) + cv::Point(-r, -r) + cv::Size(2 * r, 2 * r)) & image_rect;
+    const cv::Rect target =
+        (m.imageRectOf(rect) + cv::Point(-r, -r) + cv::Size(2 * r, 2 * r)) & image_rect;
     if (target.empty()) continue;
     const cv::Rect region = (target + cv::Point(-r, -r) + cv::Size(2 * r, 2 * r)) & image_rect;
     m.formImage(canvas, region)(target - region.tl()).copyTo(frame(target));
@@ -522,7 +526,7 @@ cv::Mat OverheadCameraRenderer::render(const std::vector<RobotView>& robots, uns
     for (const RobotView& robot : robots) {
       TagTruth tag;
       if (robot.tag_visible && m.truthOf(robot.mount.id, robot.robot_id, robot.mount.size,
-                    arenaFromTag(robot.pose, robot.mount), &tag))
+                                         arenaFromTag(robot.pose, robot.mount), &tag))
         truth->push_back(tag);
     }
     truth->insert(truth->end(), m.reference_truth.begin(), m.reference_truth.end());

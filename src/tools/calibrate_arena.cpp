@@ -68,7 +68,8 @@ int main(int argc, char** argv) {
       } else if (arg == "--out") {
         out_path = value;
       } else if (arg == "--max-rms") {
-        if (!mvpc::tools::parseDouble(value, &settings.max_rms_px) || !(settings.max_rms_px > 0.0)) {
+        if (!mvpc::tools::parseDouble(value, &settings.max_rms_px) ||
+            !(settings.max_rms_px > 0.0)) {
           std::cerr << "error: --max-rms expects a number > 0, got '" << value << "'\n";
           return 2;
         }
@@ -151,8 +152,8 @@ int main(int argc, char** argv) {
   const Eigen::Vector3d centre = pose.translation();
   const Eigen::Vector3d view = pose.linear().col(2);  // optical z: out of the lens
   std::printf("camera %s: centre (%.4f, %.4f, %.4f) m, looking along (%.4f, %.4f, %.4f)\n",
-              result.extrinsics.camera_name.c_str(), centre.x(), centre.y(), centre.z(),
-              view.x(), view.y(), view.z());
+              result.extrinsics.camera_name.c_str(), centre.x(), centre.y(), centre.z(), view.x(),
+              view.y(), view.z());
   try {
     saveExtrinsics(out_path, result.extrinsics);
   } catch (const CalibrationError& e) {

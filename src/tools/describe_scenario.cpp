@@ -46,10 +46,10 @@ int main(int argc, char** argv) {
   std::printf("planner: dt %.3g s, horizon %d steps, d_safe %.3g m, n_conn %d, order %s\n", p.dt,
               p.horizon, p.d_safe, p.n_conn, p.order.random ? "random" : "given");
   if (p.radio) {
-    std::printf("comm range eta_d %.3f m (derived: robust range at outage <= %.3g, path-loss "
-                "exponent %.2f, shadowing %.1f dB)\n",
-                p.eta_d, p.radio->outage_threshold, p.radio->path_loss_exponent,
-                p.radio->shadowing_std_db);
+    std::printf(
+        "comm range eta_d %.3f m (derived: robust range at outage <= %.3g, path-loss "
+        "exponent %.2f, shadowing %.1f dB)\n",
+        p.eta_d, p.radio->outage_threshold, p.radio->path_loss_exponent, p.radio->shadowing_std_db);
   } else {
     std::printf("comm range eta_d %.3f m (given)\n", p.eta_d);
   }
@@ -62,9 +62,10 @@ int main(int argc, char** argv) {
       kmin = std::min(kmin, k);
       kmax = std::max(kmax, k);
     }
-    std::printf("%5d %5d %7.3fm %6.3f/s %8.3f/m %8.3f/m %5.2f/s %7s  (%.2f, %.2f) -> (%.2f, %.2f)\n",
-                r.id, r.tag.id, r.path.length(), r.limits.s_max, kmin, kmax, r.start_speed,
-                r.loop ? "yes" : "no", r.start().x(), r.start().y(), r.goal().x(), r.goal().y());
+    std::printf(
+        "%5d %5d %7.3fm %6.3f/s %8.3f/m %8.3f/m %5.2f/s %7s  (%.2f, %.2f) -> (%.2f, %.2f)\n", r.id,
+        r.tag.id, r.path.length(), r.limits.s_max, kmin, kmax, r.start_speed, r.loop ? "yes" : "no",
+        r.start().x(), r.start().y(), r.goal().x(), r.goal().y());
   }
   return 0;
 }

@@ -33,7 +33,8 @@ namespace {
 void usage(std::ostream& out) {
   out << "usage: localise_frames --scenario SCENARIO.yaml --cameras CAMERAS.yaml\n"
          "                       --settings LOCALISER.yaml\n"
-         "                       (--bag RUN.bag | --video FILE --camera NAME | --images DIR --camera NAME)\n"
+         "                       (--bag RUN.bag | --video FILE --camera NAME | --images DIR "
+         "--camera NAME)\n"
          "                       [--out POSES.csv]\n"
          "Localises the robots in recorded frames; CSV frame,time,robot,x,y,theta,camera.\n";
 }
@@ -48,8 +49,8 @@ class CsvOut {
              const std::vector<localisation::LocalisedRobot>& robots) {
     char line[256];
     for (const localisation::LocalisedRobot& r : robots) {
-      std::snprintf(line, sizeof line, "%ld,%.9f,%d,%.6f,%.6f,%.6f,%s\n", frame, time,
-                    r.robot_id, r.pose.base_link.x, r.pose.base_link.y, r.pose.base_link.yaw,
+      std::snprintf(line, sizeof line, "%ld,%.9f,%d,%.6f,%.6f,%.6f,%s\n", frame, time, r.robot_id,
+                    r.pose.base_link.x, r.pose.base_link.y, r.pose.base_link.yaw,
                     cameras_[camera].name.c_str());
       out_ << line;
       ++rows_;
@@ -124,7 +125,10 @@ long fromVideo(const std::string& file, int camera, localisation::RobotLocaliser
   cv::Mat frame, grey;
   long frames = 0;
   while (video.read(frame)) {
-    if (frame.channels() == 3) cv::cvtColor(frame, grey, cv::COLOR_BGR2GRAY); else grey = frame;
+    if (frame.channels() == 3)
+      cv::cvtColor(frame, grey, cv::COLOR_BGR2GRAY);
+    else
+      grey = frame;
     const double t = frames / fps;
     csv.write(frames, t, camera, localiser.processFrame(camera, grey, t));
     progress(++frames);
@@ -168,8 +172,8 @@ int main(int argc, char** argv) {
                                 "--images", "--camera", "--out"},
                                {}, &args, &error) ||
       !args.positional.empty()) {
-    std::cerr << "error: " << (error.empty() ? "unexpected argument " + args.positional.front() : error)
-              << "\n";
+    std::cerr << "error: "
+              << (error.empty() ? "unexpected argument " + args.positional.front() : error) << "\n";
     usage(std::cerr);
     return 2;
   }
@@ -178,7 +182,8 @@ int main(int argc, char** argv) {
     return 0;
   }
   std::map<std::string, std::string> opts = args.values;
-  const int sources = static_cast<int>(opts.count("--bag") + opts.count("--video") + opts.count("--images"));
+  const int sources =
+      static_cast<int>(opts.count("--bag") + opts.count("--video") + opts.count("--images"));
   if (!opts.count("--scenario") || !opts.count("--cameras") || !opts.count("--settings") ||
       sources != 1 || (!opts.count("--bag") && !opts.count("--camera"))) {
     std::cerr << "error: need --scenario, --cameras, --settings and exactly one of --bag, "

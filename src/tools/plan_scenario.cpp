@@ -19,8 +19,8 @@
 #include "mvpc_testbed/scenario/scenario_loader.h"
 
 using namespace mvpc;
-using mvpc::tools::parseLong;
 using mvpc::eval::percentile;
+using mvpc::tools::parseLong;
 
 namespace {
 
@@ -30,15 +30,16 @@ void usage(std::ostream& out) {
          "Solves the scenario offline with the receding-horizon planner and audits the run.\n";
 }
 
-
 }  // namespace
 
 int main(int argc, char** argv) {
   tools::CommandLine args;
   std::string error;
-  const bool parsed = tools::parseCommandLine(argc, argv, {"--n-conn", "--max-steps", "--order", "--csv", "--json"},
-                               {"--quiet"}, &args, &error);
-  if (const int status = tools::commandLineExit(parsed, args, error, usage); status >= 0) return status;
+  const bool parsed =
+      tools::parseCommandLine(argc, argv, {"--n-conn", "--max-steps", "--order", "--csv", "--json"},
+                              {"--quiet"}, &args, &error);
+  if (const int status = tools::commandLineExit(parsed, args, error, usage); status >= 0)
+    return status;
   if (args.positional.size() != 1) {
     if (args.positional.size() > 1) std::cerr << "error: more than one scenario given\n";
     usage(std::cerr);
@@ -49,8 +50,8 @@ int main(int argc, char** argv) {
     long v = 0;
     if (!args.has(name)) continue;
     if (!parseLong(args.value(name), &v) || v < 0) {
-      std::cerr << "error: " << name << " expects a non-negative integer, got '"
-                << args.value(name) << "'\n";
+      std::cerr << "error: " << name << " expects a non-negative integer, got '" << args.value(name)
+                << "'\n";
       return 2;
     }
     (std::string(name) == "--n-conn" ? n_conn : max_steps) = v;
@@ -82,7 +83,8 @@ int main(int argc, char** argv) {
     while (std::getline(in, item, ',')) {
       long id = 0;
       // Within int first: a larger number must not wrap round to a robot's id.
-      if (!parseLong(item, &id) || id != static_cast<int>(id) || !sc.hasRobot(static_cast<int>(id))) {
+      if (!parseLong(item, &id) || id != static_cast<int>(id) ||
+          !sc.hasRobot(static_cast<int>(id))) {
         std::cerr << "error: --order: '" << item << "' is not a robot id of the scenario\n";
         return 2;
       }
@@ -99,19 +101,25 @@ int main(int argc, char** argv) {
 
   planner::PlannerOptions options;
   if (!quiet) {
-    std::printf("%-5s %7s %9s %5s  %s\n", "step", "time_s", "round_ms", "fb", "robots (id:u/s path)");
+    std::printf("%-5s %7s %9s %5s  %s\n", "step", "time_s", "round_ms", "fb",
+                "robots (id:u/s path)");
   }
   const planner::OfflineRun run = planner::runOffline(
       sc, options, max_steps,
       [&](const planner::RoundReport& r, const planner::SequentialPlanner& p) {
         if (quiet) return;
-        std::printf("%-5ld %7.1f %9.2f %5d ", r.step, r.step * sc.planner.dt, r.wall_ms, r.fallbacks);
+        std::printf("%-5ld %7.1f %9.2f %5d ", r.step, r.step * sc.planner.dt, r.wall_ms,
+                    r.fallbacks);
         for (const auto& robot : sc.robots) {
           const planner::RobotPlan& plan = p.plan(robot.id);
           std::printf(" %d:%.2f/%.2f%s", robot.id, plan.start_u, plan.start_s,
-                      plan.fallback ? "F" : plan.stats.path == planner::SolvePath::kBranchAndBound ? "B" : "");
+                      plan.fallback                                            ? "F"
+                      : plan.stats.path == planner::SolvePath::kBranchAndBound ? "B"
+                                                                               : "");
         }
-        std::printf("%s\n", r.retried ? (r.retry_helped ? "  (re-ordered: helped)" : "  (re-ordered: no help)") : "");
+        std::printf("%s\n", r.retried ? (r.retry_helped ? "  (re-ordered: helped)"
+                                                        : "  (re-ordered: no help)")
+                                      : "");
       });
 
   std::vector<eval::ExecutedTrajectory> executed;
@@ -133,9 +141,10 @@ int main(int argc, char** argv) {
     helped += r.retry_helped;
   }
 
-  std::printf("\nscenario %s: %zu robots, n_conn %d, d_safe %.3g m, eta_d %.3f m, dt %.3g s, H %d\n",
-              sc.name.c_str(), sc.robots.size(), sc.planner.n_conn, sc.planner.d_safe,
-              sc.planner.eta_d, sc.planner.dt, sc.planner.horizon);
+  std::printf(
+      "\nscenario %s: %zu robots, n_conn %d, d_safe %.3g m, eta_d %.3f m, dt %.3g s, H %d\n",
+      sc.name.c_str(), sc.robots.size(), sc.planner.n_conn, sc.planner.d_safe, sc.planner.eta_d,
+      sc.planner.dt, sc.planner.horizon);
   if (a.completion_time >= 0.0) {
     std::printf("completion time %.1f s (%ld steps)\n", a.completion_time, run.steps);
   } else {
@@ -150,10 +159,10 @@ int main(int argc, char** argv) {
       std::printf(" %d:-", r.id);
     }
   }
-  std::printf("\nmin pair distance %.4f m (robots %d-%d at %.1f s; d_safe %.3g)\n", a.min_pair_distance,
-              a.closest_a, a.closest_b, a.closest_time, sc.planner.d_safe);
-  std::printf("safety violations %d, connectivity violations %d (robot-steps)\n", a.safety_violations,
-              a.connectivity_violations);
+  std::printf("\nmin pair distance %.4f m (robots %d-%d at %.1f s; d_safe %.3g)\n",
+              a.min_pair_distance, a.closest_a, a.closest_b, a.closest_time, sc.planner.d_safe);
+  std::printf("safety violations %d, connectivity violations %d (robot-steps)\n",
+              a.safety_violations, a.connectivity_violations);
   std::printf("fallbacks %d, branch-and-bound solves %d, re-ordered rounds %d (helped %d)\n",
               fallbacks, bb, retries, helped);
   std::printf("solve ms: median %.2f  p99 %.2f  max %.2f  (%zu robot solves)\n",
@@ -182,7 +191,10 @@ int main(int argc, char** argv) {
     std::ofstream js(json_path);
     js << "{\n  \"scenario\": \"" << sc.name << "\",\n  \"n_conn\": " << sc.planner.n_conn
        << ",\n  \"completion_time\": ";
-    if (a.completion_time >= 0.0) js << a.completion_time; else js << "null";
+    if (a.completion_time >= 0.0)
+      js << a.completion_time;
+    else
+      js << "null";
     js << ",\n  \"arrival_times\": {";
     bool first = true;
     for (const auto& [id, t] : a.arrival_time) {
@@ -191,10 +203,12 @@ int main(int argc, char** argv) {
     }
     js << "},\n  \"min_pair_distance\": " << a.min_pair_distance
        << ",\n  \"connectivity_violations\": " << a.connectivity_violations
-       << ",\n  \"safety_violations\": " << a.safety_violations << ",\n  \"fallbacks\": " << fallbacks
+       << ",\n  \"safety_violations\": " << a.safety_violations
+       << ",\n  \"fallbacks\": " << fallbacks
        << ",\n  \"solve_ms\": {\"median\": " << percentile(solve_ms, 0.5)
        << ", \"p99\": " << percentile(solve_ms, 0.99) << ", \"max\": "
-       << (solve_ms.empty() ? 0.0 : *std::max_element(solve_ms.begin(), solve_ms.end())) << "}\n}\n";
+       << (solve_ms.empty() ? 0.0 : *std::max_element(solve_ms.begin(), solve_ms.end()))
+       << "}\n}\n";
     if (!js) {
       std::cerr << "error: cannot write " << json_path << "\n";
       return 1;

@@ -9,9 +9,9 @@
 #include <rosbag/bag.h>
 
 #include <cmath>
-#include <map>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <opencv2/imgcodecs.hpp>
 #include <string>
 
@@ -30,7 +30,8 @@ namespace {
 
 void usage(std::ostream& out) {
   out << "usage: render_footage SCENARIO.yaml --cameras CAMERAS.yaml --out RUN.bag\n"
-         "                      [--seconds T] [--fps F] [--compressed] [--noise SIGMA] [--blur SIGMA]\n"
+         "                      [--seconds T] [--fps F] [--compressed] [--noise SIGMA] [--blur "
+         "SIGMA]\n"
          "Renders the scenario's offline run through every camera of the list into a bag.\n";
 }
 
@@ -46,8 +47,8 @@ std::vector<sim::RobotView> posesAt(const scenario::Scenario& sc, const planner:
     const auto& s = run.s[i];
     const long last = static_cast<long>(u.size()) - 1;
     const long k = std::min(last, static_cast<long>(std::floor(t / dt)));
-    const double arc = k >= last ? u[last]
-                                 : eval::arcLengthWithinStep(u[k], s[k], s[k + 1], dt, t - k * dt);
+    const double arc =
+        k >= last ? u[last] : eval::arcLengthWithinStep(u[k], s[k], s[k + 1], dt, t - k * dt);
     const Eigen::Vector2d p = r.path.position(arc);
     views.push_back({r.id, {p.x(), p.y(), r.path.heading(arc)}, r.tag});
   }
@@ -59,18 +60,22 @@ std::vector<sim::RobotView> posesAt(const scenario::Scenario& sc, const planner:
 int main(int argc, char** argv) {
   tools::CommandLine args;
   std::string error;
-  const bool parsed = tools::parseCommandLine(argc, argv, {"--cameras", "--out", "--seconds", "--fps", "--noise", "--blur"},
-                               {"--compressed"}, &args, &error);
-  if (const int status = tools::commandLineExit(parsed, args, error, usage); status >= 0) return status;
+  const bool parsed = tools::parseCommandLine(
+      argc, argv, {"--cameras", "--out", "--seconds", "--fps", "--noise", "--blur"},
+      {"--compressed"}, &args, &error);
+  if (const int status = tools::commandLineExit(parsed, args, error, usage); status >= 0)
+    return status;
   if (args.positional.size() != 1 || !args.has("--cameras") || !args.has("--out")) {
     usage(std::cerr);
     return 2;
   }
   // Positive numbers; -1: not given.
-  std::map<std::string, double> number = {{"--seconds", -1.0}, {"--fps", -1.0}, {"--noise", 2.0}, {"--blur", 0.5}};
+  std::map<std::string, double> number = {
+      {"--seconds", -1.0}, {"--fps", -1.0}, {"--noise", 2.0}, {"--blur", 0.5}};
   for (auto& [name, v] : number) {
     if (args.has(name) && (!tools::parseDouble(args.value(name), &v) || v <= 0.0)) {
-      std::cerr << "error: " << name << " expects a positive number, got '" << args.value(name) << "'\n";
+      std::cerr << "error: " << name << " expects a positive number, got '" << args.value(name)
+                << "'\n";
       return 2;
     }
   }
@@ -117,9 +122,11 @@ int main(int argc, char** argv) {
           cv::imencode(".png", frame, msg.data);
           bag.write(ns + "image_raw/compressed", stamp, msg);
         } else {
-          bag.write(ns + "image_raw", stamp, *cv_bridge::CvImage(header, "mono8", frame).toImageMsg());
+          bag.write(ns + "image_raw", stamp,
+                    *cv_bridge::CvImage(header, "mono8", frame).toImageMsg());
         }
-        bag.write(ns + "camera_info", stamp, ros_adapters::toCameraInfo(models[c].intrinsics(), stamp));
+        bag.write(ns + "camera_info", stamp,
+                  ros_adapters::toCameraInfo(models[c].intrinsics(), stamp));
         if (c == 0)
           for (const sim::RobotView& v : views)
             bag.write("/robot_" + std::to_string(v.robot_id) + "/ground_truth", stamp,

@@ -64,9 +64,9 @@ struct BagContents {
   bool has_epoch = false;
   bool reindexed = false;  // read from a reindexed copy: the run may be cut short
   std::string scenario_text, scenario_header;  // /scenario: its first line apart
-  double first_stamp = 0.0;  // s, the bag's clock: the first message read
-  double last_stamp = 0.0;   // s, the bag's clock: the last message read
-  long messages = 0;         // read on the topics used
+  double first_stamp = 0.0;                    // s, the bag's clock: the first message read
+  double last_stamp = 0.0;                     // s, the bag's clock: the last message read
+  long messages = 0;                           // read on the topics used
   std::vector<std::string> warnings;
 };
 
@@ -77,7 +77,8 @@ std::unique_ptr<rosbag::Bag> openBag(const std::string& file, const fs::path& sc
   try {
     return std::make_unique<rosbag::Bag>(file, rosbag::bagmode::Read);
   } catch (const rosbag::BagUnindexedException&) {
-    warnings->push_back(file + " is not indexed (the recording was stopped without closing "
+    warnings->push_back(file +
+                        " is not indexed (the recording was stopped without closing "
                         "the bag?): reading a reindexed copy");
   } catch (const rosbag::BagException& e) {
     warnings->push_back(file + " cannot be read as it is (" + e.what() +
@@ -85,9 +86,9 @@ std::unique_ptr<rosbag::Bag> openBag(const std::string& file, const fs::path& sc
   }
   *reindexed = true;
   fs::create_directories(scratch);
-  const std::string command = "/usr/bin/rosbag reindex -q --output-dir " + quoted(scratch.string()) +
-                              " " + quoted(file) + " > " + quoted((scratch / "reindex.log").string()) +
-                              " 2>&1";
+  const std::string command = "/usr/bin/rosbag reindex -q --output-dir " +
+                              quoted(scratch.string()) + " " + quoted(file) + " > " +
+                              quoted((scratch / "reindex.log").string()) + " 2>&1";
   const int status = std::system(command.c_str());
   const fs::path copy = scratch / fs::path(file).filename();
   if (status != 0 || !fs::exists(copy)) {
@@ -164,8 +165,9 @@ BagContents readBag(const std::string& file, const fs::path& scratch) {
     }
   } catch (const std::exception& e) {  // rosbag::BagException and the message decoders'
     char line[160];
-    std::snprintf(line, sizeof line, "reading stopped after %ld messages (bag time %.3f s): ",
-                  bag_contents.messages, last_read);
+    std::snprintf(line, sizeof line,
+                  "reading stopped after %ld messages (bag time %.3f s): ", bag_contents.messages,
+                  last_read);
     bag_contents.warnings.push_back(line + std::string(e.what()) + "; reporting on what was read");
   }
   for (const auto& [topic, n] : rejected)
@@ -195,8 +197,8 @@ BagContents readRecording(const std::vector<std::string>& files, const fs::path&
   for (size_t n = 1; n < parts.size(); ++n) {
     const auto& [file, part] = parts[n];
     const auto notOneRun = [&](const std::string& what) {
-      return std::runtime_error(first_file + " and " + file + " are not parts of one recording: " +
-                                what + " differ");
+      return std::runtime_error(first_file + " and " + file +
+                                " are not parts of one recording: " + what + " differ");
     };
     if (!part.scenario_text.empty()) {
       if (run.scenario_text.empty()) {
@@ -217,9 +219,10 @@ BagContents readRecording(const std::vector<std::string>& files, const fs::path&
     for (const auto& [id, robot] : part.recording.robots) {
       eval::RobotRecording& into = run.recording.robots[id];
       for (const eval::TimedPlan& plan : robot.plans) {
-        const bool repeat = std::any_of(into.plans.begin(), into.plans.end(), [&plan](const eval::TimedPlan& p) {
-          return p.plan.step == plan.plan.step && p.effective == plan.effective;
-        });
+        const bool repeat =
+            std::any_of(into.plans.begin(), into.plans.end(), [&plan](const eval::TimedPlan& p) {
+              return p.plan.step == plan.plan.step && p.effective == plan.effective;
+            });
         if (!repeat) into.plans.push_back(plan);
       }
       into.pose.insert(into.pose.end(), robot.pose.begin(), robot.pose.end());
@@ -275,7 +278,8 @@ void settleEpoch(BagContents* bag, std::vector<std::string>* warnings) {
     warnings->push_back("no /run_epoch in the bag: epoch taken from the plans' stamps and steps");
   } else {
     epoch = bag->first_stamp;
-    warnings->push_back("no /run_epoch and no plans in the bag: times counted from the first message");
+    warnings->push_back(
+        "no /run_epoch and no plans in the bag: times counted from the first message");
   }
   bag->recording.epoch = epoch;
 }
@@ -289,16 +293,22 @@ std::string number(double v, const char* format = "%.9g") {
   return text;
 }
 // Summary fields: -1 means "none".
-std::string optional(double v, const char* format = "%.9g") { return v < 0.0 ? "null" : number(v, format); }
+std::string optional(double v, const char* format = "%.9g") {
+  return v < 0.0 ? "null" : number(v, format);
+}
 std::string cell(double v, const char* format) { return v < 0.0 ? "—" : number(v, format); }
 
 std::string jsonString(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
-    if (c == '"' || c == '\\') out += std::string("\\") + c;
-    else if (c == '\n') out += "\\n";
-    else if (static_cast<unsigned char>(c) < 0x20) out += ' ';
-    else out += c;
+    if (c == '"' || c == '\\')
+      out += std::string("\\") + c;
+    else if (c == '\n')
+      out += "\\n";
+    else if (static_cast<unsigned char>(c) < 0x20)
+      out += ' ';
+    else
+      out += c;
   }
   return out + "\"";
 }
@@ -319,11 +329,12 @@ void writeRobotFiles(const fs::path& dir, const eval::RobotReport& r, double epo
     out << line;
   };
   for (const eval::TrackingSample& s : r.samples) {
-    std::snprintf(line, sizeof line,
-                  "%.6f,%ld,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f\n",
-                  s.t, s.step, s.desired.x, s.desired.y, s.desired.yaw, s.actual.x, s.actual.y,
-                  s.actual.yaw, s.desired_u, s.actual_u, s.error, s.along, s.cross, s.heading,
-                  s.planned_speed, s.actual_speed);
+    std::snprintf(
+        line, sizeof line,
+        "%.6f,%ld,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f\n", s.t,
+        s.step, s.desired.x, s.desired.y, s.desired.yaw, s.actual.x, s.actual.y, s.actual.yaw,
+        s.desired_u, s.actual_u, s.error, s.along, s.cross, s.heading, s.planned_speed,
+        s.actual_speed);
     csv << line;
     tum(desired, s.t, s.desired);
     tum(actual, s.t, s.actual);
@@ -349,7 +360,7 @@ void writePairs(const fs::path& dir, const eval::PairDistances& pairs) {
 
 struct RunInfo {
   std::vector<std::string> bags;  // the recording's parts, as given
-  std::string actual;  // pose | ground_truth
+  std::string actual;             // pose | ground_truth
   double epoch = 0.0;
   double first = 0.0, last = 0.0;  // s after the epoch: the actual poses read
 };
@@ -362,16 +373,16 @@ void writeJson(const fs::path& dir, const scenario::Scenario& sc, const eval::Ru
   for (size_t i = 0; i < info.bags.size(); ++i) out << (i ? ", " : "") << jsonString(info.bags[i]);
   out << "],\n  \"scenario\": " << jsonString(sc.name)
       << ",\n  \"actual\": " << jsonString(info.actual) << ",\n  \"epoch\": " << number(info.epoch)
-      << ",\n  \"actual_from\": " << number(info.first) << ",\n  \"actual_to\": " << number(info.last)
-      << ",\n  \"dt\": " << number(p.dt) << ",\n  \"d_safe\": " << number(p.d_safe)
-      << ",\n  \"eta_d\": " << number(p.eta_d) << ",\n  \"n_conn\": " << p.n_conn
-      << ",\n  \"arena\": {\"width\": " << number(sc.arena.width)
+      << ",\n  \"actual_from\": " << number(info.first)
+      << ",\n  \"actual_to\": " << number(info.last) << ",\n  \"dt\": " << number(p.dt)
+      << ",\n  \"d_safe\": " << number(p.d_safe) << ",\n  \"eta_d\": " << number(p.eta_d)
+      << ",\n  \"n_conn\": " << p.n_conn << ",\n  \"arena\": {\"width\": " << number(sc.arena.width)
       << ", \"height\": " << number(sc.arena.height) << "},\n  \"robots\": [";
   for (size_t i = 0; i < report.robots.size(); ++i) {
     const eval::RobotReport& r = report.robots[i];
     const scenario::Robot& robot = sc.robot(r.robot_id);
-    out << (i ? "," : "") << "\n    {\"id\": " << r.robot_id << ", \"samples\": " << r.samples.size()
-        << ", \"arrival\": " << optional(r.arrival)
+    out << (i ? "," : "") << "\n    {\"id\": " << r.robot_id
+        << ", \"samples\": " << r.samples.size() << ", \"arrival\": " << optional(r.arrival)
         << ", \"position_rmse\": " << optional(r.position.rms)
         << ", \"position_max\": " << optional(r.position.max)
         << ", \"along_rmse\": " << optional(r.along.rms)
@@ -394,7 +405,8 @@ void writeJson(const fs::path& dir, const scenario::Scenario& sc, const eval::Ru
     const int n = std::max(2, static_cast<int>(std::ceil(length / 0.02)) + 1);
     for (int k = 0; k < n; ++k) {
       const Eigen::Vector2d q = robot.path.position(length * k / (n - 1));
-      out << (k ? ", " : "") << "[" << number(q.x(), "%.4f") << ", " << number(q.y(), "%.4f") << "]";
+      out << (k ? ", " : "") << "[" << number(q.x(), "%.4f") << ", " << number(q.y(), "%.4f")
+          << "]";
     }
     out << "]}";
   }
@@ -423,7 +435,8 @@ void writeJson(const fs::path& dir, const scenario::Scenario& sc, const eval::Ru
   out << "]\n}\n";
 }
 
-std::string markdown(const scenario::Scenario& sc, const eval::RunReport& report, const RunInfo& info) {
+std::string markdown(const scenario::Scenario& sc, const eval::RunReport& report,
+                     const RunInfo& info) {
   std::ostringstream md;
   const scenario::PlannerSettings& p = sc.planner;
   md << "# Run report: " << sc.name << " (" << fs::path(info.bags.front()).filename().string();
@@ -439,18 +452,19 @@ std::string markdown(const scenario::Scenario& sc, const eval::RunReport& report
     md << "| " << r.robot_id << " | " << cell(r.arrival, "%.1f") << " | "
        << cell(r.position.rms, "%.4f") << " | " << cell(r.position.max, "%.4f") << " | "
        << cell(r.along.rms, "%.4f") << " | " << cell(r.cross.rms, "%.4f") << " | "
-       << cell(degrees(r.heading.rms), "%.2f") << " | "
-       << cell(r.localisation_position.rms, "%.4f") << " |\n";
+       << cell(degrees(r.heading.rms), "%.2f") << " | " << cell(r.localisation_position.rms, "%.4f")
+       << " |\n";
   md << "\n";
   const eval::RunAudit& a = report.audit;
   if (a.audited) {
     const double span = a.to - a.from;
     char line[400];
-    std::snprintf(line, sizeof line,
-                  "- Minimum pairwise distance %.4f m (robots %d and %d at t = %.2f s); d_safe %.3f m: %s.\n",
-                  a.measured.min_pair_distance, a.measured.closest_a, a.measured.closest_b,
-                  a.measured.closest_time, p.d_safe,
-                  a.measured.min_pair_distance >= p.d_safe ? "held" : "VIOLATED");
+    std::snprintf(
+        line, sizeof line,
+        "- Minimum pairwise distance %.4f m (robots %d and %d at t = %.2f s); d_safe %.3f m: %s.\n",
+        a.measured.min_pair_distance, a.measured.closest_a, a.measured.closest_b,
+        a.measured.closest_time, p.d_safe,
+        a.measured.min_pair_distance >= p.d_safe ? "held" : "VIOLATED");
     md << line;
     std::snprintf(line, sizeof line,
                   "- Connectivity (n_conn %d within eta_d %.3f m): some robot with fewer for "
@@ -461,12 +475,15 @@ std::string markdown(const scenario::Scenario& sc, const eval::RunReport& report
                   a.worst_link_gap > 0.0 ? "beyond" : "inside");
     md << line;
   } else {
-    md << "- No constraint audit (fewer than two robots with actual poses over a common interval).\n";
+    md << "- No constraint audit (fewer than two robots with actual poses over a common "
+          "interval).\n";
   }
-  md << "- Fallbacks (previous plan kept, 4.18): " << a.fallbacks << " of " << a.plans << " plans.\n";
+  md << "- Fallbacks (previous plan kept, 4.18): " << a.fallbacks << " of " << a.plans
+     << " plans.\n";
   if (a.late_plans > 0)
     md << "- Late plans (recorded after their stamp, so the follower kept the previous one for a "
-          "while): " << a.late_plans << ", up to " << number(a.max_lateness, "%.3f") << " s late.\n";
+          "while): "
+       << a.late_plans << ", up to " << number(a.max_lateness, "%.3f") << " s late.\n";
   if (!report.warnings.empty()) {
     md << "\nWarnings:\n\n";
     for (const std::string& w : report.warnings) md << "- " << w << "\n";
@@ -486,8 +503,10 @@ void plot(const fs::path& dir, std::vector<std::string>* warnings) {
                  "(apt-get install python3-matplotlib)\n";
     return;
   }
-  const std::string command = "/usr/bin/python3 " + quoted(script) + " " + quoted(dir.string()) + " >&2";
-  if (std::system(command.c_str()) != 0) warnings->push_back("plot_report failed: see its messages above");
+  const std::string command =
+      "/usr/bin/python3 " + quoted(script) + " " + quoted(dir.string()) + " >&2";
+  if (std::system(command.c_str()) != 0)
+    warnings->push_back("plot_report failed: see its messages above");
 }
 
 }  // namespace
@@ -495,9 +514,11 @@ void plot(const fs::path& dir, std::vector<std::string>* warnings) {
 int main(int argc, char** argv) {
   tools::CommandLine args;
   std::string error;
-  const bool parsed = tools::parseCommandLine(
-      argc, argv, {"--out", "--actual", "--from", "--to", "--scenario"}, {"--no-plots"}, &args, &error);
-  if (const int status = tools::commandLineExit(parsed, args, error, usage); status >= 0) return status;
+  const bool parsed =
+      tools::parseCommandLine(argc, argv, {"--out", "--actual", "--from", "--to", "--scenario"},
+                              {"--no-plots"}, &args, &error);
+  if (const int status = tools::commandLineExit(parsed, args, error, usage); status >= 0)
+    return status;
   if (args.positional.empty()) {
     usage(std::cerr);
     return 2;
@@ -509,9 +530,11 @@ int main(int argc, char** argv) {
     return 2;
   }
   settings.actual = actual == "pose" ? eval::ActualSource::kPose : eval::ActualSource::kGroundTruth;
-  for (const auto& [name, value] : {std::pair{"--from", &settings.from}, std::pair{"--to", &settings.to}}) {
+  for (const auto& [name, value] :
+       {std::pair{"--from", &settings.from}, std::pair{"--to", &settings.to}}) {
     if (args.has(name) && !tools::parseDouble(args.value(name), value)) {
-      std::cerr << "error: " << name << " expects seconds after the epoch, got '" << args.value(name) << "'\n";
+      std::cerr << "error: " << name << " expects seconds after the epoch, got '"
+                << args.value(name) << "'\n";
       return 2;
     }
   }
@@ -526,7 +549,8 @@ int main(int argc, char** argv) {
   // RUN_0.bag, RUN_1.bag, ...
   std::string stem = bag_path.filename().string();
   for (const std::string suffix : {".active", ".bag"})
-    if (stem.size() > suffix.size() && stem.compare(stem.size() - suffix.size(), suffix.size(), suffix) == 0)
+    if (stem.size() > suffix.size() &&
+        stem.compare(stem.size() - suffix.size(), suffix.size(), suffix) == 0)
       stem.resize(stem.size() - suffix.size());
   if (bag_files.size() > 1) stem = std::regex_replace(stem, std::regex("_[0-9]+$"), "");
   const fs::path dir = args.has("--out") ? fs::path(args.value("--out"))
@@ -540,8 +564,8 @@ int main(int argc, char** argv) {
     settleEpoch(&bag, &warnings);
     eval::RunReport report = eval::makeRunReport(sc, bag.recording, settings);
     warnings.insert(warnings.end(), report.warnings.begin(), report.warnings.end());
-    RunInfo info{bag_files, actual, bag.recording.epoch,
-                 std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+    RunInfo info{bag_files, actual, bag.recording.epoch, std::numeric_limits<double>::infinity(),
+                 -std::numeric_limits<double>::infinity()};
     for (const eval::RobotReport& r : report.robots) {
       if (r.samples.empty()) continue;
       info.first = std::min(info.first, r.samples.front().t);
@@ -551,8 +575,10 @@ int main(int argc, char** argv) {
       throw std::runtime_error(bag_file + ": no robot has " + actual + " samples under a plan");
     if (bag.reindexed) {
       char line[200];
-      std::snprintf(line, sizeof line, "the report covers the part of the run that survived: "
-                    "%ld messages, actual poses up to %.2f s after the epoch", bag.messages, info.last);
+      std::snprintf(line, sizeof line,
+                    "the report covers the part of the run that survived: "
+                    "%ld messages, actual poses up to %.2f s after the epoch",
+                    bag.messages, info.last);
       warnings.push_back(line);
     }
     fs::create_directories(dir);

@@ -86,8 +86,8 @@ std::vector<Link> commLinks(const std::map<int, Eigen::Vector2d>& positions,
     for (auto b = std::next(a); b != positions.end(); ++b) {
       const double d = (a->second - b->second).norm();
       if (d >= eta_d) continue;
-      links.push_back({a->first, b->first, d,
-                       counts_on(a->first, b->first) || counts_on(b->first, a->first)});
+      links.push_back(
+          {a->first, b->first, d, counts_on(a->first, b->first) || counts_on(b->first, a->first)});
     }
   }
   return links;
@@ -132,8 +132,8 @@ bool SceneBuilder::addPlan(const planner::RobotPlan& plan, double effective_time
                            std::string* error) {
   const auto slot = robots_.find(plan.robot_id);
   if (slot == robots_.end()) {
-    *error = "plan for robot " + std::to_string(plan.robot_id) + ", not in scenario " +
-             scenario_.source;
+    *error =
+        "plan for robot " + std::to_string(plan.robot_id) + ", not in scenario " + scenario_.source;
     return false;
   }
   if (plan.points.empty() || !(plan.dt > 0.0) || !std::isfinite(effective_time)) {
@@ -167,8 +167,8 @@ void SceneBuilder::addStatic(const Fixtures& fixtures, std::vector<Primitive>* o
                        withAlpha(kPalette[slot.index % kPalette.size()], 0.6));
     p.scale.x() = 0.015;
     // 1e-9: a length that is a whole number of spacings gets no extra sliver.
-    const int segments = std::max(1, static_cast<int>(std::ceil(
-                                         path.length() / settings_.path_spacing - 1e-9)));
+    const int segments =
+        std::max(1, static_cast<int>(std::ceil(path.length() / settings_.path_spacing - 1e-9)));
     for (int s = 0; s <= segments; ++s)
       p.points.push_back(at(path.position(path.length() * s / segments), kPathZ));
     out->push_back(p);
@@ -177,8 +177,8 @@ void SceneBuilder::addStatic(const Fixtures& fixtures, std::vector<Primitive>* o
   Primitive arena = make(ns::kArena, 0, Shape::kLineStrip, {0.1, 0.1, 0.1, 1.0});
   arena.scale.x() = 0.025;
   const double w = scenario_.arena.width, h = scenario_.arena.height;
-  for (const Eigen::Vector2d& corner : std::array<Eigen::Vector2d, 5>{
-           {{0.0, 0.0}, {w, 0.0}, {w, h}, {0.0, h}, {0.0, 0.0}}})
+  for (const Eigen::Vector2d& corner :
+       std::array<Eigen::Vector2d, 5>{{{0.0, 0.0}, {w, 0.0}, {w, h}, {0.0, h}, {0.0, 0.0}}})
     arena.points.push_back(at(corner, kFloorZ));
   out->push_back(arena);
 
@@ -227,7 +227,8 @@ Scene SceneBuilder::build(double now) {
   for (auto& [id, slot] : robots_) {
     double since = 0.0;
     if (const planner::RobotPlan* plan = planInForce(slot, now, &since)) {
-      Primitive p = make(ns::kPlans, id, Shape::kSphereList, kPalette[slot.index % kPalette.size()]);
+      Primitive p =
+          make(ns::kPlans, id, Shape::kSphereList, kPalette[slot.index % kPalette.size()]);
       p.stamp = now;
       p.scale = Eigen::Vector3d::Constant(0.06);
       for (const Eigen::Vector2d& point : plan->points) p.points.push_back(at(point, kPlanZ));

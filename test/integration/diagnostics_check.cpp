@@ -65,7 +65,9 @@ bool hasLevel(const std::string& name, int level, const std::string& message_par
 std::string follower(int id, const std::string& status) {
   return "/Robots/robot_" + std::to_string(id) + " follower: " + status;
 }
-std::string plannerPose(int id) { return "/Planner/planner: robot " + std::to_string(id) + " pose"; }
+std::string plannerPose(int id) {
+  return "/Planner/planner: robot " + std::to_string(id) + " pose";
+}
 
 class Diagnostics : public testing::Test {
  protected:
@@ -95,15 +97,17 @@ class Diagnostics : public testing::Test {
     ros::Publisher inject = nh_->advertise<geometry_msgs::PoseStamped>(topic, 1);
     ros::WallTime next_send;
     const long first_message = messages;
-    return spinUntil([&] {
-      if (have_real && ros::WallTime::now() >= next_send) {
-        geometry_msgs::PoseStamped bad = real;
-        bad.header.stamp = ros::Time::now() + ros::Duration(offset);
-        inject.publish(bad);
-        next_send = ros::WallTime::now() + ros::WallDuration(0.5);
-      }
-      return messages > first_message && done();
-    }, 40.0);
+    return spinUntil(
+        [&] {
+          if (have_real && ros::WallTime::now() >= next_send) {
+            geometry_msgs::PoseStamped bad = real;
+            bad.header.stamp = ros::Time::now() + ros::Duration(offset);
+            inject.publish(bad);
+            next_send = ros::WallTime::now() + ros::WallDuration(0.5);
+          }
+          return messages > first_message && done();
+        },
+        40.0);
   }
 
   static ros::NodeHandle* nh_;
@@ -119,7 +123,10 @@ int Diagnostics::robot_ = 3;
 
 TEST_F(Diagnostics, EveryGroupAndStatusIsOkOnceRunning) {
   // The names README "Diagnostics" documents, for the scenario's robots.
-  std::set<std::string> expected = {"/Robots", "/Planner", "/Safety", "/Simulation",
+  std::set<std::string> expected = {"/Robots",
+                                    "/Planner",
+                                    "/Safety",
+                                    "/Simulation",
                                     "/Planner/planner: round",
                                     "/Safety/safety_monitor: separation",
                                     "/Safety/safety_monitor: pose stamps",
@@ -133,18 +140,21 @@ TEST_F(Diagnostics, EveryGroupAndStatusIsOkOnceRunning) {
   ros_adapters::RunMonitor monitor(*nh_, *scenario_, ros_adapters::RunMonitorSettings());
   ASSERT_TRUE(spinUntil([&] { return monitor.started(); }, 60.0)) << "the run did not start";
   const long since_start = messages;
-  const bool all_ok = spinUntil([&] {
-    if (messages == since_start) return false;
-    for (const std::string& name : expected)
-      if (!hasLevel(name, DiagnosticStatus::OK, "")) return false;
-    return true;
-  }, 60.0);
+  const bool all_ok = spinUntil(
+      [&] {
+        if (messages == since_start) return false;
+        for (const std::string& name : expected)
+          if (!hasLevel(name, DiagnosticStatus::OK, "")) return false;
+        return true;
+      },
+      60.0);
   ASSERT_TRUE(all_ok) << "no /diagnostics_agg message with every expected status at OK; the "
-                      << "latest:\n" << describe(latest);
+                      << "latest:\n"
+                      << describe(latest);
   for (const auto& [name, status] : latest)
     EXPECT_NE(name.rfind("/Other", 0), 0u) << name << " matched no group";
-  std::printf("every one of %zu expected statuses at OK at epoch + %.1f s:\n%s",
-              expected.size(), monitor.sinceEpoch(), describe(latest).c_str());
+  std::printf("every one of %zu expected statuses at OK at epoch + %.1f s:\n%s", expected.size(),
+              monitor.sinceEpoch(), describe(latest).c_str());
 }
 
 TEST_F(Diagnostics, FutureStampedPoseWarnsInItsRobotsStatuses) {
@@ -165,7 +175,8 @@ TEST_F(Diagnostics, FutureStampedPoseWarnsInItsRobotsStatuses) {
     EXPECT_EQ(latest[plannerPose(id)].message.find(future), std::string::npos)
         << "robot " << id << ": " << latest[plannerPose(id)].message;
   }
-  std::printf("future stamps:\n  %s\n  %s\n", latest[follower(robot_, "pose stamps")].message.c_str(),
+  std::printf("future stamps:\n  %s\n  %s\n",
+              latest[follower(robot_, "pose stamps")].message.c_str(),
               latest[plannerPose(robot_)].message.c_str());
 }
 

@@ -24,9 +24,9 @@
 #include <gtest/gtest.h>
 #include <ros/master.h>
 #include <ros/network.h>
-#include <xmlrpcpp/XmlRpcClient.h>
 #include <signal.h>
 #include <std_msgs/Bool.h>
+#include <xmlrpcpp/XmlRpcClient.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -67,7 +67,7 @@ TEST(Fault, AffectedRobotsStopAndTheRunCompletesOnceItClears) {
   ros::NodeHandle nh, pnh("~");
   const scenario::Scenario sc = ros_adapters::loadScenarioParam(pnh);
   const std::string fault = pnh.param<std::string>("fault", "estop");
-  const std::set<std::string> kFaults = {"estop",   "tag_hidden",    "camera_dropped",
+  const std::set<std::string> kFaults = {"estop",   "tag_hidden",     "camera_dropped",
                                          "blocked", "planner_killed", "links_degraded"};
   ASSERT_TRUE(kFaults.count(fault)) << fault;
   const int faulty = pnh.param("robot", sc.robots.front().id);
@@ -91,9 +91,11 @@ TEST(Fault, AffectedRobotsStopAndTheRunCompletesOnceItClears) {
   for (const scenario::Robot& r : sc.robots) {
     const std::string ns = "/robot_" + std::to_string(r.id) + "/";
     subs.push_back(nh.subscribe<geometry_msgs::Twist>(
-        ns + "cmd_vel", 100, [&commands, id = r.id](const geometry_msgs::TwistConstPtr& m) {
+        ns + "cmd_vel", 100,
+        [&commands, id = r.id](const geometry_msgs::TwistConstPtr& m) {
           commands[id].push_back({ros::Time::now().toSec(), m->linear.x, m->angular.z});
-        }, ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
+        },
+        ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
     subs.push_back(nh.subscribe<geometry_msgs::PoseStamped>(
         ns + "pose", 100, [&last_pose, id = r.id](const geometry_msgs::PoseStampedConstPtr& m) {
           last_pose[id] = m->header.stamp.toSec();
@@ -121,9 +123,11 @@ TEST(Fault, AffectedRobotsStopAndTheRunCompletesOnceItClears) {
       {"camera_dropped", "/" + camera + "/sim/frames_dropped"},
       {"links_degraded", "/sim/links_degraded"}};
   ros::Publisher fault_switch;
-  if (switches.count(fault)) fault_switch = nh.advertise<std_msgs::Bool>(switches.at(fault), 1, true);
+  if (switches.count(fault))
+    fault_switch = nh.advertise<std_msgs::Bool>(switches.at(fault), 1, true);
 
-  ASSERT_TRUE(spinUntil([&] { return monitor.started() && monitor.sinceEpoch() >= fault_at; }, 60.0));
+  ASSERT_TRUE(
+      spinUntil([&] { return monitor.started() && monitor.sinceEpoch() >= fault_at; }, 60.0));
   const double t_fault = ros::Time::now().toSec();
   if (fault == "planner_killed") {
     const int pid = nodePid(planner_node);
@@ -133,12 +137,15 @@ TEST(Fault, AffectedRobotsStopAndTheRunCompletesOnceItClears) {
     std::printf("planner %s (pid %d) killed at epoch + %.2f s\n", planner_node.c_str(), pid,
                 monitor.sinceEpoch());
     // The fault lasts until the respawned planner's plans take effect.
-    ASSERT_TRUE(spinUntil([&] {
-      if (first_new_plan.size() < sc.robots.size()) return false;
-      for (const auto& [id, stamp] : first_new_plan)
-        if (ros::Time::now().toSec() < stamp) return false;
-      return true;
-    }, 60.0)) << "the restarted planner's plans did not arrive for every robot";
+    ASSERT_TRUE(spinUntil(
+        [&] {
+          if (first_new_plan.size() < sc.robots.size()) return false;
+          for (const auto& [id, stamp] : first_new_plan)
+            if (ros::Time::now().toSec() < stamp) return false;
+          return true;
+        },
+        60.0))
+        << "the restarted planner's plans did not arrive for every robot";
   } else {
     std_msgs::Bool on;
     on.data = true;
@@ -163,27 +170,32 @@ TEST(Fault, AffectedRobotsStopAndTheRunCompletesOnceItClears) {
       until = first_new_plan.at(r.id);
       cause = "its last plan's expiry";
     }
-    ASSERT_LT(since, until) << "robot " << r.id << ": " << cause << " is not before the fault ended";
+    ASSERT_LT(since, until) << "robot " << r.id << ": " << cause
+                            << " is not before the fault ended";
     // The stop: the first command of the last run of zeros before the fault ended (a
     // robot waiting on its plan also commands zero now and then, before the fault).
     const auto& cmds = commands[r.id];
     auto stop = cmds.end();
     for (auto c = cmds.begin(); c != cmds.end() && c->t < until; ++c) {
       const bool zero = c->v == 0.0 && c->w == 0.0;
-      if (!zero) stop = cmds.end();
-      else if (stop == cmds.end()) stop = c;
+      if (!zero)
+        stop = cmds.end();
+      else if (stop == cmds.end())
+        stop = c;
     }
     ASSERT_NE(stop, cmds.end()) << "robot " << r.id << ": still commanded when the fault ended";
     const double stopped_after = std::max(0.0, stop->t - since);
-    std::printf("robot %d (%s): cmd_vel zero from %.4f s after %s until the fault ended "
-                "(allowed %.4f s)\n", r.id, fault.c_str(), stopped_after, cause.c_str(), allowed);
+    std::printf(
+        "robot %d (%s): cmd_vel zero from %.4f s after %s until the fault ended "
+        "(allowed %.4f s)\n",
+        r.id, fault.c_str(), stopped_after, cause.c_str(), allowed);
     EXPECT_LE(stopped_after, allowed) << "robot " << r.id << ": commanded until " << stop->t;
-    const double speed_deadline =
-        std::max(stop->t, since) + r.limits.s_max / -r.limits.a_min + 0.2;
+    const double speed_deadline = std::max(stop->t, since) + r.limits.s_max / -r.limits.a_min + 0.2;
     // True speed over 0.1 s windows from the deadline to the end of the fault.
     const eval::PositionTrack& track = truth.at(r.id);
     int windows = 0;
-    for (double t = speed_deadline; t + 0.1 <= std::min(until, track.back()); t += 0.05, ++windows) {
+    for (double t = speed_deadline; t + 0.1 <= std::min(until, track.back());
+         t += 0.05, ++windows) {
       const double speed = (track.at(t + 0.1) - track.at(t)).norm() / 0.1;
       EXPECT_LT(speed, 0.01) << "robot " << r.id << " at fault + " << t - t_fault << " s";
     }
@@ -198,8 +210,9 @@ TEST(Fault, AffectedRobotsStopAndTheRunCompletesOnceItClears) {
   ASSERT_TRUE(spinUntil([&] { return monitor.allArrived(); }, 120.0))
       << monitor.arrivedCount() << " of " << sc.robots.size() << " robots arrived after the fault";
   const ros_adapters::RunSummary summary = monitor.summarise();
-  std::printf("after the fault: every robot at its goal %.1f s after the epoch; min distance %.4f m\n",
-              summary.sim_seconds, summary.audit.min_pair_distance);
+  std::printf(
+      "after the fault: every robot at its goal %.1f s after the epoch; min distance %.4f m\n",
+      summary.sim_seconds, summary.audit.min_pair_distance);
   EXPECT_GE(summary.audit.min_pair_distance, sc.planner.d_safe - safety_tolerance);
 }
 

@@ -112,8 +112,7 @@ class Harness {
         plan.stateAt((stamp - effective).toSec(), &u, &s);
         u -= kBehind;
         const Eigen::Vector2d p = robot().path.position(u);
-        pose_pub_.publish(
-            ros_adapters::toPoseMsg({p.x(), p.y(), robot().path.heading(u)}, stamp));
+        pose_pub_.publish(ros_adapters::toPoseMsg({p.x(), p.y(), robot().path.heading(u)}, stamp));
         rate.sleep();
       }
     });
@@ -227,8 +226,7 @@ TEST(FollowerReconfigure, NewAlongGainChangesTheCommandToItsPrediction) {
 
 TEST(FollowerReconfigure, ChangeTheValidatorRefusesIsRejectedWhole) {
   Harness& h = harness();
-  const dynamic_reconfigure::Config reply =
-      h.reconfigure({{"along_kp", 3.0}, {"cross_ki", 1e5}});
+  const dynamic_reconfigure::Config reply = h.reconfigure({{"along_kp", 3.0}, {"cross_ki", 1e5}});
   const ros::Time rejected = ros::Time::now();
   EXPECT_EQ(cfgDouble(reply, "along_kp"), kTunedKp);
   EXPECT_EQ(cfgDouble(reply, "cross_ki"), 0.0);

@@ -92,8 +92,7 @@ class Harness {
                          const ros::Time& until) {
     ros::Rate rate(kPoseRate);
     ros::Time last_stamp;
-    for (ros::Time stamp = ros::Time::now(); ros::ok() && stamp < until;
-         stamp = ros::Time::now()) {
+    for (ros::Time stamp = ros::Time::now(); ros::ok() && stamp < until; stamp = ros::Time::now()) {
       double u = plan.start_u, s = 0.0;
       plan.stateAt((stamp - effective).toSec(), &u, &s);
       const Eigen::Vector2d p = robot().path.position(u);
@@ -101,8 +100,7 @@ class Harness {
         std::lock_guard<std::mutex> lock(mutex_);
         pose_sent_.push_back(SteadyClock::now());
       }
-      pose_pub_.publish(
-          ros_adapters::toPoseMsg({p.x(), p.y(), robot().path.heading(u)}, stamp));
+      pose_pub_.publish(ros_adapters::toPoseMsg({p.x(), p.y(), robot().path.heading(u)}, stamp));
       last_stamp = stamp;
       rate.sleep();
     }
@@ -125,11 +123,10 @@ class Harness {
     for (std::size_t i = 0; i < pose_sent_.size(); ++i) {
       while (c < commands_.size() && commands_[c].steady_receipt <= pose_sent_[i]) ++c;
       if (c == commands_.size()) break;
-      if (i + 1 < pose_sent_.size() && commands_[c].steady_receipt > pose_sent_[i + 1])
-        continue;
-      ms.push_back(std::chrono::duration<double, std::milli>(commands_[c].steady_receipt -
-                                                             pose_sent_[i])
-                       .count());
+      if (i + 1 < pose_sent_.size() && commands_[c].steady_receipt > pose_sent_[i + 1]) continue;
+      ms.push_back(
+          std::chrono::duration<double, std::milli>(commands_[c].steady_receipt - pose_sent_[i])
+              .count());
     }
     return ms;
   }
@@ -161,8 +158,8 @@ TEST(FollowerWatchdog, StopsWithinTwoPeriodsOfAStalePose) {
   ASSERT_TRUE(h.waitForFollower(30.0)) << "follower_node not connected";
   const ros::Time effective = ros::Time::now() + ros::Duration(0.3);
   // From rest at the start, up at 0.1 m/s^2 to 0.2 m/s, back to rest by the 10th step.
-  const planner::RobotPlan plan = h.publishPlan(
-      0.0, {0.1, 0.2, 0.2, 0.2, 0.2, 0.2, 0.2, 0.2, 0.1, 0.0}, 1.0, effective);
+  const planner::RobotPlan plan =
+      h.publishPlan(0.0, {0.1, 0.2, 0.2, 0.2, 0.2, 0.2, 0.2, 0.2, 0.1, 0.0}, 1.0, effective);
   const ros::Time last_pose = h.publishPoses(plan, effective, effective + ros::Duration(2.0));
 
   int moving = 0;
@@ -177,9 +174,10 @@ TEST(FollowerWatchdog, StopsWithinTwoPeriodsOfAStalePose) {
   while (first_zero < after.size() && !after[first_zero].zero()) ++first_zero;
   ASSERT_LT(first_zero, after.size()) << "no zero cmd_vel after the pose went stale";
   const double delay = (after[first_zero].receipt - last_pose).toSec();
-  ROS_INFO("first zero cmd_vel %.1f ms after the last pose's stamp (timeout %.0f ms, bound "
-           "%.0f ms); %zu non-zero before it",
-           1e3 * delay, 1e3 * h.poseTimeout(), 1e3 * bound, first_zero);
+  ROS_INFO(
+      "first zero cmd_vel %.1f ms after the last pose's stamp (timeout %.0f ms, bound "
+      "%.0f ms); %zu non-zero before it",
+      1e3 * delay, 1e3 * h.poseTimeout(), 1e3 * bound, first_zero);
   EXPECT_LE(delay, bound);
   EXPECT_GT(first_zero, 0u) << "stopped before the pose was stale";
   std::size_t later = 0;
@@ -221,10 +219,10 @@ TEST(FollowerWatchdog, HoldsTheRobotAtRestAfterItsPlanEnds) {
 TEST(FollowerWatchdog, ReportsPoseToCommandLatency) {
   const std::vector<double> ms = harness().latenciesMs();
   ASSERT_FALSE(ms.empty());
-  ROS_INFO("pose -> cmd_vel over loopback: median %.3f ms, p99 %.3f ms, max %.3f ms "
-           "(%zu poses)",
-           eval::percentile(ms, 0.5), eval::percentile(ms, 0.99), eval::percentile(ms, 1.0),
-           ms.size());
+  ROS_INFO(
+      "pose -> cmd_vel over loopback: median %.3f ms, p99 %.3f ms, max %.3f ms "
+      "(%zu poses)",
+      eval::percentile(ms, 0.5), eval::percentile(ms, 0.99), eval::percentile(ms, 1.0), ms.size());
   RecordProperty("latency_median_ms", std::to_string(eval::percentile(ms, 0.5)));
   RecordProperty("latency_p99_ms", std::to_string(eval::percentile(ms, 0.99)));
   RecordProperty("latency_max_ms", std::to_string(eval::percentile(ms, 1.0)));

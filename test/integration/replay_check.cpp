@@ -67,7 +67,8 @@ TEST(Replay, NodeMatchesTheOfflineToolPoseForPose) {
   const std::string tool =
       (std::filesystem::canonical("/proc/self/exe").parent_path() / "localise_frames").string();
   const std::string csv = (std::filesystem::temp_directory_path() /
-                           ("replay_check_" + std::to_string(::getpid()) + ".csv")).string();
+                           ("replay_check_" + std::to_string(::getpid()) + ".csv"))
+                              .string();
   const std::string command = tool + " --scenario " + sc.source + " --cameras " + cameras +
                               " --settings " + settings + " --bag " + bag + " --out " + csv +
                               " 2>/dev/null";

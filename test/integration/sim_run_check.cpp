@@ -42,8 +42,8 @@ TEST(SimRun, EveryRobotArrivesSafelyConnectedAndOnTrack) {
   }
   const double wall = (ros::WallTime::now() - wall_start).toSec();
   const ros_adapters::RunSummary summary = monitor.summarise();
-  std::printf("\nrun of %s: wall %.1f s, sim %.1f s from the epoch\n%s", sc.source.c_str(),
-              wall, summary.sim_seconds, summary.table.c_str());
+  std::printf("\nrun of %s: wall %.1f s, sim %.1f s from the epoch\n%s", sc.source.c_str(), wall,
+              summary.sim_seconds, summary.table.c_str());
   std::fflush(stdout);
   for (const auto& [id, rms] : summary.rms_error) {
     EXPECT_GE(rms, 0.0) << "robot " << id << ": no reference overlaps the truth";

@@ -82,8 +82,8 @@ TEST(Visualiser, MarkersMatchTheTruthAndThePlans) {
         if (monitor.started() && monitor.sinceEpoch() >= from && monitor.sinceEpoch() <= until)
           arrays.push_back(*m);
       }));
-  ASSERT_TRUE(spinUntil([&] { return monitor.started() && monitor.sinceEpoch() > until + 0.5; },
-                        90.0));
+  ASSERT_TRUE(
+      spinUntil([&] { return monitor.started() && monitor.sinceEpoch() > until + 0.5; }, 90.0));
   ASSERT_GE(arrays.size(), 10u) << "marker arrays between epoch + " << from << " and + " << until;
 
   int checked_pairs = 0, green = 0, grey = 0, colour_checked_arrays = 0;
@@ -101,7 +101,8 @@ TEST(Visualiser, MarkersMatchTheTruthAndThePlans) {
       ASSERT_TRUE(truth.count(m.id)) << "body of unknown robot " << m.id;
       at[m.id] = truth.at(m.id).at(m.header.stamp.toSec());
       EXPECT_LT((at[m.id] - Eigen::Vector2d(m.pose.position.x, m.pose.position.y)).norm(),
-                position_tolerance) << "robot " << m.id << " at t = " << m.header.stamp;
+                position_tolerance)
+          << "robot " << m.id << " at t = " << m.header.stamp;
     }
 
     // The counted set of each robot's plan in force, unless a step instant is near.
@@ -168,9 +169,10 @@ TEST(Visualiser, MarkersMatchTheTruthAndThePlans) {
       }
     }
   }
-  std::printf("%zu marker arrays (%d colour-checked), %d pairs checked against eta_d = %.3f m; "
-              "links: %d counted (green), %d in range only (grey)\n",
-              arrays.size(), colour_checked_arrays, checked_pairs, eta_d, green, grey);
+  std::printf(
+      "%zu marker arrays (%d colour-checked), %d pairs checked against eta_d = %.3f m; "
+      "links: %d counted (green), %d in range only (grey)\n",
+      arrays.size(), colour_checked_arrays, checked_pairs, eta_d, green, grey);
   EXPECT_GT(green, 0);
   EXPECT_GT(grey, 0);
 }

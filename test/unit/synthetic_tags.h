@@ -34,14 +34,13 @@ inline void drawTag(cv::Mat& image, const Tag36h11Bitmaps& bitmaps, int id, cons
   constexpr int kSuper = 8;
   const cv::Mat bitmap = bitmaps.bitmap(id);
   const double a = bitmaps.blackFirst(), b = bitmaps.blackLast();
-  const std::array<cv::Point2f, 4> cells = {cv::Point2f(a, b), cv::Point2f(b, b),
-                                            cv::Point2f(b, a), cv::Point2f(a, a)};
+  const std::array<cv::Point2f, 4> cells = {cv::Point2f(a, b), cv::Point2f(b, b), cv::Point2f(b, a),
+                                            cv::Point2f(a, a)};
   // Patch around the whole bitmap (white ring included) in image pixels.
-  cv::Mat cell_to_image =
-      cv::getPerspectiveTransform(cells.data(), std::array<cv::Point2f, 4>{
-                                                    cv::Point2f(quad[0]), cv::Point2f(quad[1]),
-                                                    cv::Point2f(quad[2]), cv::Point2f(quad[3])}
-                                                    .data());
+  cv::Mat cell_to_image = cv::getPerspectiveTransform(
+      cells.data(), std::array<cv::Point2f, 4>{cv::Point2f(quad[0]), cv::Point2f(quad[1]),
+                                               cv::Point2f(quad[2]), cv::Point2f(quad[3])}
+                        .data());
   const double w = bitmap.cols - 0.5;
   std::vector<cv::Point2d> outline = {{-0.5, -0.5}, {w, -0.5}, {w, w}, {-0.5, w}}, projected;
   cv::perspectiveTransform(outline, projected, cell_to_image);
@@ -80,8 +79,8 @@ inline Quad squareQuad(const cv::Point2d& centre, double size, double angle) {
   const cv::Point2d x_axis(std::cos(angle), -std::sin(angle));
   const cv::Point2d up(-std::sin(angle), -std::cos(angle));  // bitmap bottom -> top
   const double h = size / 2;
-  return {centre - h * x_axis - h * up, centre + h * x_axis - h * up,
-          centre + h * x_axis + h * up, centre - h * x_axis + h * up};
+  return {centre - h * x_axis - h * up, centre + h * x_axis - h * up, centre + h * x_axis + h * up,
+          centre - h * x_axis + h * up};
 }
 
 }  // namespace mvpc::localisation::test

@@ -161,9 +161,9 @@ TEST(ArenaCalibration, RefusesTooFewTags) {
   // With a stricter minimum, two are too few.
   ArenaCalibrationSettings strict;
   strict.min_tags = 3;
-  const ArenaCalibration two = calibrateArena(
-      {{project(f, *f.tags.find(100)), project(f, *f.tags.find(102))}}, f.tags, f.intrinsics,
-      strict);
+  const ArenaCalibration two =
+      calibrateArena({{project(f, *f.tags.find(100)), project(f, *f.tags.find(102))}}, f.tags,
+                     f.intrinsics, strict);
   EXPECT_FALSE(two.accepted);
   EXPECT_EQ(two.reason, "needs at least 3 reference tags, saw 2: ids [100, 102]");
 }
@@ -178,8 +178,7 @@ TEST(ArenaCalibration, RefusesALargeReprojectionError) {
   }
   const ArenaCalibration c = calibrateArena({image}, f.tags, f.intrinsics);
   EXPECT_FALSE(c.accepted);
-  EXPECT_NE(c.reason.find("reference tag 105 reprojects with RMS"), std::string::npos)
-      << c.reason;
+  EXPECT_NE(c.reason.find("reference tag 105 reprojects with RMS"), std::string::npos) << c.reason;
   EXPECT_NE(c.reason.find("more than max_rms_px = 1"), std::string::npos) << c.reason;
   ASSERT_EQ(c.tags.size(), 8u);  // the per-tag errors are still reported
   for (const TagReprojection& t : c.tags) {

@@ -33,11 +33,11 @@ const std::string kCalibration = std::string(MVPC_SOURCE_DIR) + "/calibration/";
 CameraExtrinsics knownPose() {
   CameraExtrinsics ex;
   ex.camera_name = "overhead";
-  ex.arena_from_optical.linear() =
-      (Eigen::AngleAxisd(0.035, Eigen::Vector3d::UnitZ()) *
-       Eigen::AngleAxisd(0.02, Eigen::Vector3d::UnitX()) *
-       Eigen::AngleAxisd(-0.015, Eigen::Vector3d::UnitY()) * Eigen::Vector3d(1, -1, -1).asDiagonal())
-          .matrix();
+  ex.arena_from_optical.linear() = (Eigen::AngleAxisd(0.035, Eigen::Vector3d::UnitZ()) *
+                                    Eigen::AngleAxisd(0.02, Eigen::Vector3d::UnitX()) *
+                                    Eigen::AngleAxisd(-0.015, Eigen::Vector3d::UnitY()) *
+                                    Eigen::Vector3d(1, -1, -1).asDiagonal())
+                                       .matrix();
   ex.arena_from_optical.translation() = Eigen::Vector3d(2.31, 2.18, 2.95);
   return ex;
 }
@@ -78,11 +78,13 @@ TEST(CalibrateRendered, RecoversTheKnownCameraPose) {
   const Eigen::Isometry3d truth = knownPose().arena_from_optical;
   const Eigen::Isometry3d& solved = result.extrinsics.arena_from_optical;
   const double position_error = (solved.translation() - truth.translation()).norm();
-  const double angle_error = Eigen::AngleAxisd(truth.linear().transpose() * solved.linear()).angle();
-  std::printf("calibrate on rendered frames (%zu tags, 3 images): position error %.3f mm, "
-              "rotation error %.4f deg, reprojection RMS %.3f px\n",
-              result.tags.size(), 1e3 * position_error, angle_error * 180.0 / M_PI,
-              result.extrinsics.reprojection_rms_px);
+  const double angle_error =
+      Eigen::AngleAxisd(truth.linear().transpose() * solved.linear()).angle();
+  std::printf(
+      "calibrate on rendered frames (%zu tags, 3 images): position error %.3f mm, "
+      "rotation error %.4f deg, reprojection RMS %.3f px\n",
+      result.tags.size(), 1e3 * position_error, angle_error * 180.0 / M_PI,
+      result.extrinsics.reprojection_rms_px);
   EXPECT_LE(position_error, 0.005);
   EXPECT_LE(angle_error, 0.2 * M_PI / 180.0);
 }
@@ -106,8 +108,8 @@ TEST(CalibrateRendered, RefusesWithTooFewReferenceTagsNamingHowManyItSaw) {
 TEST(CalibrateRendered, ToolWritesExtrinsicsOrRefusesWithTheCount) {
   const CameraIntrinsics intrinsics = loadIntrinsics(kCalibration + "overhead_intrinsics.yaml");
   const ArenaTags reference = loadArenaTags(kCalibration + "arena_tags.yaml");
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    ("calibrate_tool_" + std::to_string(::getpid()));
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("calibrate_tool_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto renderFile = [&](const std::vector<mvpc::scenario::TagMount>& tags,
                               const std::string& name) {
@@ -123,10 +125,9 @@ TEST(CalibrateRendered, ToolWritesExtrinsicsOrRefusesWithTheCount) {
       (std::filesystem::canonical("/proc/self/exe").parent_path() / "calibrate_arena").string();
   const auto run = [&](const std::string& image, const std::string& out, std::string* text) {
     const std::string log = (dir / "log.txt").string();
-    const std::string command = tool + " --intrinsics " + kCalibration +
-                                "overhead_intrinsics.yaml --tags " + kCalibration +
-                                "arena_tags.yaml --out " + out + " " + image + " > " + log +
-                                " 2>&1";
+    const std::string command =
+        tool + " --intrinsics " + kCalibration + "overhead_intrinsics.yaml --tags " + kCalibration +
+        "arena_tags.yaml --out " + out + " " + image + " > " + log + " 2>&1";
     const int status = std::system(command.c_str());
     std::ifstream in(log);
     *text = std::string(std::istreambuf_iterator<char>(in), {});
@@ -136,8 +137,10 @@ TEST(CalibrateRendered, ToolWritesExtrinsicsOrRefusesWithTheCount) {
   const std::string good_out = (dir / "good_extrinsics.yaml").string();
   EXPECT_EQ(run(all, good_out, &text), 0) << text;
   const CameraExtrinsics written = loadExtrinsics(good_out);
-  EXPECT_LE((written.arena_from_optical.translation() -
-             knownPose().arena_from_optical.translation()).norm(), 0.005);
+  EXPECT_LE(
+      (written.arena_from_optical.translation() - knownPose().arena_from_optical.translation())
+          .norm(),
+      0.005);
   const std::string bad_out = (dir / "bad_extrinsics.yaml").string();
   EXPECT_EQ(run(one, bad_out, &text), 1) << text;
   EXPECT_NE(text.find("saw 1"), std::string::npos) << text;

@@ -200,12 +200,12 @@ TEST(Calibration, LoadsTheShippedFiles) {
   EXPECT_EQ(ex.opticalFrame(), "overhead_optical");
   EXPECT_EQ(ex.arena_from_optical.translation(), Eigen::Vector3d(2.25, 2.25, 3.0));
   // q = (1, 0, 0, 0): pi about x, so optical z (the view) is arena -z: looking down.
-  EXPECT_NEAR((ex.arena_from_optical.linear() * Eigen::Vector3d::UnitZ() + Eigen::Vector3d::UnitZ())
-                  .norm(),
-              0.0, 1e-15);
-  EXPECT_NEAR((ex.arena_from_optical.linear() * Eigen::Vector3d::UnitY() + Eigen::Vector3d::UnitY())
-                  .norm(),
-              0.0, 1e-15);
+  EXPECT_NEAR(
+      (ex.arena_from_optical.linear() * Eigen::Vector3d::UnitZ() + Eigen::Vector3d::UnitZ()).norm(),
+      0.0, 1e-15);
+  EXPECT_NEAR(
+      (ex.arena_from_optical.linear() * Eigen::Vector3d::UnitY() + Eigen::Vector3d::UnitY()).norm(),
+      0.0, 1e-15);
 }
 
 TEST(Calibration, ExtrinsicsSaveLoadRoundTrip) {
@@ -263,8 +263,7 @@ TEST(Calibration, RefusesEachBadIntrinsicsFile) {
 
 TEST(Calibration, RefusesEachBadExtrinsicsFile) {
   const BadFile cases[] = {
-      {"calibration_extrinsics_quaternion_not_unit.yaml", "rotation",
-       "must be 1 within 1e-6"},
+      {"calibration_extrinsics_quaternion_not_unit.yaml", "rotation", "must be 1 within 1e-6"},
       {"calibration_extrinsics_wrong_parent.yaml", "parent_frame", "must be 'arena', got 'world'"},
       {"calibration_extrinsics_wrong_child.yaml", "child_frame",
        "must be 'overhead_optical' (camera_name + '_optical'), got 'overhead_link'"},

@@ -49,8 +49,8 @@ class DenseKkt {
     const std::vector<double>& v = values != nullptr ? *values : values_;
     std::copy(v.begin(), v.end(), a_.begin());
     std::vector<int> iw1(2 * n_);
-    ma27bd_(&n_, &nz_, irn_.data(), icn_.data(), a_.data(), &la_, iw_.data(), &liw_,
-            ikeep_.data(), &nsteps_, &maxfrt_, iw1.data(), icntl_, cntl_, info_);
+    ma27bd_(&n_, &nz_, irn_.data(), icn_.data(), a_.data(), &la_, iw_.data(), &liw_, ikeep_.data(),
+            &nsteps_, &maxfrt_, iw1.data(), icntl_, cntl_, info_);
     return info_[0];
   }
   int negativeEigenvalues() const { return info_[14]; }
@@ -64,8 +64,8 @@ class DenseKkt {
   std::vector<double> solve(std::vector<double> rhs) {
     std::vector<double> w(maxfrt_);
     std::vector<int> iw1(nsteps_);
-    ma27cd_(&n_, a_.data(), &la_, iw_.data(), &liw_, w.data(), &maxfrt_, rhs.data(),
-            iw1.data(), &nsteps_, icntl_, cntl_);
+    ma27cd_(&n_, a_.data(), &la_, iw_.data(), &liw_, w.data(), &maxfrt_, rhs.data(), iw1.data(),
+            &nsteps_, icntl_, cntl_);
     return rhs;
   }
 
@@ -139,8 +139,7 @@ TEST(DenseKkt, NegativeDefinite) {
 TEST(DenseKkt, DuplicateEntriesAreSummed) {
   // The saddle of TwoByTwoSaddle split into pieces, off-diagonal in both triangles:
   // (1,1) = 1.5 + 0.5, (2,1) + (1,2) = 0.25 + 0.75, (2,2) = -1 - 2.
-  DenseKkt m(2, {{1, 1, 1.5}, {2, 1, 0.25}, {2, 2, -1.0}, {1, 1, 0.5}, {1, 2, 0.75},
-                 {2, 2, -2.0}});
+  DenseKkt m(2, {{1, 1, 1.5}, {2, 1, 0.25}, {2, 2, -1.0}, {1, 1, 0.5}, {1, 2, 0.75}, {2, 2, -2.0}});
   ASSERT_EQ(m.factor(), 0);
   EXPECT_EQ(m.negativeEigenvalues(), 1);
   expectVectorNear(m.solve({3.0, -2.0}), {1.0, 1.0}, 1e-14);

@@ -276,8 +276,7 @@ TEST(FleetSimulator, UnknownIdThrowsNamingIt) {
 }
 
 TEST(FleetSimulator, RefusesBadSettings) {
-  EXPECT_THROW(FleetSimulator(199.0, DriveSettings{}, NoiseSettings{}, 1),
-               std::invalid_argument);
+  EXPECT_THROW(FleetSimulator(199.0, DriveSettings{}, NoiseSettings{}, 1), std::invalid_argument);
   DriveSettings no_base;
   no_base.wheel_base = 0.0;
   EXPECT_THROW(FleetSimulator(kRate, no_base, NoiseSettings{}, 1), std::invalid_argument);

@@ -85,9 +85,9 @@ TEST(FloorPose, RecoversRobotPosesExactly) {
   const CameraModel camera = overheadCamera();
   const TagMount centred{0, 0.12, 0.15, 0.0, 0.0, 0.0};
   const TagMount offset{1, 0.12, 0.2, 0.05, -0.03, 0.7};  // off-centre and rotated
-  const PlanarPose poses[] = {{2.25, 2.25, 0.0},  {0.4, 0.5, 0.3},   {4.1, 0.6, -1.2},
-                              {3.9, 3.8, 2.5},    {0.5, 3.9, -2.9},  {1.7, 2.8, 1.5707963},
-                              {3.0, 1.2, M_PI},   {2.0, 1.0, -M_PI + 1e-9}};
+  const PlanarPose poses[] = {{2.25, 2.25, 0.0}, {0.4, 0.5, 0.3},         {4.1, 0.6, -1.2},
+                              {3.9, 3.8, 2.5},   {0.5, 3.9, -2.9},        {1.7, 2.8, 1.5707963},
+                              {3.0, 1.2, M_PI},  {2.0, 1.0, -M_PI + 1e-9}};
   for (const TagMount& m : {centred, offset}) {
     for (const PlanarPose& truth : poses) {
       const std::optional<FloorPose> p = robotPoseFromTag(camera, detect(camera, truth, m), m);
@@ -98,10 +98,8 @@ TEST(FloorPose, RecoversRobotPosesExactly) {
       EXPECT_LE(std::abs(p->base_link.yaw), M_PI);  // wrapped
       EXPECT_LT(p->residual_rms, 1e-9);
       // The tag's own pose: centre base + R(yaw) (mx, my), heading yaw + myaw.
-      EXPECT_NEAR(p->tag.x, truth.x + std::cos(truth.yaw) * m.x - std::sin(truth.yaw) * m.y,
-                  1e-9);
-      EXPECT_NEAR(p->tag.y, truth.y + std::sin(truth.yaw) * m.x + std::cos(truth.yaw) * m.y,
-                  1e-9);
+      EXPECT_NEAR(p->tag.x, truth.x + std::cos(truth.yaw) * m.x - std::sin(truth.yaw) * m.y, 1e-9);
+      EXPECT_NEAR(p->tag.y, truth.y + std::sin(truth.yaw) * m.x + std::cos(truth.yaw) * m.y, 1e-9);
       EXPECT_LT(angleError(p->tag.yaw, truth.yaw + m.yaw), 1e-9);
     }
   }
@@ -223,8 +221,8 @@ TEST(FloorPose, RealDetectionOfAPixelAlignedTag) {
     ASSERT_EQ(found[0].id, 7);
     // corners[0] is the bitmap's bottom-left: image (603.5, 335.5) upright; turned, the
     // bitmap's bottom-left lands at the image's top-left (603.5, 303.5).
-    const Eigen::Vector2d bottom_left = turned ? Eigen::Vector2d(603.5, 303.5)
-                                               : Eigen::Vector2d(603.5, 335.5);
+    const Eigen::Vector2d bottom_left =
+        turned ? Eigen::Vector2d(603.5, 303.5) : Eigen::Vector2d(603.5, 335.5);
     EXPECT_LT((found[0].corners[0] - bottom_left).norm(), 0.05) << found[0].corners[0].transpose();
     const std::optional<FloorPose> p = robotPoseFromTag(camera, found[0], floor_tag);
     ASSERT_TRUE(p);

@@ -29,12 +29,13 @@ struct Shell {
 // the install space's setup.bash sourced first when `sourced`; stdout and stderr together.
 Shell run(const std::string& script, bool sourced = true) {
   const fs::path log = kBinary / "test_install_space.log";
-  const std::string body = (sourced ? "source " + (kPrefix / "setup.bash").string() + " && " : "") + script;
+  const std::string body =
+      (sourced ? "source " + (kPrefix / "setup.bash").string() + " && " : "") + script;
   std::string quoted = "'";
   for (char c : body) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
   quoted += "'";
-  const std::string command = "env -i HOME=/tmp PATH=/usr/bin:/bin /bin/bash -c " + quoted +
-                              " > " + log.string() + " 2>&1";
+  const std::string command =
+      "env -i HOME=/tmp PATH=/usr/bin:/bin /bin/bash -c " + quoted + " > " + log.string() + " 2>&1";
   Shell shell;
   const int raw = std::system(command.c_str());
   shell.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -58,9 +59,7 @@ std::string withoutTimings(const std::string& out) {
 
 class InstallSpace : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    installed_ = run("cmake --install " + kBinary.string(), false);
-  }
+  static void SetUpTestSuite() { installed_ = run("cmake --install " + kBinary.string(), false); }
   static void TearDownTestSuite() { fs::remove_all(kPrefix); }
   static Shell installed_;
 };
@@ -70,12 +69,13 @@ Shell InstallSpace::installed_;
 
 TEST_F(InstallSpace, InstallsTheNodesToolsLaunchAndConfig) {
   ASSERT_EQ(installed_.status, 0) << installed_.out;
-  for (const char* file : {"setup.bash", "lib/mvpc_testbed/plan_scenario", "lib/mvpc_testbed/planner_node",
-                           "lib/mvpc_testbed/follower_node", "lib/mvpc_testbed/spawn_robot_nodes",
-                           "lib/libmvpc_planner.so", "lib/libmvpc_dense_kkt.so",
-                           "share/mvpc_testbed/package.xml", "share/mvpc_testbed/launch/sim.launch",
-                           "share/mvpc_testbed/config/scenarios/two_robots_crossing.yaml",
-                           "share/mvpc_testbed/calibration"})
+  for (const char* file :
+       {"setup.bash", "lib/mvpc_testbed/plan_scenario", "lib/mvpc_testbed/planner_node",
+        "lib/mvpc_testbed/follower_node", "lib/mvpc_testbed/spawn_robot_nodes",
+        "lib/libmvpc_planner.so", "lib/libmvpc_dense_kkt.so", "share/mvpc_testbed/package.xml",
+        "share/mvpc_testbed/launch/sim.launch",
+        "share/mvpc_testbed/config/scenarios/two_robots_crossing.yaml",
+        "share/mvpc_testbed/calibration"})
     EXPECT_TRUE(fs::exists(kPrefix / file)) << kPrefix / file;
 }
 
@@ -88,7 +88,8 @@ TEST_F(InstallSpace, RospackFindsTheInstalledPackage) {
 
 TEST_F(InstallSpace, RosrunPlanScenarioWorksFromTheInstallSpace) {
   ASSERT_EQ(installed_.status, 0) << installed_.out;
-  const std::string scenario = (kPrefix / "share/mvpc_testbed/config/scenarios/two_robots_crossing.yaml").string();
+  const std::string scenario =
+      (kPrefix / "share/mvpc_testbed/config/scenarios/two_robots_crossing.yaml").string();
   // rosrun resolves the installed executable, and it runs on the installed libraries only
   // (no path into the build folder's devel space).
   const Shell resolved = run("rosrun --prefix 'ldd' mvpc_testbed plan_scenario");
@@ -106,7 +107,8 @@ TEST_F(InstallSpace, RosrunPlanScenarioWorksFromTheInstallSpace) {
   EXPECT_NE(installed.out.find("min pair distance 0.5355 m"), std::string::npos) << installed.out;
   EXPECT_NE(installed.out.find("safety violations 0"), std::string::npos) << installed.out;
   // The same plans as the devel-space tool's.
-  const Shell devel = run((kBinary / "devel/lib/mvpc_testbed/plan_scenario").string() + " " + scenario, false);
+  const Shell devel =
+      run((kBinary / "devel/lib/mvpc_testbed/plan_scenario").string() + " " + scenario, false);
   ASSERT_EQ(devel.status, 0) << devel.out;
   EXPECT_EQ(withoutTimings(installed.out), withoutTimings(devel.out));
 }

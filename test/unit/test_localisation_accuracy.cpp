@@ -176,10 +176,11 @@ TEST_F(LocalisationAccuracy, OneCameraOverAGridOfPosesAcrossTheArena) {
     worst_position = std::max(worst_position, std::hypot(view.pose.base_link.x - truth.x,
                                                          view.pose.base_link.y - truth.y));
   }
-  std::printf("one camera, %d poses: position RMS %.3f mm (max %.3f mm), heading RMS %.3f deg, "
-              "corner RMS %.3f px\n",
-              rms.n, 1e3 * rms.position(), 1e3 * worst_position, rms.heading() * 180.0 / M_PI,
-              rms.corner());
+  std::printf(
+      "one camera, %d poses: position RMS %.3f mm (max %.3f mm), heading RMS %.3f deg, "
+      "corner RMS %.3f px\n",
+      rms.n, 1e3 * rms.position(), 1e3 * worst_position, rms.heading() * 180.0 / M_PI,
+      rms.corner());
   RecordProperty("position_rms_mm", std::to_string(1e3 * rms.position()));
   RecordProperty("heading_rms_deg", std::to_string(rms.heading() * 180.0 / M_PI));
   EXPECT_LE(rms.position(), 0.002);
@@ -207,11 +208,12 @@ TEST_F(LocalisationAccuracy, TwoOverlappingCamerasFuseNoWorseThanTheBetterOne) {
     offset.add(b->second.pose.base_link, truth);
     fused.add(pose->base_link, truth);
   }
-  std::printf("two cameras, %d poses seen by both: position RMS testbed %.3f mm, offset %.3f mm, "
-              "fused %.3f mm; heading RMS %.3f / %.3f / %.3f deg\n",
-              fused.n, 1e3 * testbed.position(), 1e3 * offset.position(), 1e3 * fused.position(),
-              testbed.heading() * 180.0 / M_PI, offset.heading() * 180.0 / M_PI,
-              fused.heading() * 180.0 / M_PI);
+  std::printf(
+      "two cameras, %d poses seen by both: position RMS testbed %.3f mm, offset %.3f mm, "
+      "fused %.3f mm; heading RMS %.3f / %.3f / %.3f deg\n",
+      fused.n, 1e3 * testbed.position(), 1e3 * offset.position(), 1e3 * fused.position(),
+      testbed.heading() * 180.0 / M_PI, offset.heading() * 180.0 / M_PI,
+      fused.heading() * 180.0 / M_PI);
   ASSERT_GE(fused.n, 150);  // most of the grid is in both views
   EXPECT_LE(fused.position(), std::min(testbed.position(), offset.position()));
   EXPECT_LE(fused.heading(), std::min(testbed.heading(), offset.heading()));

@@ -33,7 +33,8 @@ using Frames = std::vector<std::map<int, Truth>>;  // per frame: robot id -> tru
 
 // Renders the frames; returns the truth and the images.
 Frames render(std::vector<cv::Mat>* images) {
-  const scenario::Scenario sc = scenario::loadScenario(kSource + "/config/scenarios/five_robots.yaml");
+  const scenario::Scenario sc =
+      scenario::loadScenario(kSource + "/config/scenarios/five_robots.yaml");
   const auto models = localisation::loadCameraModels(
       localisation::loadCameraList(kSource + "/config/sim_cameras.yaml"));
   sim::RenderSettings settings;
@@ -57,13 +58,14 @@ Frames render(std::vector<cv::Mat>* images) {
 
 // Runs the tool; returns its exit status and the CSV rows (frame -> robot -> pose).
 int runTool(const std::string& source_args, Frames* poses) {
-  const fs::path csv = fs::temp_directory_path() / ("localise_frames_" + std::to_string(::getpid()) + ".csv");
-  const std::string tool = (fs::canonical("/proc/self/exe").parent_path() / "localise_frames").string();
-  const std::string command = tool + " --scenario " + kSource +
-                              "/config/scenarios/five_robots.yaml --cameras " + kSource +
-                              "/config/sim_cameras.yaml --settings " + kSource +
-                              "/config/localiser.yaml " + source_args + " --out " + csv.string() +
-                              " 2>/dev/null";
+  const fs::path csv =
+      fs::temp_directory_path() / ("localise_frames_" + std::to_string(::getpid()) + ".csv");
+  const std::string tool =
+      (fs::canonical("/proc/self/exe").parent_path() / "localise_frames").string();
+  const std::string command =
+      tool + " --scenario " + kSource + "/config/scenarios/five_robots.yaml --cameras " + kSource +
+      "/config/sim_cameras.yaml --settings " + kSource + "/config/localiser.yaml " + source_args +
+      " --out " + csv.string() + " 2>/dev/null";
   const int status = std::system(command.c_str());
   std::ifstream in(csv);
   std::string line;
@@ -108,8 +110,8 @@ TEST(LocaliseFramesTool, ImageFolderAndVideoFile) {
 
   // A lossless video (FFV1), so that the comparison is the localiser's, not a codec's.
   const std::string video = (dir / "run.mkv").string();
-  cv::VideoWriter writer(video, cv::VideoWriter::fourcc('F', 'F', 'V', '1'), 15.0,
-                         images[0].size(), false);
+  cv::VideoWriter writer(video, cv::VideoWriter::fourcc('F', 'F', 'V', '1'), 15.0, images[0].size(),
+                         false);
   ASSERT_TRUE(writer.isOpened()) << "OpenCV cannot write FFV1 video here";
   for (const cv::Mat& image : images) writer.write(image);
   writer.release();

@@ -79,8 +79,8 @@ cv::Mat frame(const loc::CameraModel& camera, const std::vector<DrawnTag>& tags,
 
 // Robot poses at headings off the pixel axes (see test_tag_detector: axis-aligned tags tie).
 std::vector<DrawnTag> fiveRobots(const mvpc::scenario::Scenario& scenario) {
-  const std::vector<PlanarPose> poses = {{0.6, 0.7, 0.35},  {1.9, 3.6, 1.2},  {2.4, 2.2, -0.8},
-                                         {3.7, 1.1, 2.6},   {4.0, 3.9, -2.2}};
+  const std::vector<PlanarPose> poses = {
+      {0.6, 0.7, 0.35}, {1.9, 3.6, 1.2}, {2.4, 2.2, -0.8}, {3.7, 1.1, 2.6}, {4.0, 3.9, -2.2}};
   std::vector<DrawnTag> tags;
   for (size_t i = 0; i < poses.size(); ++i)
     tags.push_back({scenario.robots[i].tag.id, poses[i], scenario.robots[i].tag});

@@ -35,8 +35,8 @@ std::string slurp(const fs::path& file) {
 Shell run(const std::string& command) {
   const fs::path dir = fs::temp_directory_path() / ("test_machines_" + std::to_string(getpid()));
   fs::create_directories(dir);
-  const int raw = std::system((command + " > " + (dir / "out").string() + " 2> " +
-                               (dir / "err").string()).c_str());
+  const int raw = std::system(
+      (command + " > " + (dir / "out").string() + " 2> " + (dir / "err").string()).c_str());
   Shell shell;
   shell.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   shell.out = slurp(dir / "out");
@@ -60,7 +60,8 @@ Shell placements(const std::string& file, const std::string& args = "") {
 TEST(Machines, EachRobotsNodesRunOnTheMachineItsFileNames) {
   const Shell printed = printLaunch(kSource + "/test/data/machines/two_robot_pcs.yaml");
   ASSERT_EQ(printed.status, 0) << printed.err;
-  const fs::path launch = fs::temp_directory_path() / ("test_machines_" + std::to_string(getpid()) + ".launch");
+  const fs::path launch =
+      fs::temp_directory_path() / ("test_machines_" + std::to_string(getpid()) + ".launch");
   std::ofstream(launch) << printed.out;
   const Shell placed = placements(launch.string());
   fs::remove(launch);
@@ -73,13 +74,15 @@ TEST(Machines, EachRobotsNodesRunOnTheMachineItsFileNames) {
       expected += "/robot_" + std::to_string(id) + "/" + node +
                   (id >= 4 ? " 192.0.2.22 2222\n" : " 192.0.2.21 22\n");
   EXPECT_EQ(placed.out, expected);
-  EXPECT_NE(printed.out.find("env-loader=\"/opt/mvpc/install/env.sh\""), std::string::npos) << printed.out;
+  EXPECT_NE(printed.out.find("env-loader=\"/opt/mvpc/install/env.sh\""), std::string::npos)
+      << printed.out;
 }
 
 TEST(Machines, TheShippedFileKeepsEveryRobotOnThisPc) {
   const Shell printed = printLaunch(kSource + "/config/machines.yaml");
   ASSERT_EQ(printed.status, 0) << printed.err;
-  const fs::path launch = fs::temp_directory_path() / ("test_machines_local_" + std::to_string(getpid()) + ".launch");
+  const fs::path launch =
+      fs::temp_directory_path() / ("test_machines_local_" + std::to_string(getpid()) + ".launch");
   std::ofstream(launch) << printed.out;
   const Shell placed = placements(launch.string());
   fs::remove(launch);
@@ -95,8 +98,9 @@ TEST(Machines, TheShippedFileKeepsEveryRobotOnThisPc) {
 }
 
 TEST(Machines, TestbedLaunchPutsTheCameraAndLocaliserOnCameraPc) {
-  const Shell placed = placements(kSource + "/launch/testbed.launch",
-                                  "scenario:=" + kScenario + " camera_pc:=192.0.2.5 camera_pc_user:=lab");
+  const Shell placed =
+      placements(kSource + "/launch/testbed.launch",
+                 "scenario:=" + kScenario + " camera_pc:=192.0.2.5 camera_pc_user:=lab");
   ASSERT_EQ(placed.status, 0) << placed.err;
   EXPECT_NE(placed.out.find("/camera_overhead 192.0.2.5 22\n"), std::string::npos) << placed.out;
   EXPECT_NE(placed.out.find("/localiser 192.0.2.5 22\n"), std::string::npos) << placed.out;
@@ -122,10 +126,12 @@ TEST_P(BadMachines, AreRefusedNamingTheFileAndField) {
 
 INSTANTIATE_TEST_SUITE_P(
     Files, BadMachines,
-    ::testing::Values(
-        BadMachineFile{"no_address.yaml", "machines.robot_pc_a.address: missing"},
-        BadMachineFile{"unknown_key.yaml", "machines.robot_pc_a: unknown key(s) env-loader"},
-        BadMachineFile{"unknown_machine.yaml", "robots.3: no machine named 'robot_pc_c' under machines"},
-        BadMachineFile{"unknown_robot.yaml", "robots.9: the scenario has no robot 9"},
-        BadMachineFile{"robot_without_machine.yaml", "robots: no machine for robot(s) [2, 3, 4, 5]"}),
+    ::testing::Values(BadMachineFile{"no_address.yaml", "machines.robot_pc_a.address: missing"},
+                      BadMachineFile{"unknown_key.yaml",
+                                     "machines.robot_pc_a: unknown key(s) env-loader"},
+                      BadMachineFile{"unknown_machine.yaml",
+                                     "robots.3: no machine named 'robot_pc_c' under machines"},
+                      BadMachineFile{"unknown_robot.yaml", "robots.9: the scenario has no robot 9"},
+                      BadMachineFile{"robot_without_machine.yaml",
+                                     "robots: no machine for robot(s) [2, 3, 4, 5]"}),
     [](const auto& info) { return std::string(fs::path(info.param.file).stem()); });

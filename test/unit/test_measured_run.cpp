@@ -76,7 +76,7 @@ TEST(RmsError, ConstantOffsetGivesItsLength) {
   const PositionTrack actual = line({0, 0}, {0.1, 0}, 10);
   std::vector<TimedPoint> reference;
   for (double t = 0.0; t <= 10.0; t += 0.02) reference.push_back({t, {0.1 * t + 0.03, 0.04}});
-  reference.push_back({11.0, {100, 100}});  // outside the actual track: ignored
+  reference.push_back({11.0, {100, 100}});               // outside the actual track: ignored
   EXPECT_NEAR(rmsError(reference, actual), 0.05, 1e-9);  // |(0.03, 0.04)|
   EXPECT_EQ(rmsError({}, actual), -1.0);
 }

@@ -19,7 +19,8 @@ using mvpc::sim::RenderSettings;
 using mvpc::sim::RobotView;
 using mvpc::sim::TagTruth;
 
-constexpr double kF = 480.0, kCx = 640.0, kCy = 360.0;  // integer principal point: row 360 is its row
+constexpr double kF = 480.0, kCx = 640.0,
+                 kCy = 360.0;  // integer principal point: row 360 is its row
 constexpr double kCamX = 2.25, kCamY = 2.25, kCamZ = 3.0;
 
 CameraIntrinsics intrinsics(std::vector<double> distortion = {}) {
@@ -42,7 +43,8 @@ CameraExtrinsics downward() {
   return ex;
 }
 
-// Pixel of an arena point for downward(): u = cx + f (X - Xc) / (Zc - Z), v = cy - f (Y - Yc) / (Zc - Z).
+// Pixel of an arena point for downward(): u = cx + f (X - Xc) / (Zc - Z), v = cy - f (Y - Yc) / (Zc
+// - Z).
 Eigen::Vector2d handProjectDownward(const Eigen::Vector3d& p) {
   const double depth = kCamZ - p.z();
   return {kCx + kF * (p.x() - kCamX) / depth, kCy - kF * (p.y() - kCamY) / depth};
@@ -69,7 +71,8 @@ RobotView robot(int id, double x, double y, double yaw, double size) {
 
 // Tag-frame point (tx, ty) of a tag whose centre is (cx, cy, h) and x axis at `yaw`.
 Eigen::Vector3d onTag(double cx, double cy, double h, double yaw, double tx, double ty) {
-  return {cx + std::cos(yaw) * tx - std::sin(yaw) * ty, cy + std::sin(yaw) * tx + std::cos(yaw) * ty, h};
+  return {cx + std::cos(yaw) * tx - std::sin(yaw) * ty,
+          cy + std::sin(yaw) * tx + std::cos(yaw) * ty, h};
 }
 
 double normalised(const cv::Mat& image, int row, int col, const RenderSettings& s) {
@@ -85,7 +88,8 @@ double edgeAlongRow(const cv::Mat& image, int row, int k0, int k1, const RenderS
   return k0 - 0.5 + white;
 }
 // The same going right to left (black at k0 < k1 white): e = k1 + 0.5 - white.
-double edgeAlongRowFromRight(const cv::Mat& image, int row, int k0, int k1, const RenderSettings& s) {
+double edgeAlongRowFromRight(const cv::Mat& image, int row, int k0, int k1,
+                             const RenderSettings& s) {
   double white = 0.0;
   for (int k = k0; k <= k1; ++k) white += normalised(image, row, k, s);
   return k1 + 0.5 - white;
@@ -167,7 +171,8 @@ TEST(OverheadCamera, BitmapCellsLieWhereTheTagFrameSaysAndTheBodyNeverCoversThem
       const double level = image.at<uint8_t>(static_cast<int>(std::lround(px.y())),
                                              static_cast<int>(std::lround(px.x())));
       const bool white = bitmap->buf[row * bitmap->stride + col] > 127;
-      EXPECT_NEAR(level, white ? s.tag_white : s.tag_black, 2.0) << "cell row " << row << " col " << col;
+      EXPECT_NEAR(level, white ? s.tag_white : s.tag_black, 2.0)
+          << "cell row " << row << " col " << col;
       ++checked;
     }
   }
@@ -210,9 +215,9 @@ TEST(OverheadCamera, BlackSquareEdgesAtTheirSubPixelPositions) {
   const double left = handProjectDownward({tcx - 4 * cell, tcy, h}).x();
   const double right = handProjectDownward({tcx + 4 * cell, tcy, h}).x();
   const int margin = static_cast<int>(0.7 * cell_px);
-  EXPECT_NEAR(edgeAlongRow(image, row, static_cast<int>(left) - margin,
-                           static_cast<int>(left) + margin, s),
-              left, 0.02);
+  EXPECT_NEAR(
+      edgeAlongRow(image, row, static_cast<int>(left) - margin, static_cast<int>(left) + margin, s),
+      left, 0.02);
   EXPECT_NEAR(edgeAlongRowFromRight(image, row, static_cast<int>(right) - margin,
                                     static_cast<int>(right) + margin, s),
               right, 0.02);
@@ -269,10 +274,10 @@ TEST(OverheadCamera, DistortionMovesAnOffCentreEdgeAsThePlumbBobFormulaSays) {
   const double distorted = handDistort(edge_point, d).x();
   const double pinhole = handProjectDownward(edge_point).x();
   EXPECT_GT(pinhole - distorted, 5.0);  // barrel: pulled towards the centre by ~8 px
-  const int margin = 5;  // px; a cell is ~8 px
-  const double measured = edgeAlongRow(image, static_cast<int>(kCy),
-                                       static_cast<int>(distorted) - margin,
-                                       static_cast<int>(distorted) + margin, s);
+  const int margin = 5;                 // px; a cell is ~8 px
+  const double measured =
+      edgeAlongRow(image, static_cast<int>(kCy), static_cast<int>(distorted) - margin,
+                   static_cast<int>(distorted) + margin, s);
   EXPECT_NEAR(measured, distorted, 0.1);
 }
 
@@ -284,8 +289,10 @@ TEST(OverheadCamera, SameSeedSameFrameAndNoiseHasItsSigma) {
   s.noise_sigma = 4.0;
   OverheadCameraRenderer noisy(intrinsics(), downward(), s, {});
   OverheadCameraRenderer quiet(intrinsics(), downward(), noiseless, {});
-  const std::vector<RobotView> robots = {robot(0, 1.0, 1.0, 0.3, 0.12), robot(1, 3.0, 2.0, 2.0, 0.12)};
-  const cv::Mat a = noisy.render(robots, 7), b = noisy.render(robots, 7), c = noisy.render(robots, 8);
+  const std::vector<RobotView> robots = {robot(0, 1.0, 1.0, 0.3, 0.12),
+                                         robot(1, 3.0, 2.0, 2.0, 0.12)};
+  const cv::Mat a = noisy.render(robots, 7), b = noisy.render(robots, 7),
+                c = noisy.render(robots, 8);
   ASSERT_EQ(a.type(), CV_8UC1);
   ASSERT_EQ(a.size(), cv::Size(1280, 720));
   EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
@@ -333,7 +340,8 @@ TEST(OverheadCamera, RobotTagsLookLikeTheSameTagsFixedInTheArena) {
     fixed.push_back(m);
   }
   const cv::Mat moving = OverheadCameraRenderer(intrinsics(d), downward(), s, {}).render(robots, 1);
-  const cv::Mat still = OverheadCameraRenderer(intrinsics(d), downward(), s, {}, fixed).render({}, 1);
+  const cv::Mat still =
+      OverheadCameraRenderer(intrinsics(d), downward(), s, {}, fixed).render({}, 1);
   EXPECT_LE(cv::norm(moving, still, cv::NORM_INF), 1.0);  // float rounding at most
   cv::Mat floor_only = OverheadCameraRenderer(intrinsics(d), downward(), s, {}).render({}, 1);
   EXPECT_GT(cv::norm(moving, floor_only, cv::NORM_INF), 100.0);  // the tags are there

@@ -4,9 +4,9 @@
 // audit on hand-made trajectories with analytically known distances and counts.
 // Every expected value is computed here from the formulation (DESIGN.md "The problem,
 // exactly"), never copied from the planner's output.
-#include <coin/IpUtils.hpp>
 #include <dlfcn.h>
 #include <gtest/gtest.h>
+#include <coin/IpUtils.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -305,7 +305,8 @@ TEST_P(SingleRobot, CompletesWithinOneStepOfTheDiscreteMinimum) {
   ASSERT_GT(k_min, 0);
   EXPECT_EQ(k_min, minStepsClosedForm(need, c.start_speed, c.s_max, c.a_max, c.a_min, c.dt));
 
-  const planner::OfflineRun run = planner::runOffline(sc, planner::PlannerOptions(), 4 * k_min + 20);
+  const planner::OfflineRun run =
+      planner::runOffline(sc, planner::PlannerOptions(), 4 * k_min + 20);
   EXPECT_TRUE(run.finished);
   const eval::AuditResult a = eval::audit(sc, executed(run), audit_settings);
   ASSERT_EQ(a.arrival_time.count(1), 1u) << "never arrived in " << run.steps << " steps";
@@ -331,14 +332,17 @@ INSTANTIATE_TEST_SUITE_P(
                       StraightCase{"one_m_slow_accel", 1.0, 0.3, 0.05, -0.05, 1.0, 0.0, 10},
                       // Asymmetric limits, half-second steps, moving at the start.
                       StraightCase{"asym_half_dt", 2.37, 0.25, 0.08, -0.12, 0.5, 0.1, 12}),
-    [](const ::testing::TestParamInfo<StraightCase>& info) { return std::string(info.param.name); });
+    [](const ::testing::TestParamInfo<StraightCase>& info) {
+      return std::string(info.param.name);
+    });
 
 // ---- 3. Two robots crossing: d_safe binds and holds between the steps --------------
 
 class Crossing : public ::testing::TestWithParam<std::vector<int>> {};
 
 TEST_P(Crossing, SafetyBindsAndHolds) {
-  scenario::Scenario sc = scenario::loadScenario(kSource + "/config/scenarios/two_robots_crossing.yaml");
+  scenario::Scenario sc =
+      scenario::loadScenario(kSource + "/config/scenarios/two_robots_crossing.yaml");
   sc.planner.order.random = false;
   sc.planner.order.ids = GetParam();
   ASSERT_EQ(sc.robots.size(), 2u);
@@ -474,7 +478,8 @@ robots:
 
 int countOf(const std::string& text, const std::string& what) {
   int n = 0;
-  for (std::size_t pos = text.find(what); pos != std::string::npos; pos = text.find(what, pos + 1)) ++n;
+  for (std::size_t pos = text.find(what); pos != std::string::npos; pos = text.find(what, pos + 1))
+    ++n;
   return n;
 }
 
@@ -550,7 +555,8 @@ TEST(Derivatives, IpoptCheckerFindsNoErrors) {
   EXPECT_NE(out.find("Starting derivative checker for first derivatives"), std::string::npos);
   EXPECT_NE(out.find("Starting derivative checker for second derivatives"), std::string::npos);
   EXPECT_NE(out.find("No errors detected by derivative checker"), std::string::npos)
-      << "Ipopt's derivative checker output:\n" << out;
+      << "Ipopt's derivative checker output:\n"
+      << out;
   // Ipopt 3.11 prints "Derivative checker detected N error(s)." otherwise, and marks each
   // suspicious entry with a leading '*'.
   EXPECT_EQ(out.find("Derivative checker detected"), std::string::npos);
@@ -560,7 +566,8 @@ TEST(Derivatives, IpoptCheckerFindsNoErrors) {
   // the must-links do not cover, with big-M link rows and cardinality rows.
   const std::string root = solver.checkDerivatives(rq, true);
   EXPECT_NE(root.find("No errors detected by derivative checker"), std::string::npos)
-      << "branch-and-bound root:\n" << root;
+      << "branch-and-bound root:\n"
+      << root;
   EXPECT_GT(ipoptCount(root, "Total number of variables"), h) << root;
 
   // The same request without the neighbour and with a turn cap that never binds has
@@ -703,8 +710,10 @@ TEST(Audit, LinearSpeedWithinStepsAndArrival) {
   // B: speeds 0 .2 .2 .2 .2 .1 0 -> u = 0 .05 .15 .25 .35 .425 .45, goal at .45, head-on
   // towards A's goal on the same line from x = 1.6: x_B = 1.6 - u_B.
   sc.robots.push_back(robotOn(2, straight(1.6, 0.5, 1.15, 0.5)));
-  eval::ExecutedTrajectory ta{1, {0, 0.025, 0.1, 0.2, 0.275, 0.3, 0.3}, {0, 0.1, 0.2, 0.2, 0.1, 0, 0}};
-  eval::ExecutedTrajectory tb{2, {0, 0.05, 0.15, 0.25, 0.35, 0.425, 0.45}, {0, 0.2, 0.2, 0.2, 0.2, 0.1, 0}};
+  eval::ExecutedTrajectory ta{
+      1, {0, 0.025, 0.1, 0.2, 0.275, 0.3, 0.3}, {0, 0.1, 0.2, 0.2, 0.1, 0, 0}};
+  eval::ExecutedTrajectory tb{
+      2, {0, 0.05, 0.15, 0.25, 0.35, 0.425, 0.45}, {0, 0.2, 0.2, 0.2, 0.2, 0.1, 0}};
   eval::AuditResult a = eval::audit(sc, {ta, tb});
   ASSERT_EQ(a.arrival_time.count(1), 1u);
   ASSERT_EQ(a.arrival_time.count(2), 1u);
@@ -749,7 +758,8 @@ TEST(Audit, LinearSpeedWithinStepsAndArrival) {
 
   // Within-step interpolation of one robot checked directly: a = (s1 - s0) / dt.
   EXPECT_NEAR(eval::arcLengthWithinStep(0.1, 0.2, 0.2, 0.5, 0.25), 0.15, 1e-12);
-  EXPECT_NEAR(eval::arcLengthWithinStep(0.2, 0.2, 0.1, 0.5, 0.25), 0.2 + 0.05 - 0.1 * 0.0625, 1e-12);
+  EXPECT_NEAR(eval::arcLengthWithinStep(0.2, 0.2, 0.1, 0.5, 0.25), 0.2 + 0.05 - 0.1 * 0.0625,
+              1e-12);
 }
 
 // ---- connectivity ----------------------------------------------------------------------
@@ -814,7 +824,8 @@ TEST(Connectivity, FastRobotSlowsDownToKeepItsNeighbour) {
   EXPECT_GE(b.audit.arrival_time.at(1), 40.0);
   double largest_difference = 0.0;
   for (std::size_t k = 0; k < std::min(a.fast_speeds.size(), b.fast_speeds.size()); ++k) {
-    largest_difference = std::max(largest_difference, std::abs(a.fast_speeds[k] - b.fast_speeds[k]));
+    largest_difference =
+        std::max(largest_difference, std::abs(a.fast_speeds[k] - b.fast_speeds[k]));
   }
   EXPECT_GT(largest_difference, 0.1);  // m/s: the profiles really differ
   EXPECT_LE(std::abs(b.audit.completion_time - a.audit.completion_time), 2.0);
@@ -944,7 +955,8 @@ TEST(TimeBudgets, CheckNamesTheBudgetAndTheBound) {
   // dt 0.2 s: the robot's 0.25 s no longer fits in a step.
   auto problem = planner::checkTimeBudgets(o, 0.2);
   ASSERT_TRUE(problem);
-  EXPECT_EQ(problem->text(), "robot_time_budget = 0.25 s must be at most the scenario's dt = 0.2 s");
+  EXPECT_EQ(problem->text(),
+            "robot_time_budget = 0.25 s must be at most the scenario's dt = 0.2 s");
   o.max_cpu_time = 0.0;
   problem = planner::checkTimeBudgets(o, 1.0);
   ASSERT_TRUE(problem);
@@ -957,8 +969,8 @@ TEST(TimeBudgets, CheckNamesTheBudgetAndTheBound) {
 }
 
 TEST(TimeBudgets, SetTimeBudgetsChangesTheBudgetsOnly) {
-  const scenario::Scenario sc = scenario::loadScenario(
-      kSource + "/config/scenarios/two_robots_crossing.yaml");
+  const scenario::Scenario sc =
+      scenario::loadScenario(kSource + "/config/scenarios/two_robots_crossing.yaml");
   planner::PlannerOptions constructed;
   constructed.tolerance = 1e-5;
   planner::SequentialPlanner planner(sc, constructed);

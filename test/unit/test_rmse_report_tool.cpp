@@ -28,8 +28,8 @@ using mvpc::path::PlanarPose;
 namespace {
 
 const std::string kScenarioFile = MVPC_SOURCE_DIR "/config/scenarios/two_robots_crossing.yaml";
-constexpr double kEpoch = 10.0;    // s, bag clock
-constexpr double kSeconds = 20.0;  // s of run after the epoch
+constexpr double kEpoch = 10.0;                        // s, bag clock
+constexpr double kSeconds = 20.0;                      // s of run after the epoch
 constexpr double kPoseRate = 30.0, kTruthRate = 50.0;  // Hz
 
 // The synthetic run on two_robots_crossing.yaml (straight diagonal paths, dt 1 s, H 10):
@@ -49,8 +49,8 @@ struct SyntheticRun {
     const auto& path = scenario.robot(id).path;
     const double u = id == 1 ? 0.1 * std::max(0.0, t) : 0.0;
     const Vector2d tangent = path.tangent(u);
-    const Vector2d offset = id == 1 ? Vector2d(0.03 * Vector2d(-tangent.y(), tangent.x()))
-                                    : Vector2d(0.02 * tangent);
+    const Vector2d offset =
+        id == 1 ? Vector2d(0.03 * Vector2d(-tangent.y(), tangent.x())) : Vector2d(0.02 * tangent);
     const Vector2d p = path.position(u) + offset;
     return {p.x(), p.y(), path.heading(u)};
   }
@@ -64,8 +64,8 @@ struct SyntheticRun {
     plan.speeds.assign(10, id == 1 ? 0.1 : 0.0);
     plan.links.assign(10, {id == 1 ? 2 : 1});
     plan.fallback = id == 1 && step == 3;
-    plan.stats.path = plan.fallback ? mvpc::planner::SolvePath::kFallback
-                                    : mvpc::planner::SolvePath::kFixedLinks;
+    plan.stats.path =
+        plan.fallback ? mvpc::planner::SolvePath::kFallback : mvpc::planner::SolvePath::kFixedLinks;
     mvpc::planner::integrate(scenario.robot(id).path, &plan);
     return plan;
   }
@@ -92,8 +92,8 @@ struct SyntheticRun {
                    t_truth = next_truth / kTruthRate - 1.0;
       const double t = std::min({t_plan, t_pose, t_truth});
       if (t > kSeconds + 1e-9) break;
-      const size_t part_now = std::min(files.size() - 1,
-                                       static_cast<size_t>((t + 1.0) / (kSeconds + 1.0) * files.size()));
+      const size_t part_now = std::min(
+          files.size() - 1, static_cast<size_t>((t + 1.0) / (kSeconds + 1.0) * files.size()));
       if (part_now != part) {
         part = part_now;
         bag.close();
@@ -148,8 +148,7 @@ std::string slurp(const fs::path& file) {
 }
 
 ToolRun runTool(const std::string& arguments, const fs::path& logs) {
-  const std::string tool =
-      (fs::canonical("/proc/self/exe").parent_path() / "rmse_report").string();
+  const std::string tool = (fs::canonical("/proc/self/exe").parent_path() / "rmse_report").string();
   const std::string command = tool + " " + arguments + " > " + (logs / "out.txt").string() +
                               " 2> " + (logs / "err.txt").string();
   ToolRun run;
@@ -227,7 +226,8 @@ TEST_F(RmseReportTool, IntactBagGivesTheOffsetsAndTheCoresNumbers) {
     EXPECT_NEAR(jsonValue(json, "along_rmse", r.robot_id), r.along.rms, 1e-8);
     EXPECT_NEAR(jsonValue(json, "cross_rmse", r.robot_id), r.cross.rms, 1e-8);
     EXPECT_NEAR(jsonValue(json, "heading_rmse_deg", r.robot_id), r.heading.rms * 180 / M_PI, 1e-6);
-    EXPECT_NEAR(jsonValue(json, "localisation_rmse", r.robot_id), r.localisation_position.rms, 1e-8);
+    EXPECT_NEAR(jsonValue(json, "localisation_rmse", r.robot_id), r.localisation_position.rms,
+                1e-8);
   }
   EXPECT_NEAR(jsonValue(json, "min_pair_distance"), core.audit.measured.min_pair_distance, 1e-8);
 
@@ -248,8 +248,8 @@ TEST_F(RmseReportTool, IntactBagGivesTheOffsetsAndTheCoresNumbers) {
   EXPECT_GT(fs::file_size(out / "pairs.csv"), 0u);
 
   // Against the ground truth instead, the robots track exactly.
-  const ToolRun truth = runTool(bag.string() + " --actual ground_truth --no-plots --out " +
-                                (dir_ / "truth").string(), dir_);
+  const ToolRun truth = runTool(
+      bag.string() + " --actual ground_truth --no-plots --out " + (dir_ / "truth").string(), dir_);
   ASSERT_EQ(truth.status, 0) << truth.err;
   const std::string truth_json = slurp(dir_ / "truth" / "summary.json");
   EXPECT_NEAR(jsonValue(truth_json, "position_rmse", 1), 0.0, 1e-6);
@@ -265,7 +265,8 @@ TEST_F(RmseReportTool, TruncatedBagIsReportedAsFarAsItGoes) {
     std::ifstream in(bag, std::ios::binary);
     std::string bytes(static_cast<size_t>(0.6 * size), '\0');
     in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    std::ofstream(cut, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    std::ofstream(cut, std::ios::binary)
+        .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   }
   const ToolRun tool = runTool(cut.string() + " --no-plots", dir_);
   ASSERT_EQ(tool.status, 0) << tool.err;
@@ -291,9 +292,8 @@ TEST_F(RmseReportTool, TruncatedBagIsReportedAsFarAsItGoes) {
 // the same figures worked out by hand for the single bag above.
 TEST_F(RmseReportTool, SplitRecordingIsReportedAsOneRun) {
   SyntheticRun run;
-  const std::vector<std::string> parts = {(dir_ / "run_0.bag").string(),
-                                          (dir_ / "run_1.bag").string(),
-                                          (dir_ / "run_2.bag").string()};
+  const std::vector<std::string> parts = {
+      (dir_ / "run_0.bag").string(), (dir_ / "run_1.bag").string(), (dir_ / "run_2.bag").string()};
   run.writeParts(parts, 768 * 1024);
   for (const auto& part : parts) ASSERT_GT(fs::file_size(part), 0u) << part;
   const ToolRun tool = runTool(parts[2] + " " + parts[0] + " " + parts[1] + " --no-plots", dir_);

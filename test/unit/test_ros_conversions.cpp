@@ -89,8 +89,13 @@ TEST(PlanConversions, RefusesMalformedPlans) {
   };
   const Case cases[] = {
       {"zero stamp", [](mvpc_testbed::RobotPlan* m) { m->header.stamp = ros::Time(); }, "stamp"},
-      {"empty", [](mvpc_testbed::RobotPlan* m) {
-         m->speeds.clear(); m->arc_lengths.clear(); m->points.clear(); m->links.clear(); },
+      {"empty",
+       [](mvpc_testbed::RobotPlan* m) {
+         m->speeds.clear();
+         m->arc_lengths.clear();
+         m->points.clear();
+         m->links.clear();
+       },
        "empty"},
       {"short arc lengths", [](mvpc_testbed::RobotPlan* m) { m->arc_lengths.pop_back(); },
        "mis-sized"},
@@ -100,8 +105,9 @@ TEST(PlanConversions, RefusesMalformedPlans) {
       {"expires at its stamp", [](mvpc_testbed::RobotPlan* m) { m->expires = m->header.stamp; },
        "expires"},
       {"negative speed", [](mvpc_testbed::RobotPlan* m) { m->speeds[1] = -0.1; }, "step 2"},
-      {"infinite point", [](mvpc_testbed::RobotPlan* m) {
-         m->points[0].y = std::numeric_limits<double>::infinity(); }, "step 1"},
+      {"infinite point",
+       [](mvpc_testbed::RobotPlan* m) { m->points[0].y = std::numeric_limits<double>::infinity(); },
+       "step 1"},
   };
   for (const Case& c : cases) {
     expectRefused(c.name, c.spoil, c.phrase);
@@ -137,8 +143,7 @@ TEST(PlanConversions, RefusesAbsurdMagnitudes) {
       {"tiny dt", [](mvpc_testbed::RobotPlan* m) { m->dt = 1e-300; }, "dt"},
       {"huge dt", [](mvpc_testbed::RobotPlan* m) { m->dt = 1e300; }, "dt"},
       {"huge start", [](mvpc_testbed::RobotPlan* m) { m->start_u = -1e300; }, "start state"},
-      {"huge arc length", [](mvpc_testbed::RobotPlan* m) { m->arc_lengths[2] = 1e300; },
-       "step 3"},
+      {"huge arc length", [](mvpc_testbed::RobotPlan* m) { m->arc_lengths[2] = 1e300; }, "step 3"},
       {"huge point", [](mvpc_testbed::RobotPlan* m) { m->points[0].x = 1e300; }, "step 1"},
   };
   for (const auto& c : cases) {

@@ -131,8 +131,8 @@ TEST(RunReport, IrregularAndMissingTimestampsUseTheExactInstant) {
   rec.robots[1].plans = {planOf(kStraight, 0, 0.0, 0.0, 0.0, {0.1, 0.2, 0.2, 0.2, 0.1, 0.0})};
   auto& pose = rec.robots[1].pose;
   for (int i : {3, 0, 5, 1, 4, 2}) pose.push_back(poseAt(t[i], u[i], 0.01 * (i + 1)));
-  pose.push_back(poseAt(-0.4, 0.0, 0.0));       // before the first plan: no sample
-  pose.push_back(poseAt(7.9, 0.5, 0.5));        // repeated stamp: the first one is kept
+  pose.push_back(poseAt(-0.4, 0.0, 0.0));  // before the first plan: no sample
+  pose.push_back(poseAt(7.9, 0.5, 0.5));   // repeated stamp: the first one is kept
   const auto r = makeRunReport(scenarioOf({kStraight}), rec).robots.at(0);
   ASSERT_EQ(r.samples.size(), 6u);
   for (size_t i = 0; i < 6; ++i) {
@@ -257,7 +257,8 @@ TEST(RunReport, LoopRobotAcrossTheLapBoundary) {
   TimedPlan plan = planOf(robot, 0, 0.0, 2 * length - 0.3, 0.1, std::vector<double>(10, 0.1));
   for (int n = 0; n <= 60; ++n) {
     const Vector2d p = robot.path.position(2 * length - 0.3 + 0.01 * n);
-    rec.robots[3].pose.push_back(poseAt(0.1 * n, p.x(), p.y(), robot.path.heading(2 * length - 0.3 + 0.01 * n)));
+    rec.robots[3].pose.push_back(
+        poseAt(0.1 * n, p.x(), p.y(), robot.path.heading(2 * length - 0.3 + 0.01 * n)));
   }
   rec.robots[3].plans = {plan};
   const auto r = makeRunReport(scenarioOf({robot}), rec).robots.at(0);

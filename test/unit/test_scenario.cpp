@@ -56,8 +56,8 @@ TEST(Scenario, ShippedScenariosLoad) {
   ASSERT_EQ(two.robots.size(), 2u);
   // Both straight diagonals of length 2 sqrt(2), crossing at (1.5, 1.5).
   EXPECT_NEAR(two.robot(1).path.length(), 2.0 * std::sqrt(2.0), 1e-9);
-  EXPECT_NEAR((two.robot(2).path.position(std::sqrt(2.0)) - Eigen::Vector2d(1.5, 1.5)).norm(),
-              0.0, 1e-9);
+  EXPECT_NEAR((two.robot(2).path.position(std::sqrt(2.0)) - Eigen::Vector2d(1.5, 1.5)).norm(), 0.0,
+              1e-9);
 }
 
 TEST(Scenario, RandomOrderAndLoop) {

@@ -84,7 +84,8 @@ TEST(SplinePath, UnitSpeedEverywhere) {
   double heading = 0.0;
   for (int i = 0; i < 10; ++i) {
     heading += turn(rng);
-    random_pts.push_back(random_pts.back() + step(rng) * Vector2d(std::cos(heading), std::sin(heading)));
+    random_pts.push_back(random_pts.back() +
+                         step(rng) * Vector2d(std::cos(heading), std::sin(heading)));
   }
   const std::vector<SplinePath> paths = {
       SplinePath(random_pts, false), SplinePath(figureEight(24), true),
@@ -159,8 +160,14 @@ TEST(SplinePath, RejectsBadWaypoints) {
                std::invalid_argument);
   // Waypoints whose spline nearly cusps (|kappa| about 346 1/m near the last point).
   try {
-    SplinePath({{0.734, 3.186}, {2.387, 3.119}, {0.400, 1.783}, {1.335, 1.837}, {2.604, 0.571},
-                {2.888, 0.226}, {0.003, 3.754}, {2.470, 3.969}},
+    SplinePath({{0.734, 3.186},
+                {2.387, 3.119},
+                {0.400, 1.783},
+                {1.335, 1.837},
+                {2.604, 0.571},
+                {2.888, 0.226},
+                {0.003, 3.754},
+                {2.470, 3.969}},
                false);
     FAIL() << "hairpin accepted";
   } catch (const std::invalid_argument& e) {

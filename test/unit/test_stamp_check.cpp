@@ -26,10 +26,10 @@ StampCheckSettings settings() {
 TEST(StampCheck, ClassifiesByAgeOnArrival) {
   StampCheck check(settings());
   EXPECT_EQ(check.check(10.0, 10.0), StampVerdict::kOk);
-  EXPECT_EQ(check.check(10.05, 10.0), StampVerdict::kOk);     // 50 ms ahead: tolerated
-  EXPECT_EQ(check.check(10.5, 10.25), StampVerdict::kFuture); // 0.25 s ahead
-  EXPECT_EQ(check.check(10.25, 10.5), StampVerdict::kLate);   // 0.25 s old
-  EXPECT_EQ(check.check(10.0, 10.125), StampVerdict::kOk);    // 0.125 s old: in budget
+  EXPECT_EQ(check.check(10.05, 10.0), StampVerdict::kOk);      // 50 ms ahead: tolerated
+  EXPECT_EQ(check.check(10.5, 10.25), StampVerdict::kFuture);  // 0.25 s ahead
+  EXPECT_EQ(check.check(10.25, 10.5), StampVerdict::kLate);    // 0.25 s old
+  EXPECT_EQ(check.check(10.0, 10.125), StampVerdict::kOk);     // 0.125 s old: in budget
   EXPECT_EQ(check.check(8.0, 10.0), StampVerdict::kLate);
 }
 
@@ -94,9 +94,9 @@ TEST(StampCheck, LateStampWarnsWithItsAgeAndTheBudget) {
 // Both kinds within the hold: one WARN naming both, the latest of each kind.
 TEST(StampCheck, BothKindsAreNamed) {
   StampCheck check(settings());
-  check.check(13.0, 10.0);  // 3 s ahead
-  check.check(11.0, 10.0);  // 1 s ahead, the latest future one
-  check.check(10.0, 10.75); // 0.75 s old
+  check.check(13.0, 10.0);   // 3 s ahead
+  check.check(11.0, 10.0);   // 1 s ahead, the latest future one
+  check.check(10.0, 10.75);  // 0.75 s old
   const auto r = check.report(11.0);
   EXPECT_EQ(r.level, Level::kWarn);
   EXPECT_EQ(r.message,

@@ -112,8 +112,8 @@ TEST(TrajectoryFollower, ConvergesOnCurvedPathWithSpeedBiasAndOffset) {
 
   auto run = [&](const FollowerSettings& settings, double* max_error_after_3s,
                  double* initial_error) {
-    mvpc::sim::FleetSimulator sim(1000.0, mvpc::sim::DriveSettings(),
-                                  mvpc::sim::NoiseSettings(), 1);
+    mvpc::sim::FleetSimulator sim(1000.0, mvpc::sim::DriveSettings(), mvpc::sim::NoiseSettings(),
+                                  1);
     sim.addRobot(kId, poseOnPath(path, 0.0, 0.05), 1.05);
     TrajectoryFollower follower(robot, settings);
     addPlan(&follower, plan, 0.0);
@@ -125,10 +125,9 @@ TEST(TrajectoryFollower, ConvergesOnCurvedPathWithSpeedBiasAndOffset) {
       const PlanarPose truth = sim.pose(kId);
       follower.setPose(truth, t);
       const FollowerOutput out = follower.update(t);
-      EXPECT_EQ(out.status, t <= plan.horizon() ? FollowerStatus::kTracking
-                                                : FollowerStatus::kPlanStale);
-      const double error =
-          std::hypot(out.reference.x - truth.x, out.reference.y - truth.y);
+      EXPECT_EQ(out.status,
+                t <= plan.horizon() ? FollowerStatus::kTracking : FollowerStatus::kPlanStale);
+      const double error = std::hypot(out.reference.x - truth.x, out.reference.y - truth.y);
       if (k == 0) *initial_error = error;
       if (t >= 3.0) *max_error_after_3s = std::max(*max_error_after_3s, error);
       sim.setCommand(kId, out.v, out.w);
@@ -359,8 +358,8 @@ TEST(TrajectoryFollower, RejectsNonFinitePose) {
   addPlan(&follower, makePlan(robot.path, 0.0, 0.1, {0.1, 0.1, 0.1}), 0.0);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
-  for (const PlanarPose& bad : {PlanarPose{nan, 0.0, 0.0}, PlanarPose{0.1, inf, 0.0},
-                                PlanarPose{0.1, 0.0, nan}}) {
+  for (const PlanarPose& bad :
+       {PlanarPose{nan, 0.0, 0.0}, PlanarPose{0.1, inf, 0.0}, PlanarPose{0.1, 0.0, nan}}) {
     follower.setPose(bad, 1.0);
     const FollowerOutput out = follower.update(1.0);
     expectStopped(out, FollowerStatus::kPoseInvalid);
@@ -412,8 +411,7 @@ TEST(TrajectoryFollower, EmergencyStopHoldsZeroUntilReleased) {
 TEST(TrajectoryFollower, StopsAtGoal) {
   const Robot robot = straightRobot(2.0);
   TrajectoryFollower follower(robot, FollowerSettings());
-  addPlan(&follower, mvpc::planner::restingPlan(robot.path, kId, 30, 1.0, 5, 2.0, 0.0, -0.1),
-          30.0);
+  addPlan(&follower, mvpc::planner::restingPlan(robot.path, kId, 30, 1.0, 5, 2.0, 0.0, -0.1), 30.0);
   follower.setPose({2.01, 0.005, 0.0}, 31.0);
   expectStopped(follower.update(31.0), FollowerStatus::kAtGoal);
   follower.setPose({1.95, 0.0, 0.0}, 31.1);

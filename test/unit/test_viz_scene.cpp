@@ -94,9 +94,9 @@ TEST(CommLinks, ExactlyEtaDApartIsOutOfRange) {
 TEST(CountedAt, TheStepInstantTheRobotIsDrivingTowards) {
   planner::RobotPlan plan = planOf(1, {{3}, {2}, {}});
   plan.dt = 0.5;
-  EXPECT_EQ(viz::countedAt(plan, 0.0), std::vector<int>{3});   // heading for stamp + 0.5
+  EXPECT_EQ(viz::countedAt(plan, 0.0), std::vector<int>{3});  // heading for stamp + 0.5
   EXPECT_EQ(viz::countedAt(plan, 0.49), std::vector<int>{3});
-  EXPECT_EQ(viz::countedAt(plan, 0.5), std::vector<int>{2});   // heading for stamp + 1.0
+  EXPECT_EQ(viz::countedAt(plan, 0.5), std::vector<int>{2});  // heading for stamp + 1.0
   EXPECT_TRUE(viz::countedAt(plan, 1.2).empty());
   plan.links = {{3}, {2}, {4}};
   EXPECT_EQ(viz::countedAt(plan, 10.0), std::vector<int>{4});  // past the horizon: the last
@@ -112,9 +112,9 @@ TEST(SceneBuilder, DrawsEveryFreshRobotAndOnlyPlansInForce) {
   ASSERT_TRUE(builder.addPlan(planOf(1, {{3}, {3}, {3}}), 9.5, &error)) << error;
   ASSERT_TRUE(builder.addPlan(planOf(2, {{1}, {1}, {1}}), 10.5, &error)) << error;  // not yet
   const viz::Scene scene = builder.build(10.2);
-  const std::map<std::string, int> expected = {
-      {"paths", 3}, {"arena", 1}, {"plans", 1}, {"bodies", 3},
-      {"safety_discs", 3}, {"labels", 3}, {"links", 2}};
+  const std::map<std::string, int> expected = {{"paths", 3},  {"arena", 1},        {"plans", 1},
+                                               {"bodies", 3}, {"safety_discs", 3}, {"labels", 3},
+                                               {"links", 2}};
   EXPECT_EQ(countByNamespace(scene), expected);
   EXPECT_TRUE(scene.not_drawn.empty());
   ASSERT_EQ(scene.links.size(), 2u);
@@ -220,7 +220,8 @@ TEST(SceneBuilder, ReferenceTagsAndTheCameraFrustum) {
   k.camera_matrix << 300, 0, 300, 0, 300, 200, 0, 0, 1;
   localisation::CameraExtrinsics x;
   x.camera_name = "top";
-  x.arena_from_optical = Eigen::Translation3d(2, 2, 3) * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX());
+  x.arena_from_optical =
+      Eigen::Translation3d(2, 2, 3) * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX());
   viz::Fixtures fixtures;
   fixtures.cameras.emplace_back(k, x);
   scenario::TagMount tag;
@@ -246,7 +247,7 @@ TEST(SceneBuilder, ReferenceTagsAndTheCameraFrustum) {
   ASSERT_EQ(cameras.size(), 1u);
   // 4 rays and 4 sides of 16 segments, two points each.
   ASSERT_EQ(cameras[0].points.size(), 2u * (4 + 4 * 16));
-  EXPECT_NEAR(cameras[0].points[0].z(), 3.0, 1e-9);  // the first ray from the lens...
+  EXPECT_NEAR(cameras[0].points[0].z(), 3.0, 1e-9);   // the first ray from the lens...
   EXPECT_NEAR(cameras[0].points[1].x(), -1.0, 1e-6);  // ...to pixel (0, 0) on the floor
   EXPECT_NEAR(cameras[0].points[1].y(), 4.0, 1e-6);
   // The first side's last segment ends at pixel (600, 0): (2 + 3, 2 + 2).

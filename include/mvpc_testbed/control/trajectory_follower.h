@@ -25,14 +25,14 @@ namespace mvpc::control {
 // Gains in the units stated; the cross-track and heading terms act per metre travelled
 // (they are multiplied by the commanded speed, see TrajectoryFollower::update).
 struct FollowerGains {
-  double along_kp = 2.0;            // 1/s: m of along-track error -> m/s
-  double along_ki = 1.0;            // 1/s^2 (with kp 2: critically damped, 1 rad/s)
-  double along_kd = 0.0;            // dimensionless (off: the speed loop is first order)
-  double along_integral_max = 0.05; // m/s, largest speed the integral term may add
-  double cross_kp = 100.0;          // 1/m^2: m of cross-track error -> rad per m travelled
-  double cross_ki = 0.0;            // 1/m^3 (per m of error and m travelled)
-  double cross_integral_max = 0.5;  // 1/m, largest curvature the integral term may add
-  double heading_kp = 20.0;         // 1/m: rad of heading error -> rad per m travelled
+  double along_kp = 2.0;             // 1/s: m of along-track error -> m/s
+  double along_ki = 1.0;             // 1/s^2 (with kp 2: critically damped, 1 rad/s)
+  double along_kd = 0.0;             // dimensionless (off: the speed loop is first order)
+  double along_integral_max = 0.05;  // m/s, largest speed the integral term may add
+  double cross_kp = 100.0;           // 1/m^2: m of cross-track error -> rad per m travelled
+  double cross_ki = 0.0;             // 1/m^3 (per m of error and m travelled)
+  double cross_integral_max = 0.5;   // 1/m, largest curvature the integral term may add
+  double heading_kp = 20.0;          // 1/m: rad of heading error -> rad per m travelled
 };
 
 struct FollowerSettings {
@@ -41,21 +41,20 @@ struct FollowerSettings {
   FollowerGains gains;
   // Command limits; followerSettingsFor() derives them from the robot's scenario limits
   // times kLimitMargin, so feedback has headroom above what the plan itself uses.
-  double v_max = 0.24;            // m/s (>= 0; commands are never negative: plans never
-                                  // reverse, and a robot ahead of its reference waits)
-  double w_max = 1.2;             // rad/s
-  double goal_tolerance = 0.02;   // m, robot within this of its goal (reference there): stop
-  double projection_window = 0.3; // m, the measured pose is projected within this (plus
-                                  // v_max times the time since the last projection) of
-                                  // the last projection: a path crossing does not jump
+  double v_max = 0.24;             // m/s (>= 0; commands are never negative: plans never
+                                   // reverse, and a robot ahead of its reference waits)
+  double w_max = 1.2;              // rad/s
+  double goal_tolerance = 0.02;    // m, robot within this of its goal (reference there): stop
+  double projection_window = 0.3;  // m, the measured pose is projected within this (plus
+                                   // v_max times the time since the last projection) of
+                                   // the last projection: a path crossing does not jump
 };
 
 // Feedback headroom above the scenario's s_max and omega_max.
 constexpr double kLimitMargin = 1.2;
 
 // Defaults with v_max, w_max = margin x the robot's s_max, omega_max.
-FollowerSettings followerSettingsFor(const scenario::Limits& limits,
-                                     double margin = kLimitMargin);
+FollowerSettings followerSettingsFor(const scenario::Limits& limits, double margin = kLimitMargin);
 
 // Every numeric setting, named as in config/follower.yaml, with its bounds (v_max and w_max
 // from the robot's s_max and omega_max up: limits below the scenario's would make the plans
@@ -67,7 +66,7 @@ std::vector<scenario::SettingField<FollowerSettings>> followerSettingFields(
 // The one check of a follower's settings, for the node's loader and live tuning alike: every
 // field in bounds, and the cross-track loop stable. The first problem, or none.
 std::optional<scenario::SettingProblem> checkFollowerSettings(const FollowerSettings& settings,
-                                                             const scenario::Limits& limits);
+                                                              const scenario::Limits& limits);
 
 enum class FollowerStatus {
   kTracking,     // following the plan in force
@@ -84,15 +83,15 @@ const char* toString(FollowerStatus status);
 
 struct FollowerOutput {
   FollowerStatus status = FollowerStatus::kNoPlan;
-  double v = 0.0, w = 0.0;      // command, m/s and rad/s (exactly 0 unless kTracking)
-  bool has_reference = false;   // a plan is in force (also when stale: held at its end)
-  path::PlanarPose reference;   // desired pose at the tick time: ps(u_d), tangent heading
-  double reference_u = 0.0;     // m, desired arc length (unwrapped, as in the plan)
-  double reference_s = 0.0;     // m/s, desired speed
+  double v = 0.0, w = 0.0;     // command, m/s and rad/s (exactly 0 unless kTracking)
+  bool has_reference = false;  // a plan is in force (also when stale: held at its end)
+  path::PlanarPose reference;  // desired pose at the tick time: ps(u_d), tangent heading
+  double reference_u = 0.0;    // m, desired arc length (unwrapped, as in the plan)
+  double reference_s = 0.0;    // m/s, desired speed
   // Errors at the latest pose's instant (valid when status is kTracking or kAtGoal):
-  double along_error = 0.0;     // m, desired minus projected arc length
-  double cross_error = 0.0;     // m, signed distance from the path, left positive
-  double heading_error = 0.0;   // rad, heading minus path tangent at the projection
+  double along_error = 0.0;    // m, desired minus projected arc length
+  double cross_error = 0.0;    // m, signed distance from the path, left positive
+  double heading_error = 0.0;  // rad, heading minus path tangent at the projection
 };
 
 class TrajectoryFollower {
@@ -153,12 +152,12 @@ class TrajectoryFollower {
   double last_projection_ = 0.0;        // m, wrapped on a loop
   double last_projection_stamp_ = 0.0;  // s, the pose it came from
   bool has_previous_tick_ = false;
-  double previous_tick_ = 0.0;          // s
-  double along_integral_ = 0.0;         // m s
-  double cross_integral_ = 0.0;         // m^2 (cross-track error integrated over distance)
+  double previous_tick_ = 0.0;   // s
+  double along_integral_ = 0.0;  // m s
+  double cross_integral_ = 0.0;  // m^2 (cross-track error integrated over distance)
   bool has_previous_along_ = false;
   double previous_along_ = 0.0, previous_along_stamp_ = 0.0;
-  double along_rate_ = 0.0;             // m/s, d(along error)/dt between distinct poses
+  double along_rate_ = 0.0;  // m/s, d(along error)/dt between distinct poses
 };
 
 }  // namespace mvpc::control

@@ -19,19 +19,19 @@ struct ExecutedTrajectory {
 };
 
 struct AuditSettings {
-  int subsamples = 10;         // checked instants within each step (DESIGN: >= 10)
-  double tolerance = 1e-6;     // m, slack on d_safe and eta_d
+  int subsamples = 10;              // checked instants within each step (DESIGN: >= 10)
+  double tolerance = 1e-6;          // m, slack on d_safe and eta_d
   double arrival_tolerance = 1e-3;  // m from the goal (and m/s) counts as arrived
 };
 
 struct AuditResult {
   double min_pair_distance = 0.0;  // m, over every sub-sample
   int closest_a = -1, closest_b = -1;
-  double closest_time = 0.0;       // s
-  int safety_violations = 0;       // (pair, step) with any sub-sample closer than d_safe
-  int connectivity_violations = 0; // (robot, instant) with fewer than n_conn within eta_d
+  double closest_time = 0.0;           // s
+  int safety_violations = 0;           // (pair, step) with any sub-sample closer than d_safe
+  int connectivity_violations = 0;     // (robot, instant) with fewer than n_conn within eta_d
   std::map<int, double> arrival_time;  // s; robots that arrived
-  double completion_time = -1.0;   // s, last arrival; -1 if some robot never arrived
+  double completion_time = -1.0;       // s, last arrival; -1 if some robot never arrived
 };
 
 // trajectories: one per robot of the scenario, all of the same length.

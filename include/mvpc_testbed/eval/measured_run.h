@@ -30,7 +30,7 @@ class PositionTrack {
 struct MeasuredAudit {
   double min_pair_distance = 0.0;  // m, over every sample
   int closest_a = -1, closest_b = -1;
-  double closest_time = 0.0;       // s
+  double closest_time = 0.0;  // s
   // (robot, step instant) pairs with fewer than n_conn others within eta_d + tolerance.
   int connectivity_violations = 0;
   int step_instants = 0;
@@ -39,9 +39,8 @@ struct MeasuredAudit {
 // Pairwise distances every `sample_period` over [from, to]; connectivity at the step
 // instants epoch + k dt within [from, to]. Every robot of the scenario needs a track.
 MeasuredAudit auditTracks(const scenario::Scenario& scenario,
-                          const std::map<int, PositionTrack>& tracks, double epoch,
-                          double from, double to, double sample_period,
-                          double connectivity_tolerance);
+                          const std::map<int, PositionTrack>& tracks, double epoch, double from,
+                          double to, double sample_period, double connectivity_tolerance);
 
 // Root mean square of |reference(t) - actual.at(t)| over the reference samples in
 // [actual.front(), actual.back()]; -1 when none lies there.

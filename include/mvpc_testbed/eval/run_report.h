@@ -40,7 +40,7 @@ struct RobotRecording {
 };
 
 struct RunRecording {
-  double epoch = 0.0;  // s on the run's clock: t0 (/run_epoch)
+  double epoch = 0.0;                    // s on the run's clock: t0 (/run_epoch)
   std::map<int, RobotRecording> robots;  // by robot id
 };
 
@@ -51,11 +51,11 @@ struct ReportSettings {
   // s after the epoch: samples outside [from, to] are left out of every figure.
   double from = 0.0;
   double to = std::numeric_limits<double>::infinity();
-  double goal_tolerance = 0.05;     // m from the goal ...
-  double rest_speed = 0.01;         // ... at an actual speed below this (m/s) is arrival
-  double speed_window = 0.5;        // s: actual speed = displacement over this window, centred
-  double projection_window = 0.3;   // m: the smallest path window searched (as the planner)
-  double audit_period = 0.02;       // s between the audit's samples of pairwise distances
+  double goal_tolerance = 0.05;         // m from the goal ...
+  double rest_speed = 0.01;             // ... at an actual speed below this (m/s) is arrival
+  double speed_window = 0.5;            // s: actual speed = displacement over this window, centred
+  double projection_window = 0.3;       // m: the smallest path window searched (as the planner)
+  double audit_period = 0.02;           // s between the audit's samples of pairwise distances
   double connectivity_tolerance = 0.0;  // m beyond eta_d still counted as a link
 };
 
@@ -63,19 +63,19 @@ struct ReportSettings {
 // desired except along-track, which is desired progress minus actual progress (> 0:
 // the robot lags its plan).
 struct TrackingSample {
-  double t = 0.0;                 // s after the epoch
-  long step = 0;                  // RH step of the plan in force
-  path::PlanarPose desired;       // ps(u_d), heading of the path's tangent there
+  double t = 0.0;            // s after the epoch
+  long step = 0;             // RH step of the plan in force
+  path::PlanarPose desired;  // ps(u_d), heading of the path's tangent there
   path::PlanarPose actual;
-  double desired_u = 0.0;         // m along the path (unwrapped on a loop)
-  double actual_u = 0.0;          // m: projection of the actual position onto the path
-                                  // (within [0, U] on an open path; unwrapped on a loop)
-  double planned_speed = 0.0;     // m/s, the plan's speed at t
-  double actual_speed = 0.0;      // m/s, over speed_window around t
-  double error = 0.0;             // m, |actual - desired| in the plane
-  double along = 0.0;             // m, desired_u - actual_u
-  double cross = 0.0;             // m, signed distance from the path (> 0: left of it)
-  double heading = 0.0;           // rad, actual yaw - desired heading, wrapped to (-pi, pi]
+  double desired_u = 0.0;      // m along the path (unwrapped on a loop)
+  double actual_u = 0.0;       // m: projection of the actual position onto the path
+                               // (within [0, U] on an open path; unwrapped on a loop)
+  double planned_speed = 0.0;  // m/s, the plan's speed at t
+  double actual_speed = 0.0;   // m/s, over speed_window around t
+  double error = 0.0;          // m, |actual - desired| in the plane
+  double along = 0.0;          // m, desired_u - actual_u
+  double cross = 0.0;          // m, signed distance from the path (> 0: left of it)
+  double heading = 0.0;        // rad, actual yaw - desired heading, wrapped to (-pi, pi]
 };
 
 // RMS and maximum of one error; rms and max are -1 with no samples.
@@ -87,13 +87,13 @@ struct ErrorSummary {
 
 struct RobotReport {
   int robot_id = -1;
-  std::vector<TrackingSample> samples;  // one per actual pose in the window under a plan
-  ErrorSummary position, along, cross, heading;  // heading in rad
+  std::vector<TrackingSample> samples;            // one per actual pose in the window under a plan
+  ErrorSummary position, along, cross, heading;   // heading in rad
   std::map<long, ErrorSummary> position_by_step;  // split by the RH step in force
-  double arrival = -1.0;  // s after the epoch; -1: not seen at rest at its goal (or a loop)
-  int plans = 0;          // plans recorded (all, not only those in the window)
-  int fallbacks = 0;      // of them, the previous plan shifted (4.18)
-  int late_plans = 0;     // of them, received after their stamp
+  double arrival = -1.0;      // s after the epoch; -1: not seen at rest at its goal (or a loop)
+  int plans = 0;              // plans recorded (all, not only those in the window)
+  int fallbacks = 0;          // of them, the previous plan shifted (4.18)
+  int late_plans = 0;         // of them, received after their stamp
   double max_lateness = 0.0;  // s, the latest of those
   // Pose against interpolated ground truth, at the pose times in the window; samples = 0
   // when either is missing.
@@ -107,12 +107,12 @@ struct PairDistances {
 };
 
 struct RunAudit {
-  bool audited = false;      // false: fewer than two robots with overlapping actual tracks
+  bool audited = false;         // false: fewer than two robots with overlapping actual tracks
   double from = 0.0, to = 0.0;  // s after the epoch: where every audited track has samples
   std::vector<int> robot_ids;   // robots audited
-  MeasuredAudit measured;    // min pairwise distance (times after the epoch), and the
-                             // (robot, step instant) pairs short of n_conn within eta_d
-  double time_short = 0.0;   // s during which some robot had fewer than n_conn within eta_d
+  MeasuredAudit measured;       // min pairwise distance (times after the epoch), and the
+                                // (robot, step instant) pairs short of n_conn within eta_d
+  double time_short = 0.0;      // s during which some robot had fewer than n_conn within eta_d
   std::map<int, double> time_short_by_robot;  // s
   // Largest excess over eta_d of a robot's n_conn-th nearest neighbour (< 0: never short).
   double worst_link_gap = 0.0;

@@ -25,10 +25,10 @@ struct TagReprojection {
 
 struct ArenaCalibration {
   bool accepted = false;
-  std::string reason;            // why it was refused; empty when accepted
-  CameraExtrinsics extrinsics;   // camera_name from the intrinsics; RMS over all corners
+  std::string reason;                 // why it was refused; empty when accepted
+  CameraExtrinsics extrinsics;        // camera_name from the intrinsics; RMS over all corners
   std::vector<TagReprojection> tags;  // reference tags used, by id (empty if none solved)
-  std::vector<int> unknown_ids;  // detected ids that are not reference tags (ignored)
+  std::vector<int> unknown_ids;       // detected ids that are not reference tags (ignored)
 };
 
 // `images` holds each image's detections (corners in OpenCV pixels, as TagDetector gives
@@ -36,9 +36,9 @@ struct ArenaCalibration {
 // are seen, a reference id is detected twice in one image, or a tag's reprojection RMS
 // exceeds max_rms_px. Throws std::invalid_argument when settings are out of range
 // (min_tags < 2, max_rms_px <= 0).
-ArenaCalibration calibrateArena(const std::vector<std::vector<TagDetection>>& images,
-                                const ArenaTags& reference, const CameraIntrinsics& intrinsics,
-                                const ArenaCalibrationSettings& settings =
-                                    ArenaCalibrationSettings());
+ArenaCalibration calibrateArena(
+    const std::vector<std::vector<TagDetection>>& images, const ArenaTags& reference,
+    const CameraIntrinsics& intrinsics,
+    const ArenaCalibrationSettings& settings = ArenaCalibrationSettings());
 
 }  // namespace mvpc::localisation

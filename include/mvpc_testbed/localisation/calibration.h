@@ -19,7 +19,7 @@ namespace mvpc::localisation {
 // Pixel convention: OpenCV / ROS, pixel centres at integer coordinates.
 struct CameraIntrinsics {
   std::string camera_name;
-  int width = 0, height = 0;  // px
+  int width = 0, height = 0;                                    // px
   Eigen::Matrix3d camera_matrix = Eigen::Matrix3d::Identity();  // K
   std::vector<double> distortion;  // plumb_bob: k1 k2 p1 p2 k3 (all zero: none)
 };

@@ -51,8 +51,7 @@ std::array<Eigen::Vector3d, 4> tagCorners(const scenario::TagMount& mount,
 // (Procrustes) of tagCornersInTagFrame(mount.size) to those points gives the tag's pose;
 // base_link is that pose composed with the inverse of the mount (x, y, yaw). Headings in
 // [-pi, pi]. nullopt when a corner's ray misses the plane.
-std::optional<FloorPose> robotPoseFromTag(const CameraModel& camera,
-                                          const TagDetection& detection,
+std::optional<FloorPose> robotPoseFromTag(const CameraModel& camera, const TagDetection& detection,
                                           const scenario::TagMount& mount);
 
 }  // namespace mvpc::localisation

@@ -33,12 +33,12 @@ struct TrackingSettings {
 };
 
 struct FrameStats {
-  bool full_scan = false;      // the full frame was scanned (interval, miss, or first frame)
-  int windows = 0;             // window detections run
-  int tags_seen = 0;           // known tags observed in this frame
-  std::vector<int> lost;       // tag ids tracked before this frame and not seen in it
-  std::vector<int> unknown;    // tag ids seen in a full scan that belong to no robot
-  double seconds = 0.0;        // wall-clock time of processFrame
+  bool full_scan = false;    // the full frame was scanned (interval, miss, or first frame)
+  int windows = 0;           // window detections run
+  int tags_seen = 0;         // known tags observed in this frame
+  std::vector<int> lost;     // tag ids tracked before this frame and not seen in it
+  std::vector<int> unknown;  // tag ids seen in a full scan that belong to no robot
+  double seconds = 0.0;      // wall-clock time of processFrame
 };
 
 struct LocalisedFrame {

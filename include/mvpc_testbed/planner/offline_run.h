@@ -15,24 +15,23 @@ struct OfflineStep {  // one robot at one step instant
   int robot = -1;
   double u = 0.0, s = 0.0;
   Eigen::Vector2d position = Eigen::Vector2d::Zero();
-  bool fallback = false;   // the plan executed from this instant was a fallback
-  SolveStats stats;        // of that plan's solve
+  bool fallback = false;  // the plan executed from this instant was a fallback
+  SolveStats stats;       // of that plan's solve
 };
 
 struct OfflineRun {
-  std::vector<OfflineStep> rows;       // step-major, robots in scenario order
+  std::vector<OfflineStep> rows;  // step-major, robots in scenario order
   std::vector<RoundReport> rounds;
   // Executed (u, s) at every instant, per robot in scenario order.
   std::vector<int> robot_ids;
   std::vector<std::vector<double>> u, s;
-  bool finished = false;               // every robot reached its goal
+  bool finished = false;  // every robot reached its goal
   long steps = 0;
 };
 
 // `on_round` (optional) sees each round as it completes: a progress line for long runs.
-OfflineRun runOffline(const scenario::Scenario& scenario, const PlannerOptions& options,
-                      long max_steps,
-                      const std::function<void(const RoundReport&, const SequentialPlanner&)>&
-                          on_round = nullptr);
+OfflineRun runOffline(
+    const scenario::Scenario& scenario, const PlannerOptions& options, long max_steps,
+    const std::function<void(const RoundReport&, const SequentialPlanner&)>& on_round = nullptr);
 
 }  // namespace mvpc::planner

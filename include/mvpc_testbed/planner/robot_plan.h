@@ -14,30 +14,30 @@ namespace mvpc::planner {
 
 // How a plan came about (reported per solve).
 enum class SolvePath {
-  kAtGoal,         // arrived: holds its goal, nothing solved
-  kFixedLinks,     // fast path: connectivity choices fixed, one NLP
-  kNearestLinks,   // second try: choices re-fixed to nearest neighbours, one NLP
-  kBranchAndBound, // NLP-based branch-and-bound over the choices
-  kFallback,       // previous plan shifted by one step, at rest at its end (4.18)
-  kFrozen,         // its pose is stale: held where last seen, an obstacle to the others
+  kAtGoal,          // arrived: holds its goal, nothing solved
+  kFixedLinks,      // fast path: connectivity choices fixed, one NLP
+  kNearestLinks,    // second try: choices re-fixed to nearest neighbours, one NLP
+  kBranchAndBound,  // NLP-based branch-and-bound over the choices
+  kFallback,        // previous plan shifted by one step, at rest at its end (4.18)
+  kFrozen,          // its pose is stale: held where last seen, an obstacle to the others
 };
 const char* toString(SolvePath path);
 
 struct SolveStats {
   SolvePath path = SolvePath::kFallback;
-  int nlp_solves = 0;       // Ipopt calls (B&B nodes count one each)
-  int bb_nodes = 0;         // branch-and-bound nodes explored
-  int ipopt_iterations = 0; // summed over every call
-  double wall_ms = 0.0;     // whole robot solve
-  std::string failure;      // why the last NLP failed, when it did
+  int nlp_solves = 0;        // Ipopt calls (B&B nodes count one each)
+  int bb_nodes = 0;          // branch-and-bound nodes explored
+  int ipopt_iterations = 0;  // summed over every call
+  double wall_ms = 0.0;      // whole robot solve
+  std::string failure;       // why the last NLP failed, when it did
 };
 
 struct RobotPlan {
   int robot_id = -1;
-  long step = 0;          // RH step t: the plan takes effect at instant t
-  double dt = 1.0;        // s
-  double start_u = 0.0;   // m, arc length at the instant the plan takes effect
-  double start_s = 0.0;   // m/s, speed then
+  long step = 0;         // RH step t: the plan takes effect at instant t
+  double dt = 1.0;       // s
+  double start_u = 0.0;  // m, arc length at the instant the plan takes effect
+  double start_s = 0.0;  // m/s, speed then
   // k = 1..H (index k-1): speeds, arc lengths and points at the step instants.
   std::vector<double> speeds;
   std::vector<double> arc_lengths;
@@ -67,7 +67,7 @@ RobotPlan shifted(const path::SplinePath& path, const RobotPlan& plan);
 
 // A plan that holds (u, s = 0) for H steps: robots at their goal, and the first plan.
 // A robot starting with speed s0 > 0 brakes at a_min instead.
-RobotPlan restingPlan(const path::SplinePath& path, int robot_id, long step, double dt,
-                      int horizon, double u, double s, double a_min);
+RobotPlan restingPlan(const path::SplinePath& path, int robot_id, long step, double dt, int horizon,
+                      double u, double s, double a_min);
 
 }  // namespace mvpc::planner

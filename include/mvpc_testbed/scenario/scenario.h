@@ -27,21 +27,21 @@ struct Limits {
 
 // The robot's AprilTag and where it sits on the robot.
 struct TagMount {
-  int id = -1;          // AprilTag id (tag36h11 by default)
-  double size = 0.12;   // m, edge of the black square
-  double height = 0.15; // m, tag plane above the floor
-  double x = 0.0;       // m, tag centre in base_link
-  double y = 0.0;       // m
-  double yaw = 0.0;     // rad, tag x axis relative to base_link x
+  int id = -1;           // AprilTag id (tag36h11 by default)
+  double size = 0.12;    // m, edge of the black square
+  double height = 0.15;  // m, tag plane above the floor
+  double x = 0.0;        // m, tag centre in base_link
+  double y = 0.0;        // m
+  double yaw = 0.0;      // rad, tag x axis relative to base_link x
 };
 
 struct Robot {
-  int id = -1;                          // the one identity: robot_<id> everywhere
+  int id = -1;  // the one identity: robot_<id> everywhere
   TagMount tag;
   std::vector<Eigen::Vector2d> waypoints;
-  double start_speed = 0.0;             // m/s along the path at t0
-  bool loop = false;                    // closed path driven round and round
-  Limits limits;                        // the scenario's limits, with per-robot overrides
+  double start_speed = 0.0;  // m/s along the path at t0
+  bool loop = false;         // closed path driven round and round
+  Limits limits;             // the scenario's limits, with per-robot overrides
   path::SplinePath path;
 
   Eigen::Vector2d start() const { return path.position(0.0); }
@@ -50,18 +50,18 @@ struct Robot {
 };
 
 struct DecisionOrder {
-  bool random = false;   // true: a fresh random order each RH step, from `seed`
+  bool random = false;  // true: a fresh random order each RH step, from `seed`
   unsigned seed = 0;
   std::vector<int> ids;  // given order (robot ids); empty when random
 };
 
 struct PlannerSettings {
-  double dt = 1.0;        // s, RH step
-  int horizon = 10;       // H, steps
-  double d_safe = 0.3;    // m, minimum distance between any two robots
-  double eta_d = 0.0;     // m, communication range (given, or derived from `radio`)
+  double dt = 1.0;      // s, RH step
+  int horizon = 10;     // H, steps
+  double d_safe = 0.3;  // m, minimum distance between any two robots
+  double eta_d = 0.0;   // m, communication range (given, or derived from `radio`)
   std::optional<comm::RadioParameters> radio;  // set when eta_d was derived
-  int n_conn = 1;         // neighbours within eta_d each robot must keep
+  int n_conn = 1;                              // neighbours within eta_d each robot must keep
   DecisionOrder order;
 };
 
@@ -72,10 +72,10 @@ struct Arena {
 
 struct Scenario {
   std::string name;
-  std::string source;       // file path (or a label) it was read from
-  std::string text;         // the file's text, so a recording can describe its own run
+  std::string source;  // file path (or a label) it was read from
+  std::string text;    // the file's text, so a recording can describe its own run
   Arena arena;
-  Limits limits;            // scenario-wide defaults
+  Limits limits;  // scenario-wide defaults
   PlannerSettings planner;
   std::vector<Robot> robots;
   std::vector<std::string> warnings;  // non-fatal findings (e.g. turn-rate-limited stretches)

@@ -10,16 +10,16 @@
 namespace mvpc::scenario {
 
 struct GeneratorSettings {
-  int robots = 5;             // N, 1..100
-  unsigned seed = 1;          // bends of the paths
-  double spacing = 0.75;      // m, between neighbouring starts (and goals)
-  double d_safe = 0.4;        // m
-  double eta_d = 2.0;         // m; >= 2 spacing: each robot starts with two neighbours
-  int n_conn = 2;             // clipped to N - 1
-  int horizon = 10;           // H
-  double dt = 1.0;            // s
-  double s_max = 0.15;        // m/s
-  bool loop = false;          // closed paths: up to the goal row and back, wider lanes
+  int robots = 5;         // N, 1..100
+  unsigned seed = 1;      // bends of the paths
+  double spacing = 0.75;  // m, between neighbouring starts (and goals)
+  double d_safe = 0.4;    // m
+  double eta_d = 2.0;     // m; >= 2 spacing: each robot starts with two neighbours
+  int n_conn = 2;         // clipped to N - 1
+  int horizon = 10;       // H
+  double dt = 1.0;        // s
+  double s_max = 0.15;    // m/s
+  bool loop = false;      // closed paths: up to the goal row and back, wider lanes
 };
 
 // YAML text of the scenario (loadable by parseScenario). Throws std::invalid_argument on

@@ -28,7 +28,7 @@ struct SettingProblem {
 
 template <typename Settings>
 struct SettingField {
-  std::string name;  // as in the node's YAML file (a/b or a.b); the .cfg uses a_b
+  std::string name;             // as in the node's YAML file (a/b or a.b); the .cfg uses a_b
   double min = 0.0, max = 0.0;  // inclusive
   std::function<double(const Settings&)> get;
   std::function<void(Settings&, double)> set;
@@ -51,8 +51,8 @@ std::optional<SettingProblem> checkBounds(const std::vector<SettingField<Setting
   for (const SettingField<Settings>& f : fields) {
     const double v = f.get(s);
     if (!std::isfinite(v) || v < f.min || v > f.max)
-      return SettingProblem{f.name, v, "is outside [" + formatNumber(f.min) + ", " +
-                                           formatNumber(f.max) + "]"};
+      return SettingProblem{
+          f.name, v, "is outside [" + formatNumber(f.min) + ", " + formatNumber(f.max) + "]"};
   }
   return std::nullopt;
 }

@@ -37,8 +37,8 @@ class FleetSimulator {
 
   // Throws std::invalid_argument when integration_rate_hz < kMinIntegrationRate or a
   // setting is out of its range (programming errors: the node validates first).
-  FleetSimulator(double integration_rate_hz, const DriveSettings& drive,
-                 const NoiseSettings& noise, unsigned seed);
+  FleetSimulator(double integration_rate_hz, const DriveSettings& drive, const NoiseSettings& noise,
+                 unsigned seed);
 
   // A robot at rest at `initial`. speed_bias (> 0) multiplies the true wheel speeds
   // (1.03 = 3% fast, e.g. a wheel radius 3% larger than the controller assumes).

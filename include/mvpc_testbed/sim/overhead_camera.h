@@ -34,20 +34,20 @@ struct RenderSettings {
   std::string family = "tag36h11";  // AprilTag family of every tag drawn
   // Floor: a grey level times an illumination factor falling off linearly with the
   // distance from the brightest point (down to 0.2), plus a fixed value-noise texture.
-  double floor_level = 150.0;             // grey level (0..255) at the brightest point
-  double illumination_falloff = 0.08;     // fraction lost per metre from the brightest point
+  double floor_level = 150.0;                 // grey level (0..255) at the brightest point
+  double illumination_falloff = 0.08;         // fraction lost per metre from the brightest point
   Eigen::Vector2d brightest_point{1.5, 3.0};  // m, arena frame (off centre: a window)
-  double texture_amplitude = 10.0;        // grey levels, peak of the floor texture
-  double texture_cell = 0.02;             // m, grain of the floor texture
-  unsigned texture_seed = 1;              // the texture is the same for the same seed
-  double outside_level = 90.0;            // grey level of the floor outside the arena
+  double texture_amplitude = 10.0;            // grey levels, peak of the floor texture
+  double texture_cell = 0.02;                 // m, grain of the floor texture
+  unsigned texture_seed = 1;                  // the texture is the same for the same seed
+  double outside_level = 90.0;                // grey level of the floor outside the arena
   // Tags: printed grey levels (paper is not 255, ink not 0).
   double tag_black = 25.0;
   double tag_white = 235.0;
   // Robot bodies: a dark cylinder centred at base_link, drawn up to this height or the
   // tag's height, whichever is lower (the tag lies on top of the body: never covered).
-  double body_radius = 0.08;   // m (0: no body drawn)
-  double body_height = 0.12;   // m
+  double body_radius = 0.08;  // m (0: no body drawn)
+  double body_height = 0.12;  // m
   double body_side_level = 45.0;
   double body_top_level = 70.0;
   // Anti-aliasing: each tag is warped into a patch `supersampling` times finer than the
@@ -55,12 +55,12 @@ struct RenderSettings {
   // area-averaged down to image pixels (box filter = pixel coverage). Measured on 12 cm
   // tags at 168 px/m: detected corners vs truth 0.111 px RMS at 4, 8 and 16 alike (the
   // detector's own error), 0.117 px at 2.
-  int supersampling = 4;         // >= 1
-  int bitmap_px_per_cell = 16;   // >= 1
+  int supersampling = 4;        // >= 1
+  int bitmap_px_per_cell = 16;  // >= 1
   // Image formation after the geometry.
-  bool distort = true;        // apply the intrinsics' plumb_bob distortion (if non-zero)
-  double blur_sigma = 0.0;    // px, Gaussian optical blur (0: none)
-  double noise_sigma = 0.0;   // grey levels, Gaussian sensor noise, seeded per frame (0: none)
+  bool distort = true;       // apply the intrinsics' plumb_bob distortion (if non-zero)
+  double blur_sigma = 0.0;   // px, Gaussian optical blur (0: none)
+  double noise_sigma = 0.0;  // grey levels, Gaussian sensor noise, seeded per frame (0: none)
 };
 
 // A robot as the camera sees it: its true pose and where its tag sits on it.
@@ -80,15 +80,15 @@ struct TagTruth {
   int robot_id = -1;  // -1: a reference tag
   double size = 0.0;
   Eigen::Isometry3d arena_from_tag = Eigen::Isometry3d::Identity();
-  std::array<Eigen::Vector2d, 4> corners;  // px, OpenCV convention
+  std::array<Eigen::Vector2d, 4> corners;            // px, OpenCV convention
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // px, the tag centre's projection
 };
 
 class OverheadCameraRenderer {
  public:
   // Renders the static floor and the reference tags (fixed in the arena, mounted with the
-  // arena frame as their parent, as in localisation::ArenaTags). Throws std::invalid_argument naming the
-  // setting that is out of range (a programming error: the node validates first), an
+  // arena frame as their parent, as in localisation::ArenaTags). Throws std::invalid_argument
+  // naming the setting that is out of range (a programming error: the node validates first), an
   // unknown family, an id beyond the family, or a camera whose image size is not positive.
   OverheadCameraRenderer(const localisation::CameraIntrinsics& intrinsics,
                          const localisation::CameraExtrinsics& extrinsics,

@@ -22,15 +22,15 @@ namespace mvpc::viz {
 
 // The namespaces of the primitives: one per kind of thing drawn.
 namespace ns {
-inline constexpr const char* kPaths = "paths";                    // line strip per robot
-inline constexpr const char* kPlans = "plans";                    // sphere list per robot with a plan
-inline constexpr const char* kBodies = "bodies";                  // cylinder per fresh pose
-inline constexpr const char* kSafetyDiscs = "safety_discs";       // disc of radius d_safe / 2
-inline constexpr const char* kLabels = "labels";                  // robot id above the body
-inline constexpr const char* kLinks = "links";                    // line list per link
-inline constexpr const char* kArena = "arena";                    // outline
-inline constexpr const char* kReferenceTags = "reference_tags";   // flat square per tag
-inline constexpr const char* kCameras = "cameras";                // line list per camera
+inline constexpr const char* kPaths = "paths";               // line strip per robot
+inline constexpr const char* kPlans = "plans";               // sphere list per robot with a plan
+inline constexpr const char* kBodies = "bodies";             // cylinder per fresh pose
+inline constexpr const char* kSafetyDiscs = "safety_discs";  // disc of radius d_safe / 2
+inline constexpr const char* kLabels = "labels";             // robot id above the body
+inline constexpr const char* kLinks = "links";               // line list per link
+inline constexpr const char* kArena = "arena";               // outline
+inline constexpr const char* kReferenceTags = "reference_tags";  // flat square per tag
+inline constexpr const char* kCameras = "cameras";               // line list per camera
 }  // namespace ns
 
 struct Colour {
@@ -50,9 +50,9 @@ struct Primitive {
   // scene's time for everything else.
   double stamp = 0.0;
   Shape shape = Shape::kLineStrip;
-  std::vector<Eigen::Vector3d> points;                     // lines, sphere lists
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();      // cylinder, cube, text: centre
-  double yaw = 0.0;                                        // cube: about z
+  std::vector<Eigen::Vector3d> points;                 // lines, sphere lists
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // cylinder, cube, text: centre
+  double yaw = 0.0;                                    // cube: about z
   // Lines: x = width. Sphere list: diameter. Cylinder, cube: extents. Text: z = height.
   Eigen::Vector3d scale = Eigen::Vector3d::Ones();
   Colour colour;

@@ -8,8 +8,8 @@
 
 // LAPACK (Fortran; the trailing hidden arguments are the lengths of the character ones).
 extern "C" {
-void dsytrf_(const char* uplo, const int* n, double* a, const int* lda, int* ipiv,
-             double* work, const int* lwork, int* info, std::size_t uplo_len);
+void dsytrf_(const char* uplo, const int* n, double* a, const int* lda, int* ipiv, double* work,
+             const int* lwork, int* info, std::size_t uplo_len);
 void dsytrs_(const char* uplo, const int* n, const int* nrhs, const double* a, const int* lda,
              const int* ipiv, double* b, const int* ldb, int* info, std::size_t uplo_len);
 }
@@ -21,19 +21,19 @@ constexpr int kIgnoredEntries = 1;  // warning: entries with an index out of ran
 constexpr int kRankDeficient = 3;   // warning: singular, INFO(2) = rank
 constexpr int kBadN = -1;
 constexpr int kBadNz = -2;
-constexpr int kIwTooSmall = -3;     // INFO(2) = LIW needed
-constexpr int kATooSmall = -4;      // INFO(2) = LA needed
+constexpr int kIwTooSmall = -3;  // INFO(2) = LIW needed
+constexpr int kATooSmall = -4;   // INFO(2) = LA needed
 
 constexpr int kInfoSize = 20;
 
 // IW: a header, then five arrays of N (see the header file).
 enum IwHeader { kDimension, kFactorStart, kReducedDimension, kLeafCount, kIwHeaderSize };
 struct IwArrays {
-  int* pivots;      // dsytrf's, of the reduced matrix
-  int* position;    // row -> its index in the reduced matrix, -1 if eliminated as a leaf
-  int* neighbour;   // a leaf's one off-diagonal neighbour
-  int* kept;        // the reduced matrix's rows, ascending
-  int* leaves;      // the eliminated leaves, in order
+  int* pivots;     // dsytrf's, of the reduced matrix
+  int* position;   // row -> its index in the reduced matrix, -1 if eliminated as a leaf
+  int* neighbour;  // a leaf's one off-diagonal neighbour
+  int* kept;       // the reduced matrix's rows, ascending
+  int* leaves;     // the eliminated leaves, in order
 };
 IwArrays iwArrays(int* iw, int n) {
   int* const base = iw + kIwHeaderSize;
@@ -84,9 +84,9 @@ void ma27id_(int* icntl, double* cntl) {
   cntl[2] = 0.0;  // pivots of magnitude <= this count as zero (exact zeros only)
 }
 
-void ma27ad_(int* n, int* nz, const int* irn, const int* icn, int* /*iw*/, int* /*liw*/,
-             int* ikeep, int* /*iw1*/, int* nsteps, int* /*iflag*/, int* /*icntl*/,
-             double* /*cntl*/, int* info, double* ops) {
+void ma27ad_(int* n, int* nz, const int* irn, const int* icn, int* /*iw*/, int* /*liw*/, int* ikeep,
+             int* /*iw1*/, int* nsteps, int* /*iflag*/, int* /*icntl*/, double* /*cntl*/, int* info,
+             double* ops) {
   clearInfo(info);
   if (*n < 1 || !sizesFit(*n, std::max(*nz, 0))) {
     info[0] = kBadN;
@@ -119,9 +119,9 @@ void ma27ad_(int* n, int* nz, const int* irn, const int* icn, int* /*iw*/, int* 
   *ops = static_cast<double>(*n) * *n * *n / 3.0;
 }
 
-void ma27bd_(int* n, int* nz, const int* irn, const int* icn, double* a, int* la, int* iw,
-             int* liw, int* /*ikeep*/, int* /*nsteps*/, int* maxfrt, int* /*iw1*/,
-             int* /*icntl*/, double* cntl, int* info) {
+void ma27bd_(int* n, int* nz, const int* irn, const int* icn, double* a, int* la, int* iw, int* liw,
+             int* /*ikeep*/, int* /*nsteps*/, int* maxfrt, int* /*iw1*/, int* /*icntl*/,
+             double* cntl, int* info) {
   clearInfo(info);
   const int dim = *n;
   if (dim < 1 || !sizesFit(dim, std::max(*nz, 0))) {
@@ -270,9 +270,8 @@ void ma27bd_(int* n, int* nz, const int* irn, const int* icn, double* a, int* la
   info[14] = negative;    // NEIG
 }
 
-void ma27cd_(int* n, double* a, int* /*la*/, int* iw, int* /*liw*/, double* w,
-             int* /*maxfrt*/, double* rhs, int* /*iw1*/, int* /*nsteps*/, int* /*icntl*/,
-             double* /*cntl*/) {
+void ma27cd_(int* n, double* a, int* /*la*/, int* iw, int* /*liw*/, double* w, int* /*maxfrt*/,
+             double* rhs, int* /*iw1*/, int* /*nsteps*/, int* /*icntl*/, double* /*cntl*/) {
   const int dim = *n, reduced = iw[kReducedDimension], leaves = iw[kLeafCount], one = 1;
   const IwArrays iwa = iwArrays(iw, dim);
   const AArrays ar = aArrays(a, iw[kFactorStart], dim);
@@ -285,8 +284,7 @@ void ma27cd_(int* n, double* a, int* /*la*/, int* iw, int* /*liw*/, double* w,
   if (reduced > 0) {
     for (int i = 0; i < reduced; ++i) w[i] = rhs[iwa.kept[i]];
     int lapack_info = 0;
-    dsytrs_("L", &reduced, &one, ar.factor, &reduced, iwa.pivots, w, &reduced, &lapack_info,
-            1);
+    dsytrs_("L", &reduced, &one, ar.factor, &reduced, iwa.pivots, w, &reduced, &lapack_info, 1);
     for (int i = 0; i < reduced; ++i) rhs[iwa.kept[i]] = w[i];
   }
   // D z = y and L^T x = z for the leaves: x_k = y_k / d - (c / d) x_p.

@@ -34,14 +34,14 @@ MVPC_DENSE_KKT_API void ma27id_(int* icntl, double* cntl);
 
 // Analysis: checks the indices, returns the workspace sizes (INFO(5): A, INFO(6): IW),
 // IKEEP (3N, unused) and NSTEPS (1).
-MVPC_DENSE_KKT_API void ma27ad_(int* n, int* nz, const int* irn, const int* icn, int* iw,
-                                int* liw, int* ikeep, int* iw1, int* nsteps, int* iflag,
-                                int* icntl, double* cntl, int* info, double* ops);
+MVPC_DENSE_KKT_API void ma27ad_(int* n, int* nz, const int* irn, const int* icn, int* iw, int* liw,
+                                int* ikeep, int* iw1, int* nsteps, int* iflag, int* icntl,
+                                double* cntl, int* info, double* ops);
 
 // Factorisation of the entries A[0, NZ); MAXFRT = N (W of ma27cd_ holds the rest).
-MVPC_DENSE_KKT_API void ma27bd_(int* n, int* nz, const int* irn, const int* icn, double* a,
-                                int* la, int* iw, int* liw, int* ikeep, int* nsteps,
-                                int* maxfrt, int* iw1, int* icntl, double* cntl, int* info);
+MVPC_DENSE_KKT_API void ma27bd_(int* n, int* nz, const int* irn, const int* icn, double* a, int* la,
+                                int* iw, int* liw, int* ikeep, int* nsteps, int* maxfrt, int* iw1,
+                                int* icntl, double* cntl, int* info);
 
 // Solve with the factor from ma27bd_: RHS in, solution out.
 MVPC_DENSE_KKT_API void ma27cd_(int* n, double* a, int* la, int* iw, int* liw, double* w,
