@@ -27,6 +27,7 @@ limit_margin: 1.2     # v_max, w_max = limit_margin x the robot's s_max, omega_m
 # w_max: 1.5          # rad/s (>= the robot's omega_max)
 goal_tolerance: 0.02  # m, reference at rest at the path end and robot this close: stop
 projection_window: 0.3  # m, pose projected near the last projection (path crossings)
+max_path_offset: 0.5   # m, farther than this across the path the robot stops (put it back)
 
 # Diagnostics (README "Diagnostics"). Poses are checked on arrival against this node's
 # clock: older than latency_budget is WARN (the pose is still used: pose_timeout decides),

@@ -17,7 +17,7 @@ double wrapAngle(double a) { return std::remainder(a, 2.0 * M_PI); }
 // What update() itself relies on (the rest of checkFollowerSettings is tuning sense).
 [[maybe_unused]] bool usable(const FollowerSettings& s) {
   return s.pose_timeout > 0.0 && s.v_max >= 0.0 && s.w_max >= 0.0 && s.goal_tolerance >= 0.0 &&
-         s.projection_window > 0.0;
+         s.projection_window > 0.0 && s.max_path_offset > 0.0;
 }
 
 // The integral behind a term gain x integral when the gain changes from `before` to
@@ -44,6 +44,8 @@ const char* toString(FollowerStatus status) {
       return "pose stale";
     case FollowerStatus::kPoseInvalid:
       return "pose invalid (not finite)";
+    case FollowerStatus::kOffPath:
+      return "off its path (farther than max_path_offset)";
     case FollowerStatus::kAtGoal:
       return "at goal";
     case FollowerStatus::kEstop:
@@ -94,6 +96,8 @@ std::vector<scenario::SettingField<FollowerSettings>> followerSettingFields(
           "goal_tolerance", 0.0, 1.0, [](auto& s) -> auto& { return s.goal_tolerance; }),
       settingField<S>(
           "projection_window", 0.01, 10.0, [](auto& s) -> auto& { return s.projection_window; }),
+      settingField<S>(
+          "max_path_offset", 0.01, 10.0, [](auto& s) -> auto& { return s.max_path_offset; }),
   };
 }
 
@@ -195,6 +199,7 @@ TrajectoryFollower::Errors TrajectoryFollower::measureErrors(double u_desired) {
   const Eigen::Vector2d left(-tangent.y(), tangent.x());
   Errors e;
   e.cross = left.dot(p - at.position);
+  e.offset = (p - at.position).norm();
   e.heading = wrapAngle(pose_.yaw - std::atan2(tangent.y(), tangent.x()));
   e.along = u_desired - u_measured;
   // A loop's plan is unwrapped, the projection is not: the error is the short way round.
@@ -248,6 +253,7 @@ FollowerOutput TrajectoryFollower::update(double now) {
   out.along_error = e.along;
   out.cross_error = e.cross;
   out.heading_error = e.heading;
+  if (e.offset > settings_.max_path_offset) return stop(FollowerStatus::kOffPath, out);
 
   const path::SplinePath& path = robot_.path;
   if (!robot_.loop && s_d <= kReferenceAtRest && u_d >= path.length() - kReferenceAtRest &&

@@ -283,6 +283,9 @@ class FollowerNode {
       case FollowerStatus::kPoseInvalid:
         ROS_WARN_THROTTLE(kWarnPeriod, "follower robot %d: %s: stopped", robot_id_, why);
         break;
+      case FollowerStatus::kOffPath:
+        ROS_WARN_THROTTLE(kWarnPeriod, "follower robot %d: %s: stopped", robot_id_, why);
+        break;
       case FollowerStatus::kEstop:
         ROS_WARN_THROTTLE(kWarnPeriod, "follower robot %d: %s: stopped", robot_id_, why);
         break;

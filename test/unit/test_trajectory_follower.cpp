@@ -372,6 +372,26 @@ TEST(TrajectoryFollower, RejectsNonFinitePose) {
 // Found by fuzz/fuzz_pose_message: a plan of a tiny (but positive, so accepted) dt ticked
 // long after it took effect counted its steps in an int, which overflowed (undefined; in
 // practice a negative index into the plan). Past its horizon the plan holds its end.
+// A robot 0.6 m from its path (max_path_offset 0.5 m) is stopped, not steered back hard;
+// 0.4 m off it is still tracked. Put back on the path it tracks again. A pose hundreds of
+// metres away along the path's line (beyond the projection window) is as far from the
+// window's nearest point: stopped too.
+TEST(TrajectoryFollower, StopsFarFromItsPath) {
+  const Robot robot = straightRobot(3.0);
+  TrajectoryFollower follower(robot, FollowerSettings());
+  addPlan(&follower, makePlan(robot.path, 0.5, 0.1, {0.1, 0.1, 0.1}), 0.0);
+  follower.setPose(poseOnPath(robot.path, 0.6, 0.6), 1.0);
+  expectStopped(follower.update(1.0), FollowerStatus::kOffPath);
+  follower.setPose(poseOnPath(robot.path, 0.6, 0.4), 1.02);
+  FollowerOutput out = follower.update(1.02);
+  EXPECT_EQ(out.status, FollowerStatus::kTracking) << toString(out.status);
+  EXPECT_GT(out.v, 0.0);
+  follower.setPose(poseOnPath(robot.path, 0.6), 1.04);
+  EXPECT_EQ(follower.update(1.04).status, FollowerStatus::kTracking);
+  follower.setPose({300.0, 0.0, 0.0}, 1.06);
+  expectStopped(follower.update(1.06), FollowerStatus::kOffPath);
+}
+
 TEST(TrajectoryFollower, PlanTickedFarPastItsHorizonStops) {
   const Robot robot = straightRobot(3.0);
   TrajectoryFollower follower(robot, FollowerSettings());

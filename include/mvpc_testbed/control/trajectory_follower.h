@@ -48,6 +48,9 @@ struct FollowerSettings {
   double projection_window = 0.3;  // m, the measured pose is projected within this (plus
                                    // v_max times the time since the last projection) of
                                    // the last projection: a path crossing does not jump
+  double max_path_offset = 0.5;    // m, a robot farther than this from its projection onto
+                                   // the path stops: feedback that far out would sweep it
+                                   // through the arena; a person puts it back
 };
 
 // Feedback headroom above the scenario's s_max and omega_max.
@@ -76,6 +79,7 @@ enum class FollowerStatus {
   kNoPose,       // no pose received yet
   kPoseStale,    // the latest pose is older than pose_timeout
   kPoseInvalid,  // the latest pose was not finite (rejected)
+  kOffPath,      // the robot is farther than max_path_offset from its path
   kAtGoal,       // reference at rest at the path end and the robot within goal_tolerance
   kEstop,        // the emergency stop is engaged: held at zero until it is released
 };
@@ -126,6 +130,7 @@ class TrajectoryFollower {
  private:
   struct Errors {
     double along = 0.0, cross = 0.0, heading = 0.0;
+    double offset = 0.0;  // m, from the pose to its projection onto the path
   };
   // The plan in force at `now` (dropping older ones), or nullptr.
   const planner::RobotPlan* planInForce(double now);
