@@ -22,6 +22,7 @@
 
 #include "node_params.h"
 #include "run_monitor.h"
+#include "spin_until.h"
 
 using namespace mvpc;
 using diagnostic_msgs::DiagnosticStatus;
@@ -36,17 +37,6 @@ void onDiagnostics(const diagnostic_msgs::DiagnosticArrayConstPtr& m) {
   latest.clear();
   for (const DiagnosticStatus& s : m->status) latest[s.name] = s;
   ++messages;
-}
-
-template <typename Done>
-bool spinUntil(const Done& done, double wall_limit) {
-  const ros::WallTime start = ros::WallTime::now();
-  while (ros::ok() && !done()) {
-    ros::spinOnce();
-    ros::WallDuration(0.005).sleep();
-    if ((ros::WallTime::now() - start).toSec() > wall_limit) return false;
-  }
-  return ros::ok();
 }
 
 std::string describe(const std::map<std::string, DiagnosticStatus>& statuses) {
@@ -110,6 +100,15 @@ class Diagnostics : public testing::Test {
         40.0);
   }
 
+  // Every robot but robot_ (whose poses were tampered with): its follower's stamps OK.
+  static void expectOtherRobotsFollowersOk() {
+    for (int id : scenario_->robotIds()) {
+      if (id == robot_) continue;
+      EXPECT_TRUE(hasLevel(follower(id, "pose stamps"), DiagnosticStatus::OK, ""))
+          << "robot " << id << ": " << latest[follower(id, "pose stamps")].message;
+    }
+  }
+
   static ros::NodeHandle* nh_;
   static scenario::Scenario* scenario_;
   static ros::Subscriber* sub_;
@@ -168,10 +167,9 @@ TEST_F(Diagnostics, FutureStampedPoseWarnsInItsRobotsStatuses) {
   });
   ASSERT_TRUE(warned) << "robot " << robot_ << "'s statuses did not warn; the latest:\n"
                       << describe(latest);
+  expectOtherRobotsFollowersOk();
   for (int id : scenario_->robotIds()) {
     if (id == robot_) continue;
-    EXPECT_TRUE(hasLevel(follower(id, "pose stamps"), DiagnosticStatus::OK, ""))
-        << "robot " << id << ": " << latest[follower(id, "pose stamps")].message;
     EXPECT_EQ(latest[plannerPose(id)].message.find(future), std::string::npos)
         << "robot " << id << ": " << latest[plannerPose(id)].message;
   }
@@ -189,11 +187,7 @@ TEST_F(Diagnostics, StalePoseWarnsInItsRobotsStatuses) {
   });
   ASSERT_TRUE(warned) << "robot " << robot_ << "'s statuses did not warn; the latest:\n"
                       << describe(latest);
-  for (int id : scenario_->robotIds()) {
-    if (id == robot_) continue;
-    EXPECT_TRUE(hasLevel(follower(id, "pose stamps"), DiagnosticStatus::OK, ""))
-        << "robot " << id << ": " << latest[follower(id, "pose stamps")].message;
-  }
+  expectOtherRobotsFollowersOk();
   std::printf("stale stamps:\n  %s\n", latest[follower(robot_, "pose stamps")].message.c_str());
 }
 

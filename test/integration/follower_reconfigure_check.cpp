@@ -29,6 +29,7 @@
 #include <utility>
 #include <vector>
 
+#include "harness_main.h"
 #include "mvpc_testbed/RobotPlan.h"
 #include "mvpc_testbed/planner/robot_plan.h"
 #include "node_params.h"
@@ -255,16 +256,5 @@ TEST(FollowerReconfigure, ValueOutsideTheCfgRangeIsClampedToIt) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "follower_reconfigure_check");
-  ros::AsyncSpinner spinner(1);
-  spinner.start();
-  try {
-    Harness harness;
-    g_harness = &harness;
-    return RUN_ALL_TESTS();
-  } catch (const std::exception& e) {  // a missing or bad scenario_file / robot_id
-    ROS_FATAL("follower_reconfigure_check: %s", e.what());
-    return 1;
-  }
+  return runHarnessChecker(argc, argv, "follower_reconfigure_check", &g_harness);
 }

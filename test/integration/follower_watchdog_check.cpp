@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "harness_main.h"
 #include "mvpc_testbed/RobotPlan.h"
 #include "mvpc_testbed/control/trajectory_follower.h"
 #include "mvpc_testbed/eval/statistics.h"
@@ -232,16 +233,5 @@ TEST(FollowerWatchdog, ReportsPoseToCommandLatency) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "follower_watchdog_check");
-  ros::AsyncSpinner spinner(1);
-  spinner.start();
-  try {
-    Harness harness;
-    g_harness = &harness;
-    return RUN_ALL_TESTS();
-  } catch (const std::exception& e) {  // a missing or bad scenario_file / robot_id
-    ROS_FATAL("follower_watchdog_check: %s", e.what());
-    return 1;
-  }
+  return runHarnessChecker(argc, argv, "follower_watchdog_check", &g_harness);
 }

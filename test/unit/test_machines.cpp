@@ -55,16 +55,22 @@ Shell placements(const std::string& file, const std::string& args = "") {
   return run("/usr/bin/python3 " + kSource + "/test/unit/launch_machines.py " + file + " " + args);
 }
 
-}  // namespace
-
-TEST(Machines, EachRobotsNodesRunOnTheMachineItsFileNames) {
-  const Shell printed = printLaunch(kSource + "/test/data/machines/two_robot_pcs.yaml");
-  ASSERT_EQ(printed.status, 0) << printed.err;
+// The placements of the launch description spawn_robot_nodes prints for `machines`.
+Shell robotPlacements(const std::string& machines) {
+  const Shell printed = printLaunch(machines);
+  if (printed.status != 0) return printed;
   const fs::path launch =
       fs::temp_directory_path() / ("test_machines_" + std::to_string(getpid()) + ".launch");
   std::ofstream(launch) << printed.out;
   const Shell placed = placements(launch.string());
   fs::remove(launch);
+  return placed;
+}
+
+}  // namespace
+
+TEST(Machines, EachRobotsNodesRunOnTheMachineItsFileNames) {
+  const Shell placed = robotPlacements(kSource + "/test/data/machines/two_robot_pcs.yaml");
   ASSERT_EQ(placed.status, 0) << placed.err;
   // two_robot_pcs.yaml: robots 4 and 5 on robot_pc_b (192.0.2.22, ssh port 2222), the
   // others on the default robot_pc_a (192.0.2.21); follower and planner alike.
@@ -74,18 +80,13 @@ TEST(Machines, EachRobotsNodesRunOnTheMachineItsFileNames) {
       expected += "/robot_" + std::to_string(id) + "/" + node +
                   (id >= 4 ? " 192.0.2.22 2222\n" : " 192.0.2.21 22\n");
   EXPECT_EQ(placed.out, expected);
+  const Shell printed = printLaunch(kSource + "/test/data/machines/two_robot_pcs.yaml");
   EXPECT_NE(printed.out.find("env-loader=\"/opt/mvpc/install/env.sh\""), std::string::npos)
       << printed.out;
 }
 
 TEST(Machines, TheShippedFileKeepsEveryRobotOnThisPc) {
-  const Shell printed = printLaunch(kSource + "/config/machines.yaml");
-  ASSERT_EQ(printed.status, 0) << printed.err;
-  const fs::path launch =
-      fs::temp_directory_path() / ("test_machines_local_" + std::to_string(getpid()) + ".launch");
-  std::ofstream(launch) << printed.out;
-  const Shell placed = placements(launch.string());
-  fs::remove(launch);
+  const Shell placed = robotPlacements(kSource + "/config/machines.yaml");
   ASSERT_EQ(placed.status, 0) << placed.err;
   std::istringstream lines(placed.out);
   std::string line;
