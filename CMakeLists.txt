@@ -368,6 +368,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/integration/fault_blocked.test DEPENDENCIES fault_check)
   add_rostest(test/integration/fault_camera_dropped.test DEPENDENCIES fault_check)
   add_rostest(test/integration/fault_planner_killed.test DEPENDENCIES fault_check)
+  add_rostest(test/integration/fault_planner_killed_distributed.test DEPENDENCIES fault_check)
   add_rostest(test/integration/fault_links_degraded.test DEPENDENCIES fault_check link_relay_node)
 
   # rostest: the rviz markers against the simulator's truth and the plans.

@@ -5,7 +5,8 @@
 //   camera_dropped  camera ~camera's frames dropped (every robot it sees goes stale);
 //   planner_killed  the planner node ~planner_node killed with SIGKILL (roslaunch respawns
 //                   it): the plans expire; the fault lasts until its first new plans take
-//                   effect, not ~hold;
+//                   effect, not ~hold; ~planner_robot (distributed: the one robot that node
+//                   plans for; 0, the default: every robot, centralised);
 //   blocked         robot ~robot commanded but not moving (wheels slip);
 //   links_degraded  latency and loss on every plan and cmd_vel link (the link relays);
 //                   for these two nothing stops, and only the safety and the completion
@@ -78,6 +79,11 @@ TEST(Fault, AffectedRobotsStopAndTheRunCompletesOnceItClears) {
   const double clock_resolution = 0.005;  // s, sim_node's /clock period
   const double safety_tolerance = pnh.param("safety_tolerance", 0.05);
   const std::string planner_node = pnh.param<std::string>("planner_node", "/planner");
+  const int planner_robot = pnh.param("planner_robot", 0);
+  // The robots a killed planner leaves without plans.
+  const auto plannedByKilled = [planner_robot](int id) {
+    return planner_robot == 0 || id == planner_robot;
+  };
   ros_adapters::RunMonitor monitor(nh, sc, ros_adapters::RunMonitorSettings());
 
   std::map<int, std::vector<Command>> commands;
@@ -139,9 +145,12 @@ TEST(Fault, AffectedRobotsStopAndTheRunCompletesOnceItClears) {
     // The fault lasts until the respawned planner's plans take effect.
     ASSERT_TRUE(spinUntil(
         [&] {
-          if (first_new_plan.size() < sc.robots.size()) return false;
-          for (const auto& [id, stamp] : first_new_plan)
-            if (ros::Time::now().toSec() < stamp) return false;
+          for (const scenario::Robot& r : sc.robots) {
+            if (!plannedByKilled(r.id)) continue;
+            const auto first = first_new_plan.find(r.id);
+            if (first == first_new_plan.end() || ros::Time::now().toSec() < first->second)
+              return false;
+          }
           return true;
         },
         60.0))
@@ -156,6 +165,7 @@ TEST(Fault, AffectedRobotsStopAndTheRunCompletesOnceItClears) {
   const bool stops_all = fault == "estop" || fault == "camera_dropped" || fault == "planner_killed";
   for (const scenario::Robot& r : sc.robots) {
     if (!stops_all && !(fault == "tag_hidden" && r.id == faulty)) continue;
+    if (fault == "planner_killed" && !plannedByKilled(r.id)) continue;
     // From when the robot had to stop: the stop itself, its last pose, or its plan's end;
     // until the fault ended for it.
     double since = t_fault, allowed = control_period, until = t_fault + hold;
