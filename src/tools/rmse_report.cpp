@@ -25,6 +25,7 @@
 #include <map>
 #include <memory>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -194,6 +195,7 @@ BagContents readRecording(const std::vector<std::string>& files, const fs::path&
   });
   BagContents run = std::move(parts.front().second);
   const std::string& first_file = parts.front().first;
+  std::map<int, std::set<std::pair<long, double>>> plans_read;  // (step, stamp) by robot
   for (size_t n = 1; n < parts.size(); ++n) {
     const auto& [file, part] = parts[n];
     const auto notOneRun = [&](const std::string& what) {
@@ -218,13 +220,11 @@ BagContents readRecording(const std::vector<std::string>& files, const fs::path&
     }
     for (const auto& [id, robot] : part.recording.robots) {
       eval::RobotRecording& into = run.recording.robots[id];
-      for (const eval::TimedPlan& plan : robot.plans) {
-        const bool repeat =
-            std::any_of(into.plans.begin(), into.plans.end(), [&plan](const eval::TimedPlan& p) {
-              return p.plan.step == plan.plan.step && p.effective == plan.effective;
-            });
-        if (!repeat) into.plans.push_back(plan);
-      }
+      std::set<std::pair<long, double>>& read = plans_read[id];
+      if (read.empty())
+        for (const eval::TimedPlan& p : into.plans) read.emplace(p.plan.step, p.effective);
+      for (const eval::TimedPlan& plan : robot.plans)
+        if (read.emplace(plan.plan.step, plan.effective).second) into.plans.push_back(plan);
       into.pose.insert(into.pose.end(), robot.pose.begin(), robot.pose.end());
       into.ground_truth.insert(into.ground_truth.end(), robot.ground_truth.begin(),
                                robot.ground_truth.end());
