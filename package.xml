@@ -40,6 +40,7 @@
   <!-- ROS-free core -->
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
+  <build_depend>nlohmann-json-dev</build_depend>
   <depend>coinor-libipopt-dev</depend>
   <depend>coinor-libbonmin-dev</depend>
   <depend>liblapack-dev</depend>
