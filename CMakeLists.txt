@@ -40,7 +40,7 @@ generate_dynamic_reconfigure_options(cfg/Follower.cfg cfg/Planner.cfg cfg/Locali
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES mvpc_path mvpc_comm mvpc_scenario mvpc_planner mvpc_eval mvpc_sim mvpc_control
-    mvpc_localisation mvpc_sim_camera mvpc_viz mvpc_health
+    mvpc_localisation mvpc_sim_camera mvpc_viz mvpc_health mvpc_run
   CATKIN_DEPENDS message_runtime roscpp std_msgs geometry_msgs sensor_msgs rosgraph_msgs
     topic_tools visualization_msgs diagnostic_updater diagnostic_msgs dynamic_reconfigure
 )
@@ -112,6 +112,13 @@ mvpc_strict(mvpc_eval)
 add_library(mvpc_health src/health/level.cpp src/health/stamp_check.cpp)
 target_include_directories(mvpc_health PUBLIC include)
 mvpc_strict(mvpc_health)
+
+# --- run module: the run protocol (arming, epoch, steps, distributed wait, command
+# timeouts) that planner_node and sim_node carry out, times passed in ---
+add_library(mvpc_run src/run/run_coordinator.cpp src/run/round_log.cpp
+  src/run/command_timeouts.cpp)
+target_include_directories(mvpc_run PUBLIC include)
+mvpc_strict(mvpc_run)
 
 # --- sim module ---
 add_library(mvpc_sim src/sim/fleet_simulator.cpp)
@@ -232,7 +239,8 @@ install(TARGETS bench_planner bench_follower bench_localiser
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(TARGETS mvpc_path mvpc_comm mvpc_scenario mvpc_planner mvpc_eval mvpc_control mvpc_sim
-  mvpc_health mvpc_localisation mvpc_sim_camera mvpc_viz mvpc_ros mvpc_ros_camera mvpc_ros_viz
+  mvpc_health mvpc_run mvpc_localisation mvpc_sim_camera mvpc_viz mvpc_ros mvpc_ros_camera
+  mvpc_ros_viz
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/mvpc_testbed/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
@@ -306,6 +314,9 @@ if(CATKIN_ENABLE_TESTING)
   mvpc_unit_test(test_viz_scene mvpc_viz)
   mvpc_unit_test(test_stamp_check mvpc_health)
   mvpc_unit_test(test_health_levels mvpc_health)
+  mvpc_unit_test(test_run_coordinator mvpc_run)
+  mvpc_unit_test(test_run_round_log mvpc_run)
+  mvpc_unit_test(test_run_command_timeouts mvpc_run)
   # --- report tests ---
   mvpc_unit_test(test_run_report mvpc_eval)
   mvpc_unit_test(test_rmse_report_tool mvpc_ros mvpc_eval)
