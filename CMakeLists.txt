@@ -116,7 +116,7 @@ mvpc_strict(mvpc_health)
 # --- run module: the run protocol (arming, epoch, steps, distributed wait, command
 # timeouts) that planner_node and sim_node carry out, times passed in ---
 add_library(mvpc_run src/run/run_coordinator.cpp src/run/round_log.cpp
-  src/run/command_timeouts.cpp)
+  src/run/command_timeouts.cpp src/run/cadence.cpp)
 target_include_directories(mvpc_run PUBLIC include)
 mvpc_strict(mvpc_run)
 
@@ -193,8 +193,9 @@ endfunction()
 
 # --- nodes ---
 mvpc_node(follower_node mvpc_control)
-mvpc_node(sim_node mvpc_sim mvpc_sim_camera mvpc_ros_camera)
-target_sources(sim_node PRIVATE src/ros/sim_camera.cpp)
+mvpc_node(sim_node mvpc_sim mvpc_sim_camera mvpc_ros_camera mvpc_run)
+target_sources(sim_node PRIVATE src/ros/sim_camera.cpp src/ros/sim_node_settings.cpp
+  src/ros/sim_outputs.cpp src/ros/sim_diagnostics.cpp)
 mvpc_node(planner_node)
 mvpc_node(run_monitor_node)
 mvpc_node(camera_node mvpc_ros_camera)
@@ -317,6 +318,7 @@ if(CATKIN_ENABLE_TESTING)
   mvpc_unit_test(test_run_coordinator mvpc_run)
   mvpc_unit_test(test_run_round_log mvpc_run)
   mvpc_unit_test(test_run_command_timeouts mvpc_run)
+  mvpc_unit_test(test_run_cadence mvpc_run)
   # --- report tests ---
   mvpc_unit_test(test_run_report mvpc_eval)
   mvpc_unit_test(test_rmse_report_tool mvpc_ros mvpc_eval)
