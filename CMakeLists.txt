@@ -196,7 +196,9 @@ mvpc_node(follower_node mvpc_control)
 mvpc_node(sim_node mvpc_sim mvpc_sim_camera mvpc_ros_camera mvpc_run)
 target_sources(sim_node PRIVATE src/ros/sim_camera.cpp src/ros/sim_node_settings.cpp
   src/ros/sim_outputs.cpp src/ros/sim_diagnostics.cpp)
-mvpc_node(planner_node)
+mvpc_node(planner_node mvpc_run)
+target_sources(planner_node PRIVATE src/ros/planner_node_settings.cpp src/ros/measured_fleet.cpp
+  src/ros/plan_output.cpp src/ros/run_start.cpp)
 mvpc_node(run_monitor_node)
 mvpc_node(camera_node mvpc_ros_camera)
 mvpc_node(localiser_node mvpc_ros_camera)

@@ -1,0 +1,64 @@
+// What planner_node knows of the robots' motion: each robot's latest accepted pose on
+// robot_<id>/pose (stamp-checked, validated, never older than the one before) and its
+// progress along its path, and whether /estop (std_msgs/Bool) holds the robots; from
+// them, what arming needs and the start states of the next plans. Statuses "robot <id>
+// pose" per robot: age of the latest pose (WARN beyond the latency budget, ERROR beyond
+// pose_timeout, when the robot is frozen) and the stamp check.
+#pragma once
+
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <geometry_msgs/PoseStamped.h>
+#include <ros/ros.h>
+
+#include <Eigen/Core>
+#include <functional>
+#include <map>
+#include <vector>
+
+#include "mvpc_testbed/planner/live_state.h"
+#include "mvpc_testbed/run/run_coordinator.h"
+#include "mvpc_testbed/scenario/scenario.h"
+#include "node_diagnostics.h"
+#include "planner_node_settings.h"
+
+namespace mvpc::ros_adapters {
+
+class MeasuredFleet {
+ public:
+  // `scenario` must outlive this object.
+  MeasuredFleet(ros::NodeHandle& nh, const scenario::Scenario& scenario,
+                const PlannerNodeSettings& settings, diagnostic_updater::Updater& updater);
+
+  // What arming needs: each robot's latest stamp and distances from its start and path.
+  std::vector<run::RobotFix> fixes() const;
+  // Every robot's start state at `at`, the instant its next plan takes effect, carrying
+  // its measured offset along the plan in force (step_stamp: when a step takes effect).
+  // A robot whose pose is stale (older than pose_timeout, or never seen) is frozen in
+  // `planner`: held at rest where it was last seen, so the others plan around it; it
+  // thaws when a fresh pose arrives. While the emergency stop holds the robots, they do
+  // not follow their plans: they are taken at rest where they stand, so that a release
+  // resumes from the truth.
+  std::map<int, planner::RobotState> startStates(
+      planner::SequentialPlanner& planner, const ros::Time& at,
+      const std::function<ros::Time(long step)>& step_stamp) const;
+
+ private:
+  struct Robot {
+    Robot(const scenario::Robot& r, double window) : robot(&r), progress(r.path, window) {}
+    const scenario::Robot* robot;
+    planner::PathProgress progress;
+    Eigen::Vector2d position = Eigen::Vector2d::Zero();
+    ros::Time stamp;  // of the latest accepted pose; zero: none yet
+  };
+  void onPose(int robot_id, const geometry_msgs::PoseStamped& msg);
+  bool stale(const Robot& robot, const ros::Time& now) const;
+  void addDiagnostics(diagnostic_updater::Updater& updater);
+
+  const PlannerNodeSettings settings_;
+  std::map<int, Robot> robots_;
+  std::map<int, StampMonitor> stamps_;
+  bool estop_ = false;
+  std::vector<ros::Subscriber> subs_;
+};
+
+}  // namespace mvpc::ros_adapters

@@ -1,0 +1,67 @@
+#include "planner_node_settings.h"
+
+#include <string>
+
+#include "node_diagnostics.h"
+#include "node_params.h"
+
+namespace mvpc::ros_adapters {
+
+std::function<std::optional<scenario::SettingProblem>(const planner::PlannerOptions&)> budgetCheck(
+    double dt) {
+  return [dt](const planner::PlannerOptions& o) { return planner::checkTimeBudgets(o, dt); };
+}
+
+PlannerNodeSettings loadPlannerSettings(const ros::NodeHandle& pnh, const scenario::Scenario& sc) {
+  PlannerNodeSettings s;
+  const std::string mode = pnh.param<std::string>("mode", "centralised");
+  if (mode != "centralised" && mode != "distributed")
+    throw ParameterError("parameter " + pnh.resolveName("mode") + " = '" + mode +
+                         "': expected centralised or distributed");
+  s.distributed = mode == "distributed";
+  if (s.distributed) s.robot_id = loadRobotIdParam(pnh, sc);
+  s.auto_start = pnh.param("auto_start", s.auto_start);
+  s.pose_timeout = loadBoundedParam(pnh, "pose_timeout", s.pose_timeout, 1e-3, 10.0);
+  s.start_tolerance = loadBoundedParam(pnh, "start_tolerance", s.start_tolerance, 1e-3, 1.0);
+  s.projection_window = loadBoundedParam(pnh, "projection_window", s.projection_window, 0.01, 5.0);
+  s.goal_tolerance = loadBoundedParam(pnh, "goal_tolerance", s.goal_tolerance, 1e-4, 0.2);
+  s.wait_budget = loadBoundedParam(pnh, "wait_budget", s.wait_budget, 0.05, 0.95);
+  // At least one step, or every plan would expire before the next replaces it.
+  s.plan_lifetime = loadBoundedParam(pnh, "plan_lifetime", s.plan_lifetime, 1.0,
+                                     static_cast<double>(sc.planner.horizon));
+  s.options =
+      loadSettingParams(pnh, planner::timeBudgetFields(), s.options, budgetCheck(sc.planner.dt));
+  s.round_warn = loadBoundedParam(pnh, "round_warn", s.round_warn, 0.01, 1.0);
+  s.fallback_warn_rounds = static_cast<int>(
+      loadBoundedParam(pnh, "fallback_warn_rounds", s.fallback_warn_rounds, 0, 1000));
+  s.pose_stamps = loadStampCheckSettings(pnh, s.pose_stamps);
+  if (s.pose_stamps.latency_budget > s.pose_timeout)
+    throw ParameterError("parameter " + pnh.resolveName("latency_budget") + " = " +
+                         std::to_string(s.pose_stamps.latency_budget) + " must not exceed " +
+                         pnh.resolveName("pose_timeout") + " = " + std::to_string(s.pose_timeout));
+  return s;
+}
+
+bool isLeader(const PlannerNodeSettings& settings, const scenario::Scenario& scenario) {
+  const std::vector<int> priority =
+      scenario.planner.order.random ? scenario.robotIds() : scenario.planner.order.ids;
+  return !settings.distributed || settings.robot_id == priority.front();
+}
+
+std::vector<int> plannedRobots(const PlannerNodeSettings& settings,
+                               const scenario::Scenario& scenario) {
+  return settings.distributed ? std::vector<int>{settings.robot_id} : scenario.robotIds();
+}
+
+run::RunSettings runSettings(const PlannerNodeSettings& settings, double dt) {
+  run::RunSettings run;
+  run.dt = dt;
+  run.auto_start = settings.auto_start;
+  run.pose_timeout = settings.pose_timeout;
+  run.start_tolerance = settings.start_tolerance;
+  run.wait_budget = settings.wait_budget;
+  run.own_robot = settings.distributed ? settings.robot_id : -1;
+  return run;
+}
+
+}  // namespace mvpc::ros_adapters
