@@ -1,12 +1,15 @@
-// The simulator's command watchdog, in simulated milliseconds with a 500 ms timeout.
-#include "mvpc_testbed/run/command_timeouts.h"
-
+// sim_node's clocks in simulated milliseconds: the command watchdog (a 500 ms timeout) and
+// the outputs' cadence (a 200 ms period).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <utility>
 #include <vector>
 
+#include "mvpc_testbed/run/cadence.h"
+#include "mvpc_testbed/run/command_timeouts.h"
+
+using mvpc::run::Cadence;
 using mvpc::run::CommandTimeouts;
 
 namespace {
@@ -101,4 +104,25 @@ TEST(RunCommandTimeouts, BoundingTheIntegrationStepStopsEachRobotOnTime) {
   EXPECT_DOUBLE_EQ(pieces[0], ms(700));
   EXPECT_DOUBLE_EQ(pieces[1], ms(700));
   EXPECT_DOUBLE_EQ(pieces[2], ms(1600));
+}
+
+TEST(RunCadence, DueAtTheStartThenEveryPeriodInPhase) {
+  Cadence cadence(0.2);
+  EXPECT_TRUE(cadence.due(0.0));
+  cadence.served(ms(3));  // served 3 ms late: the next stays in phase
+  EXPECT_DOUBLE_EQ(cadence.next(), ms(200));
+  EXPECT_FALSE(cadence.due(ms(199)));
+  EXPECT_TRUE(cadence.due(ms(200)));
+  cadence.served(ms(250));  // 50 ms late: still in phase
+  EXPECT_DOUBLE_EQ(cadence.next(), ms(400));
+}
+
+TEST(RunCadence, AServiceLaterThanAPeriodIsNotCaughtUpInABurst) {
+  Cadence cadence(0.2);
+  cadence.served(0.0);
+  // Due at 200 ms, served at 650 ms: 400 and 600 ms have passed too; the next is one
+  // period after the service, not at 400 ms.
+  cadence.served(ms(650));
+  EXPECT_DOUBLE_EQ(cadence.next(), ms(850));
+  EXPECT_FALSE(cadence.due(ms(700)));
 }
