@@ -39,7 +39,7 @@ generate_dynamic_reconfigure_options(cfg/Follower.cfg cfg/Planner.cfg cfg/Locali
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES mvpc_path mvpc_comm mvpc_scenario mvpc_planner mvpc_eval mvpc_sim mvpc_control
+  LIBRARIES mvpc_path mvpc_comm mvpc_scenario mvpc_plan mvpc_planner mvpc_eval mvpc_sim mvpc_control
     mvpc_localisation mvpc_sim_camera mvpc_viz mvpc_health
   CATKIN_DEPENDS message_runtime roscpp std_msgs geometry_msgs sensor_msgs rosgraph_msgs
     topic_tools visualization_msgs diagnostic_updater diagnostic_msgs dynamic_reconfigure
@@ -84,12 +84,22 @@ target_include_directories(mvpc_scenario PUBLIC include)
 target_link_libraries(mvpc_scenario PUBLIC mvpc_path mvpc_comm PRIVATE yaml-cpp)
 mvpc_strict(mvpc_scenario)
 
-# Ipopt is linked here only: no other target sees it.
-add_library(mvpc_planner src/planner/robot_plan.cpp src/planner/turn_rate_cap.cpp
+# --- plan module: the plan type, its in-force lookup, path progress. No solver: every
+# consumer of plans (follower, visualiser, audits, reports) links this, not the planner.
+add_library(mvpc_plan src/plan/robot_plan.cpp src/plan/plan_timeline.cpp
+  src/plan/path_progress.cpp)
+target_include_directories(mvpc_plan PUBLIC include)
+target_link_libraries(mvpc_plan PUBLIC mvpc_path mvpc_scenario)
+mvpc_strict(mvpc_plan)
+
+# Ipopt is linked here only: no other target sees it. Only planning processes link this
+# (test_ipopt_isolation checks what every executable loads). It also holds the
+# replacement of Ipopt's clock (ipopt_clock.cpp): it must be loaded ahead of libipopt.
+add_library(mvpc_planner src/planner/turn_rate_cap.cpp
   src/planner/speed_profile_nlp.cpp src/planner/planner.cpp src/planner/offline_run.cpp
-  src/planner/live_state.cpp src/planner/ipopt_clock.cpp)
+  src/planner/ipopt_clock.cpp)
 target_include_directories(mvpc_planner PUBLIC include)
-target_link_libraries(mvpc_planner PUBLIC mvpc_scenario PRIVATE PkgConfig::IPOPT)
+target_link_libraries(mvpc_planner PUBLIC mvpc_plan mvpc_scenario PRIVATE PkgConfig::IPOPT)
 mvpc_strict(mvpc_planner)
 
 # Dense KKT solver behind HSL MA27's interface (src/planner/dense_kkt): Ipopt's HSL loader
@@ -105,7 +115,7 @@ install(TARGETS mvpc_dense_kkt LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINAT
 
 add_library(mvpc_eval src/eval/audit.cpp src/eval/measured_run.cpp src/eval/safety.cpp src/eval/run_report.cpp)
 target_include_directories(mvpc_eval PUBLIC include)
-target_link_libraries(mvpc_eval PUBLIC mvpc_scenario mvpc_planner)
+target_link_libraries(mvpc_eval PUBLIC mvpc_scenario mvpc_plan)
 mvpc_strict(mvpc_eval)
 
 # --- health module: stamp checks and diagnostic levels of the live system ---
@@ -144,24 +154,25 @@ mvpc_strict(mvpc_localisation)
 # --- control module ---
 add_library(mvpc_control src/control/trajectory_follower.cpp)
 target_include_directories(mvpc_control PUBLIC include)
-target_link_libraries(mvpc_control PUBLIC mvpc_planner mvpc_scenario)
+target_link_libraries(mvpc_control PUBLIC mvpc_plan mvpc_scenario)
 mvpc_strict(mvpc_control)
 
 # --- viz module: what the rviz view shows (visualiser_node turns it into markers) ---
 add_library(mvpc_viz src/viz/scene.cpp)
 target_include_directories(mvpc_viz PUBLIC include)
-target_link_libraries(mvpc_viz PUBLIC mvpc_planner mvpc_scenario mvpc_localisation)
+target_link_libraries(mvpc_viz PUBLIC mvpc_plan mvpc_scenario mvpc_localisation)
 mvpc_strict(mvpc_viz)
 
 # ---------------------------------------------------------------------------
 # ROS adapters: message conversions and node wrappers (src/ros). Nodes are thin.
 # Targets from here on see the ROS headers (and the generated messages); the core above
-# does not.
+# does not. mvpc_ros is what every node shares: it does not link the planner, so only
+# the planner node (which links mvpc_planner itself) loads Ipopt.
 include_directories(${catkin_INCLUDE_DIRS})
 add_library(mvpc_ros src/ros/plan_conversions.cpp src/ros/pose_conversions.cpp
   src/ros/node_params.cpp src/ros/run_monitor.cpp src/ros/node_diagnostics.cpp)
 target_include_directories(mvpc_ros PUBLIC include src/ros)
-target_link_libraries(mvpc_ros PUBLIC mvpc_planner mvpc_eval mvpc_health ${catkin_LIBRARIES})
+target_link_libraries(mvpc_ros PUBLIC mvpc_plan mvpc_eval mvpc_health ${catkin_LIBRARIES})
 add_dependencies(mvpc_ros ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
 mvpc_strict(mvpc_ros)
 
@@ -188,7 +199,7 @@ endfunction()
 mvpc_node(follower_node mvpc_control)
 mvpc_node(sim_node mvpc_sim mvpc_sim_camera mvpc_ros_camera)
 target_sources(sim_node PRIVATE src/ros/sim_camera.cpp)
-mvpc_node(planner_node)
+mvpc_node(planner_node mvpc_planner)
 mvpc_node(run_monitor_node)
 mvpc_node(camera_node mvpc_ros_camera)
 mvpc_node(localiser_node mvpc_ros_camera)
@@ -223,7 +234,7 @@ add_executable(bench_planner bench/planner.cpp)
 target_link_libraries(bench_planner PRIVATE mvpc_planner mvpc_eval)
 mvpc_strict(bench_planner)
 add_executable(bench_follower bench/follower.cpp)
-target_link_libraries(bench_follower PRIVATE mvpc_control mvpc_sim)
+target_link_libraries(bench_follower PRIVATE mvpc_control mvpc_sim mvpc_planner)
 mvpc_strict(bench_follower)
 add_executable(bench_localiser bench/localiser.cpp)
 target_link_libraries(bench_localiser PRIVATE mvpc_sim_camera mvpc_eval)
@@ -231,7 +242,7 @@ mvpc_strict(bench_localiser)
 install(TARGETS bench_planner bench_follower bench_localiser
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
-install(TARGETS mvpc_path mvpc_comm mvpc_scenario mvpc_planner mvpc_eval mvpc_control mvpc_sim
+install(TARGETS mvpc_path mvpc_comm mvpc_scenario mvpc_plan mvpc_planner mvpc_eval mvpc_control mvpc_sim
   mvpc_health mvpc_localisation mvpc_sim_camera mvpc_viz mvpc_ros mvpc_ros_camera mvpc_ros_viz
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
@@ -281,7 +292,12 @@ if(CATKIN_ENABLE_TESTING)
   mvpc_unit_test(test_planner mvpc_planner mvpc_eval)
   target_link_libraries(test_planner PkgConfig::IPOPT)
   mvpc_unit_test(test_dense_kkt mvpc_dense_kkt)
-  mvpc_unit_test(test_live_state mvpc_planner)
+  mvpc_unit_test(test_path_progress mvpc_plan)
+  mvpc_unit_test(test_plan mvpc_plan)
+  # Only planning processes load Ipopt: ldd over every executable the build made.
+  mvpc_unit_test(test_ipopt_isolation)
+  target_compile_definitions(test_ipopt_isolation PRIVATE
+    MVPC_EXECUTABLE_DIR="${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}")
   mvpc_unit_test(test_measured_run mvpc_eval)
   # --- localisation tests ---
   mvpc_unit_test(test_localiser_tracking mvpc_localisation PkgConfig::APRILTAG)
@@ -299,7 +315,7 @@ if(CATKIN_ENABLE_TESTING)
   mvpc_unit_test(test_tag_detector mvpc_localisation PkgConfig::APRILTAG)
   mvpc_unit_test(test_ros_conversions mvpc_ros)
   mvpc_unit_test(test_marker_conversions mvpc_ros_viz)
-  mvpc_unit_test(test_live_settings mvpc_ros mvpc_control mvpc_localisation)
+  mvpc_unit_test(test_live_settings mvpc_ros mvpc_control mvpc_localisation mvpc_planner)
   mvpc_unit_test(test_trajectory_follower mvpc_control mvpc_sim)
   mvpc_unit_test(test_fleet_simulator mvpc_sim)
   mvpc_unit_test(test_link_fault mvpc_sim)

@@ -44,9 +44,9 @@ struct RobotResult {
 
 // The plan in force from step k: the executed motion (u, s) from k on, H steps, at rest
 // after the run's last instant.
-planner::RobotPlan planAt(const scenario::Robot& robot, const std::vector<double>& u,
-                          const std::vector<double>& s, long k, int horizon, double dt) {
-  planner::RobotPlan plan;
+plan::RobotPlan planAt(const scenario::Robot& robot, const std::vector<double>& u,
+                       const std::vector<double>& s, long k, int horizon, double dt) {
+  plan::RobotPlan plan;
   plan.robot_id = robot.id;
   plan.step = k;
   plan.dt = dt;
@@ -57,7 +57,7 @@ planner::RobotPlan planAt(const scenario::Robot& robot, const std::vector<double
     plan.speeds.push_back(i < s.size() ? s[i] : 0.0);
   }
   plan.links.assign(horizon, {});
-  planner::integrate(robot.path, &plan);
+  plan::integrate(robot.path, &plan);
   return plan;
 }
 
@@ -89,7 +89,7 @@ RobotResult runRobot(const scenario::Scenario& sc, const planner::OfflineRun& ru
   while (t <= end) {
     // Plans arrive before they take effect, as from the planner node.
     while (next_step < static_cast<long>(u.size()) && next_step * dt <= t + 0.5 * dt) {
-      if (!follower.addPlan(planAt(robot, u, s, next_step, horizon, dt), next_step * dt, &error))
+      if (!follower.addPlan({planAt(robot, u, s, next_step, horizon, dt), next_step * dt}, &error))
         throw std::runtime_error(result.label + ": " + error);
       ++next_step;
     }

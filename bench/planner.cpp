@@ -104,7 +104,7 @@ CaseResult runCase(int robots, int horizon, unsigned seed, long max_steps,
 
     std::vector<double> solve_ms, iterations, round_ms;
     for (const planner::OfflineStep& row : run.rows) {
-      if (row.stats.path == planner::SolvePath::kAtGoal) continue;
+      if (row.solve_path == plan::SolvePath::kAtGoal) continue;
       solve_ms.push_back(row.stats.wall_ms);
       iterations.push_back(static_cast<double>(row.stats.ipopt_iterations));
       c.fallbacks += row.fallback ? 1 : 0;

@@ -41,12 +41,12 @@ mvpc_testbed::RobotPlan decodePlan(FuzzedDataProvider& in, const mvpc::scenario:
   if (in.ConsumeBool() && std::isfinite(msg.dt) && msg.dt > 0.0) {
     // Arc lengths and points as the planner integrates them, so that the follower's
     // tracking code is reached with a coherent plan.
-    mvpc::planner::RobotPlan plan;
+    mvpc::plan::RobotPlan plan;
     plan.dt = msg.dt;
     plan.start_u = msg.start_u;
     plan.start_s = msg.start_s;
     plan.speeds = msg.speeds;
-    mvpc::planner::integrate(robot.path, &plan);
+    mvpc::plan::integrate(robot.path, &plan);
     msg.arc_lengths = plan.arc_lengths;
     msg.points.resize(plan.points.size());
     for (size_t k = 0; k < plan.points.size(); ++k) {
@@ -84,13 +84,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const mvpc::scenario::Robot& robot = mvpc::fuzz::anyRobot(in);
   const mvpc_testbed::RobotPlan msg = decodePlan(in, robot);
 
-  mvpc::planner::RobotPlan plan;
+  mvpc::plan::ScheduledPlan scheduled;
   std::string error;
-  if (!mvpc::ros_adapters::fromMsg(msg, &plan, &error)) return 0;
+  if (!mvpc::ros_adapters::fromMsg(msg, &scheduled, &error)) return 0;
   mvpc::control::TrajectoryFollower follower(robot,
                                              mvpc::control::followerSettingsFor(robot.limits));
-  const double effective = msg.header.stamp.toSec();
-  if (!follower.addPlan(plan, effective, &error)) return 0;
+  if (!follower.addPlan(scheduled, &error)) return 0;
+  const mvpc::plan::RobotPlan& plan = scheduled.plan;
+  const double effective = scheduled.effective;
 
   // The robot near its reference (or anywhere), its pose taken about when the plan holds.
   const double span = plan.horizon() * plan.dt;

@@ -48,13 +48,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
 
   mvpc::control::TrajectoryFollower follower(robot,
                                              mvpc::control::followerSettingsFor(robot.limits));
-  mvpc::planner::RobotPlan plan;
+  mvpc::plan::RobotPlan plan;
   plan.robot_id = robot.id;
   plan.dt = sc.planner.dt;
   plan.start_u = in.ConsumeFloatingPointInRange(0.0, robot.path.length());
   plan.start_s = 0.8 * robot.limits.s_max;
   plan.speeds.assign(sc.planner.horizon, plan.start_s);
-  mvpc::planner::integrate(robot.path, &plan);
+  mvpc::plan::integrate(robot.path, &plan);
   const double stamp = msg.header.stamp.toSec(), span = plan.horizon() * plan.dt;
   // The plan took effect up to a horizon before the pose (a pose before it now and then).
   const double effective = stamp - in.ConsumeFloatingPointInRange(-0.5, span);

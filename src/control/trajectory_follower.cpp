@@ -1,9 +1,10 @@
 #include "mvpc_testbed/control/trajectory_follower.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <iterator>
+
+#include "mvpc_testbed/check/check.h"
 
 namespace mvpc::control {
 namespace {
@@ -117,11 +118,11 @@ std::optional<scenario::SettingProblem> checkFollowerSettings(const FollowerSett
 TrajectoryFollower::TrajectoryFollower(const scenario::Robot& robot,
                                        const FollowerSettings& settings)
     : robot_(robot), settings_(settings) {
-  assert(usable(settings));
+  MVPC_CHECK(usable(settings));
 }
 
 void TrajectoryFollower::setSettings(const FollowerSettings& settings) {
-  assert(usable(settings));
+  MVPC_CHECK(usable(settings));
   const FollowerGains& before = settings_.gains;
   const FollowerGains& after = settings.gains;
   along_integral_ = carriedIntegral(along_integral_, before.along_ki, after.along_ki);
@@ -129,8 +130,8 @@ void TrajectoryFollower::setSettings(const FollowerSettings& settings) {
   settings_ = settings;  // the integrals' new bounds apply at the next tick
 }
 
-bool TrajectoryFollower::addPlan(const planner::RobotPlan& plan, double effective_time,
-                                 std::string* error) {
+bool TrajectoryFollower::addPlan(const plan::ScheduledPlan& scheduled, std::string* error) {
+  const plan::RobotPlan& plan = scheduled.plan;
   auto fail = [error](const std::string& why) {
     *error = why;
     return false;
@@ -141,11 +142,11 @@ bool TrajectoryFollower::addPlan(const planner::RobotPlan& plan, double effectiv
   if (plan.horizon() == 0 || plan.arc_lengths.size() != plan.speeds.size())
     return fail("malformed plan: " + std::to_string(plan.speeds.size()) + " speeds, " +
                 std::to_string(plan.arc_lengths.size()) + " arc lengths");
-  if (!(plan.dt > 0.0) || !std::isfinite(effective_time))
-    return fail("dt must be > 0 and the effective time finite");
-  if (effective_time < in_force_since_)
+  if (!(plan.dt > 0.0) || !std::isfinite(scheduled.effective) || std::isnan(scheduled.expires))
+    return fail("dt must be > 0, the effective time finite and the expiry a number");
+  if (scheduled.effective < in_force_since_)
     return fail("takes effect before the plan in force (out of order)");
-  plans_.insert_or_assign(effective_time, plan);  // same instant: the newer one wins
+  plans_.add(scheduled);  // same instant: the newer one wins
   return true;
 }
 
@@ -159,17 +160,9 @@ void TrajectoryFollower::setPose(const path::PlanarPose& pose, double stamp) {
   }
 }
 
-const planner::RobotPlan* TrajectoryFollower::planInForce(double now) {
-  auto next = plans_.upper_bound(now);  // first plan not yet in force
-  if (next == plans_.begin()) return nullptr;
-  auto current = std::prev(next);
-  plans_.erase(plans_.begin(), current);  // superseded for good: time only moves on
-  in_force_since_ = current->first;
-  return &current->second;
-}
-
 void TrajectoryFollower::desiredAt(double t, double* u, double* s) const {
-  const planner::RobotPlan& plan = plans_.begin()->second;
+  MVPC_CHECK(in_force_ != nullptr);
+  const plan::RobotPlan& plan = in_force_->plan;
   const double tau = t - in_force_since_;
   if (tau >= 0.0) {
     plan.stateAt(tau, u, s);
@@ -225,7 +218,9 @@ FollowerOutput TrajectoryFollower::stop(FollowerStatus status, FollowerOutput ou
 
 FollowerOutput TrajectoryFollower::update(double now) {
   FollowerOutput out;
-  const planner::RobotPlan* plan = planInForce(now);
+  in_force_ = plans_.advanceTo(now);  // time only moves on: older plans are dropped
+  if (in_force_ != nullptr) in_force_since_ = in_force_->effective;
+  const plan::RobotPlan* plan = in_force_ != nullptr ? &in_force_->plan : nullptr;
   double u_d = 0.0, s_d = 0.0;
   if (plan != nullptr) {
     desiredAt(now, &u_d, &s_d);
@@ -240,7 +235,7 @@ FollowerOutput TrajectoryFollower::update(double now) {
   if (plan == nullptr) return stop(FollowerStatus::kNoPlan, out);
   const double horizon_end = in_force_since_ + plan->horizon() * plan->dt;
   if (now > horizon_end) return stop(FollowerStatus::kPlanStale, out);
-  if (now > in_force_since_ + plan->lifetime) return stop(FollowerStatus::kPlanExpired, out);
+  if (now > in_force_->expires) return stop(FollowerStatus::kPlanExpired, out);
   if (!has_pose_) return stop(FollowerStatus::kNoPose, out);
   if (now - pose_stamp_ > settings_.pose_timeout) return stop(FollowerStatus::kPoseStale, out);
 

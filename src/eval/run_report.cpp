@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "mvpc_testbed/planner/live_state.h"
+#include "mvpc_testbed/plan/path_progress.h"
+#include "mvpc_testbed/plan/plan_timeline.h"
 
 namespace mvpc::eval {
 
@@ -79,9 +80,9 @@ double speedAt(const PositionTrack& track, double t, double window) {
   return b > a ? (track.at(b) - track.at(a)).norm() / (b - a) : 0.0;
 }
 
-bool isFallback(const planner::RobotPlan& plan) {
+bool isFallback(const plan::RobotPlan& plan) {
   // The planner node's own count: the previous plan kept (4.18), not a robot at its goal.
-  return plan.fallback && plan.stats.path == planner::SolvePath::kFallback;
+  return plan.fallback && plan.solve_path == plan::SolvePath::kFallback;
 }
 
 // The projection window must cover the farthest the robot can move between two samples,
@@ -97,12 +98,14 @@ bool inWindow(double t, const ReportSettings& settings) {
   return t >= settings.from && t <= settings.to;
 }
 
-void trackRobot(const scenario::Robot& robot, const std::vector<TimedPlan>& plans,
+void trackRobot(const scenario::Robot& robot, const std::vector<TimedPlan>& recorded,
                 const std::vector<TimedPose>& actual, const ReportSettings& settings,
                 RobotReport* report) {
   const path::SplinePath& path = robot.path;
+  plan::PlanTimeline plans;  // in recorded order: of equal stamps, the last recorded wins
+  for (const TimedPlan& p : recorded) plans.add({p.plan, p.effective});
   const PositionTrack track = trackOf(actual);
-  planner::PathProgress progress(path, projectionWindow(actual, robot, settings.projection_window));
+  plan::PathProgress progress(path, projectionWindow(actual, robot, settings.projection_window));
   // On a loop the first projection may land a lap away from the plan's unwrapped u.
   double lap_offset = 0.0;
   bool lap_aligned = false;
@@ -117,16 +120,12 @@ void trackRobot(const scenario::Robot& robot, const std::vector<TimedPlan>& plan
         (p - goal).norm() <= settings.goal_tolerance &&
         speedAt(track, a.t, settings.speed_window) <= settings.rest_speed)
       report->arrival = a.t;
-    // The plan in force: the last (of equal stamps, the last recorded) effective by a.t.
-    const auto next =
-        std::upper_bound(plans.begin(), plans.end(), a.t,
-                         [](double t, const TimedPlan& q) { return t < q.effective; });
-    if (next == plans.begin()) continue;  // before the first plan: nothing desired yet
-    const TimedPlan& in_force = *(next - 1);
+    const plan::ScheduledPlan* in_force = plans.inForce(a.t);
+    if (in_force == nullptr) continue;  // before the first plan: nothing desired yet
     TrackingSample s;
     s.t = a.t;
-    s.step = in_force.plan.step;
-    in_force.plan.stateAt(a.t - in_force.effective, &s.desired_u, &s.planned_speed);
+    s.step = in_force->plan.step;
+    in_force->plan.stateAt(a.t - in_force->effective, &s.desired_u, &s.planned_speed);
     const Eigen::Vector2d desired = path.position(s.desired_u);
     s.desired = {desired.x(), desired.y(), path.heading(s.desired_u)};
     s.actual = a.pose;

@@ -43,7 +43,8 @@ OfflineRun runOffline(
       row.s = state[r.id].s;
       row.position = r.path.position(row.u);
       row.fallback = plan.fallback;
-      row.stats = plan.stats;
+      row.solve_path = plan.solve_path;
+      row.stats = planner.solveStats(r.id);
       run.rows.push_back(row);
       // Execute the first planned step exactly.
       RobotState next{plan.arc_lengths.front(), plan.speeds.front()};

@@ -720,7 +720,7 @@ struct RobotSolver::Impl {
   }
 
   RobotPlan makePlan(const PlanRequest& rq, const NlpResult& result, const Links& links,
-                     const SolveStats& stats) const {
+                     SolvePath solve_path) const {
     RobotPlan plan;
     plan.robot_id = rq.robot->id;
     plan.step = rq.step;
@@ -733,7 +733,7 @@ struct RobotSolver::Impl {
     plan.links = links;
     for (auto& l : plan.links) std::sort(l.begin(), l.end());
     plan.fallback = false;
-    plan.stats = stats;
+    plan.solve_path = solve_path;
     integrate(rq.robot->path, &plan);
     if (!rq.robot->loop) {
       // Ipopt stops within its tolerance of u <= U; never report a point past the goal.
@@ -742,7 +742,7 @@ struct RobotSolver::Impl {
     return plan;
   }
 
-  RobotPlan solve(const PlanRequest& rq) {
+  PlanOutcome solve(const PlanRequest& rq) {
     const Clock::time_point t0 = Clock::now();
     const double budget = rq.time_budget >= 0.0
                               ? std::min(rq.time_budget, options.robot_time_budget)
@@ -750,6 +750,7 @@ struct RobotSolver::Impl {
     const Clock::time_point deadline =
         t0 + std::chrono::microseconds(static_cast<long>(budget * 1e6));
     SolveStats stats;
+    SolvePath path = SolvePath::kFixedLinks;
     buildGeometry(rq);
     buildBase(rq);
     const Links must = mustLinks(rq);
@@ -759,39 +760,36 @@ struct RobotSolver::Impl {
     if (rq.settings->n_conn == 0) {
       links = must;
       ok = solveWithLinks(rq, links, deadline, &stats, &result);
-      stats.path = SolvePath::kFixedLinks;
     } else if (options.fast_path) {
       links = chooseLinks(rq, must, rq.previous != nullptr ? &rq.previous->links : nullptr,
                           freeMotion(rq));
       ok = solveWithLinks(rq, links, deadline, &stats, &result);
-      stats.path = SolvePath::kFixedLinks;
       if (!ok) {
         const Links nearest = chooseLinks(rq, must, nullptr, warmStartMotion(rq));
         if (nearest != links) {
           links = nearest;
           ok = solveWithLinks(rq, links, deadline, &stats, &result);
-          stats.path = SolvePath::kNearestLinks;
+          path = SolvePath::kNearestLinks;
         }
       }
     }
     if (!ok && rq.settings->n_conn > 0) {
       ok = branchAndBound(rq, must, deadline, &stats, &links, &result);
-      stats.path = SolvePath::kBranchAndBound;
+      path = SolvePath::kBranchAndBound;
     }
     if (ok) {
       stats.wall_ms = msSince(t0);
-      return makePlan(rq, result, links, stats);
+      return {makePlan(rq, result, links, path), stats};
     }
-    RobotPlan fallback =
-        rq.previous != nullptr
-            ? *rq.previous
-            : restingPlan(rq.robot->path, rq.robot->id, rq.step, rq.settings->dt,
-                          rq.settings->horizon, rq.start.u, rq.start.s, rq.robot->limits.a_min);
+    RobotPlan fallback = rq.previous != nullptr
+                             ? *rq.previous
+                             : plan::restingPlan(rq.robot->path, rq.robot->id, rq.step,
+                                                 rq.settings->dt, rq.settings->horizon, rq.start.u,
+                                                 rq.start.s, rq.robot->limits.a_min);
     fallback.fallback = true;
-    stats.path = SolvePath::kFallback;
+    fallback.solve_path = SolvePath::kFallback;
     stats.wall_ms = msSince(t0);
-    fallback.stats = stats;
-    return fallback;
+    return {fallback, stats};
   }
 
   PlannerOptions options;
@@ -805,7 +803,7 @@ struct RobotSolver::Impl {
 RobotSolver::RobotSolver(const PlannerOptions& options) : impl_(new Impl(options)) {}
 RobotSolver::~RobotSolver() = default;
 
-RobotPlan RobotSolver::solve(const PlanRequest& request) { return impl_->solve(request); }
+PlanOutcome RobotSolver::solve(const PlanRequest& request) { return impl_->solve(request); }
 
 void RobotSolver::setTimeBudgets(const PlannerOptions& options) {
   copyTimeBudgets(options, &impl_->options);
@@ -886,8 +884,8 @@ RobotPlan SequentialPlanner::holdAtGoal(const scenario::Robot& robot, long step,
                                         const std::vector<Neighbour>& others) const {
   const scenario::PlannerSettings& settings = scenario_.planner;
   const int h = settings.horizon;
-  RobotPlan hold = restingPlan(robot.path, robot.id, step, settings.dt, h, robot.path.length(), 0.0,
-                               robot.limits.a_min);
+  RobotPlan hold = plan::restingPlan(robot.path, robot.id, step, settings.dt, h,
+                                     robot.path.length(), 0.0, robot.limits.a_min);
   hold.fallback = false;
   // An arrived robot still needs n_conn neighbours. It counts on those that already count
   // on it, then on robots at rest at their goals, then on the nearest others whose plans
@@ -898,7 +896,7 @@ RobotPlan SequentialPlanner::holdAtGoal(const scenario::Robot& robot, long step,
     for (const Neighbour& nb : others) {
       const double d = (nb.plan->points[k] - here).norm();
       if (d > settings.eta_d) continue;
-      const bool resting = nb.plan->stats.path == SolvePath::kAtGoal;
+      const bool resting = nb.plan->solve_path == SolvePath::kAtGoal;
       ranked.emplace_back(nb.counts_on_me[k] ? 0 : resting ? 1 : 2, d, nb.robot->id);
     }
     std::sort(ranked.begin(), ranked.end());
@@ -930,17 +928,17 @@ std::map<int, RobotPlan> SequentialPlanner::shiftedPlans(
       previous.emplace(r.id, shifted(r.path, it->second));
     } else {
       const RobotState& s = start.at(r.id);
-      previous.emplace(r.id, restingPlan(r.path, r.id, step, settings.dt, settings.horizon, s.u,
-                                         s.s, r.limits.a_min));
+      previous.emplace(r.id, plan::restingPlan(r.path, r.id, step, settings.dt, settings.horizon,
+                                               s.u, s.s, r.limits.a_min));
     }
   }
   return previous;
 }
 
-RobotPlan SequentialPlanner::planRobot(int id, long step, const RobotState& start,
-                                       const std::map<int, RobotPlan>& fresh,
-                                       const std::map<int, RobotPlan>& previous,
-                                       double time_budget) {
+PlanOutcome SequentialPlanner::planRobot(int id, long step, const RobotState& start,
+                                         const std::map<int, RobotPlan>& fresh,
+                                         const std::map<int, RobotPlan>& previous,
+                                         double time_budget) {
   const scenario::PlannerSettings& settings = scenario_.planner;
   const int h = settings.horizon;
   const scenario::Robot& r = scenario_.robot(id);
@@ -963,12 +961,13 @@ RobotPlan SequentialPlanner::planRobot(int id, long step, const RobotState& star
     others.push_back(std::move(nb));
   }
   if (frozen(id)) {
-    RobotPlan held = restingPlan(r.path, id, step, settings.dt, h, start.u, 0.0, r.limits.a_min);
+    RobotPlan held =
+        plan::restingPlan(r.path, id, step, settings.dt, h, start.u, 0.0, r.limits.a_min);
     held.fallback = false;
-    held.stats.path = SolvePath::kFrozen;
-    return held;
+    held.solve_path = SolvePath::kFrozen;
+    return {held, SolveStats()};
   }
-  if (atGoal(id, start)) return holdAtGoal(r, step, others);
+  if (atGoal(id, start)) return {holdAtGoal(r, step, others), SolveStats()};
   PlanRequest rq;
   rq.robot = &r;
   rq.cap = &caps_.at(id);
@@ -980,9 +979,9 @@ RobotPlan SequentialPlanner::planRobot(int id, long step, const RobotState& star
   rq.time_budget = time_budget;
   const auto prev = plans_.find(id);
   rq.previous = prev != plans_.end() && prev->second.step == step - 1 ? &previous.at(id) : nullptr;
-  RobotPlan plan = solver_.solve(rq);
-  plan.step = step;
-  return plan;
+  PlanOutcome outcome = solver_.solve(rq);
+  outcome.plan.step = step;
+  return outcome;
 }
 
 void SequentialPlanner::setFrozen(int robot_id, bool frozen) {
@@ -993,28 +992,32 @@ void SequentialPlanner::setFrozen(int robot_id, bool frozen) {
     frozen_.erase(robot_id);
 }
 
-void SequentialPlanner::recordPlan(const RobotPlan& plan) {
+void SequentialPlanner::recordPlan(const RobotPlan& plan, const SolveStats& stats) {
   assert(scenario_.hasRobot(plan.robot_id));
   plans_[plan.robot_id] = plan;
+  stats_[plan.robot_id] = stats;
 }
 
-std::map<int, RobotPlan> SequentialPlanner::solveRound(long step,
-                                                       const std::map<int, RobotState>& start,
-                                                       const std::vector<int>& order,
-                                                       Clock::time_point deadline, int* fallbacks) {
+std::map<int, PlanOutcome> SequentialPlanner::solveRound(long step,
+                                                         const std::map<int, RobotState>& start,
+                                                         const std::vector<int>& order,
+                                                         Clock::time_point deadline,
+                                                         int* fallbacks) {
   const std::map<int, RobotPlan> previous = shiftedPlans(step, start);
   std::map<int, RobotPlan> fresh;
+  std::map<int, PlanOutcome> outcomes;
   *fallbacks = 0;
   for (int id : order) {
     // What is left of the round's budget bounds this robot's solve; once it is spent the
     // robot keeps its shifted plan (the solver gives up at once).
     const double left =
         std::max(0.0, std::chrono::duration<double>(deadline - Clock::now()).count());
-    RobotPlan plan = planRobot(id, step, start.at(id), fresh, previous, left);
-    if (plan.fallback) ++*fallbacks;
-    fresh.emplace(id, std::move(plan));
+    PlanOutcome outcome = planRobot(id, step, start.at(id), fresh, previous, left);
+    if (outcome.plan.fallback) ++*fallbacks;
+    fresh.emplace(id, outcome.plan);
+    outcomes.emplace(id, std::move(outcome));
   }
-  return fresh;
+  return outcomes;
 }
 
 void SequentialPlanner::setTimeBudgets(const PlannerOptions& options) {
@@ -1031,14 +1034,14 @@ RoundReport SequentialPlanner::plan(long step, const std::map<int, RobotState>& 
   const Clock::time_point deadline =
       t0 + std::chrono::microseconds(
                static_cast<long>(options_.round_time_budget * scenario_.planner.dt * 1e6));
-  std::map<int, RobotPlan> round = solveRound(step, start, report.order, deadline, &fallbacks);
+  std::map<int, PlanOutcome> round = solveRound(step, start, report.order, deadline, &fallbacks);
   // The decision order can make a later robot's problem infeasible (seed): retry once
   // with the robots that fell back moved to the front.
   if (fallbacks > 0 && options_.reorder_on_fallback && Clock::now() < deadline) {
     std::vector<int> reordered;
     for (int id : report.order) {
-      if (round.at(id).fallback && round.at(id).stats.path == SolvePath::kFallback)
-        reordered.push_back(id);
+      const RobotPlan& plan = round.at(id).plan;
+      if (plan.fallback && plan.solve_path == SolvePath::kFallback) reordered.push_back(id);
     }
     for (int id : report.order) {
       if (std::find(reordered.begin(), reordered.end(), id) == reordered.end())
@@ -1047,7 +1050,7 @@ RoundReport SequentialPlanner::plan(long step, const std::map<int, RobotState>& 
     if (reordered != report.order) {
       report.retried = true;
       int retry_fallbacks = 0;
-      std::map<int, RobotPlan> retry =
+      std::map<int, PlanOutcome> retry =
           solveRound(step, start, reordered, deadline, &retry_fallbacks);
       if (retry_fallbacks < fallbacks) {
         report.retry_helped = true;
@@ -1058,7 +1061,12 @@ RoundReport SequentialPlanner::plan(long step, const std::map<int, RobotState>& 
     }
   }
   report.fallbacks = fallbacks;
-  plans_ = std::move(round);
+  plans_.clear();
+  stats_.clear();
+  for (auto& [id, outcome] : round) {
+    plans_.emplace(id, std::move(outcome.plan));
+    stats_.emplace(id, std::move(outcome.stats));
+  }
   report.wall_ms = msSince(t0);
   return report;
 }

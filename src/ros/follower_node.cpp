@@ -164,9 +164,9 @@ class FollowerNode {
   }
 
   void onPlan(const mvpc_testbed::RobotPlan& msg) {
-    planner::RobotPlan plan;
+    plan::ScheduledPlan scheduled;
     std::string error;
-    if (!fromMsg(msg, &plan, &error) || !follower_.addPlan(plan, msg.header.stamp.toSec(), &error))
+    if (!fromMsg(msg, &scheduled, &error) || !follower_.addPlan(scheduled, &error))
       ROS_WARN_THROTTLE(kWarnPeriod, "follower robot %d: plan (step %ld) rejected: %s", robot_id_,
                         static_cast<long>(msg.step), error.c_str());
   }

@@ -18,13 +18,14 @@ bool finiteWithin(double v, double bound) { return std::isfinite(v) && std::abs(
 
 }  // namespace
 
-mvpc_testbed::RobotPlan toMsg(const planner::RobotPlan& plan, const ros::Time& stamp) {
+mvpc_testbed::RobotPlan toMsg(const plan::RobotPlan& plan, const ros::Time& stamp,
+                              const ros::Time& expires) {
   mvpc_testbed::RobotPlan msg;
   msg.header.stamp = stamp;
   msg.header.frame_id = "arena";
   msg.robot_id = plan.robot_id;
   msg.step = plan.step;
-  msg.expires = stamp + ros::Duration(std::min(plan.lifetime, plan.horizon() * plan.dt));
+  msg.expires = std::min(expires, stamp + ros::Duration(plan.horizon() * plan.dt));
   msg.dt = plan.dt;
   msg.start_u = plan.start_u;
   msg.start_s = plan.start_s;
@@ -38,15 +39,12 @@ mvpc_testbed::RobotPlan toMsg(const planner::RobotPlan& plan, const ros::Time& s
   msg.links.resize(plan.links.size());
   for (size_t k = 0; k < plan.links.size(); ++k) msg.links[k].robot_ids = plan.links[k];
   msg.fallback = plan.fallback;
-  msg.solve_path = planner::toString(plan.stats.path);
-  msg.solve_ms = plan.stats.wall_ms;
-  msg.nlp_solves = plan.stats.nlp_solves;
-  msg.bb_nodes = plan.stats.bb_nodes;
-  msg.ipopt_iterations = plan.stats.ipopt_iterations;
+  msg.solve_path = plan::toString(plan.solve_path);
   return msg;
 }
 
-bool fromMsg(const mvpc_testbed::RobotPlan& msg, planner::RobotPlan* plan, std::string* error) {
+bool fromMsg(const mvpc_testbed::RobotPlan& msg, plan::ScheduledPlan* scheduled,
+             std::string* error) {
   const size_t h = msg.speeds.size();
   auto fail = [error](const std::string& why) {
     *error = why;
@@ -71,6 +69,7 @@ bool fromMsg(const mvpc_testbed::RobotPlan& msg, planner::RobotPlan* plan, std::
         !finiteWithin(msg.points[k].x, kMaxMetres) || !finiteWithin(msg.points[k].y, kMaxMetres))
       return fail("non-finite, out of range or negative value at step " + std::to_string(k + 1));
   }
+  plan::RobotPlan* plan = &scheduled->plan;
   plan->robot_id = msg.robot_id;
   plan->step = msg.step;
   plan->dt = msg.dt;
@@ -83,18 +82,12 @@ bool fromMsg(const mvpc_testbed::RobotPlan& msg, planner::RobotPlan* plan, std::
   plan->links.assign(h, {});
   for (size_t k = 0; k < msg.links.size(); ++k) plan->links[k] = msg.links[k].robot_ids;
   plan->fallback = msg.fallback;
+  // An unknown solve_path (a newer planner's) is only telemetry: taken as a fallback.
+  if (!plan::solvePathFromString(msg.solve_path, &plan->solve_path))
+    plan->solve_path = plan::SolvePath::kFallback;
   // In doubles: ros::Time's difference throws beyond a 32-bit Duration (fuzz_plan_message).
-  plan->lifetime = msg.expires.toSec() - msg.header.stamp.toSec();
-  plan->stats = {};
-  for (planner::SolvePath path :
-       {planner::SolvePath::kAtGoal, planner::SolvePath::kFixedLinks,
-        planner::SolvePath::kNearestLinks, planner::SolvePath::kBranchAndBound,
-        planner::SolvePath::kFallback, planner::SolvePath::kFrozen})
-    if (msg.solve_path == planner::toString(path)) plan->stats.path = path;
-  plan->stats.wall_ms = msg.solve_ms;
-  plan->stats.nlp_solves = msg.nlp_solves;
-  plan->stats.bb_nodes = msg.bb_nodes;
-  plan->stats.ipopt_iterations = msg.ipopt_iterations;
+  scheduled->effective = msg.header.stamp.toSec();
+  scheduled->expires = msg.expires.toSec();
   return true;
 }
 

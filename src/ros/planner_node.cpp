@@ -39,11 +39,13 @@
 #include "live_settings.h"
 #include "mvpc_testbed/PlannerConfig.h"
 #include "mvpc_testbed/eval/statistics.h"
-#include "mvpc_testbed/planner/live_state.h"
+#include "mvpc_testbed/plan/path_progress.h"
+#include "mvpc_testbed/planner/planner.h"
 #include "node_diagnostics.h"
 #include "node_params.h"
 #include "plan_conversions.h"
 #include "pose_conversions.h"
+#include "solve_stats_conversions.h"
 
 namespace mvpc::ros_adapters {
 namespace {
@@ -112,7 +114,7 @@ struct MeasuredRobot {
   explicit MeasuredRobot(const scenario::Robot& r, double window)
       : robot(&r), progress(r.path, window) {}
   const scenario::Robot* robot;
-  planner::PathProgress progress;
+  plan::PathProgress progress;
   Eigen::Vector2d position = Eigen::Vector2d::Zero();
   ros::Time stamp;  // of the last accepted pose; zero: none yet
 };
@@ -212,12 +214,13 @@ class PlannerNode {
   }
 
   void onPlan(int id, const mvpc_testbed::RobotPlan& msg) {
-    planner::RobotPlan plan;
+    plan::ScheduledPlan scheduled;
+    const plan::RobotPlan& plan = scheduled.plan;
     std::string error;
     if (msg.robot_id != id)
       error = "robot_id " + std::to_string(msg.robot_id) + " on the topic of robot " +
               std::to_string(id);
-    else if (fromMsg(msg, &plan, &error) && plan.horizon() != scenario_.planner.horizon)
+    else if (fromMsg(msg, &scheduled, &error) && plan.horizon() != scenario_.planner.horizon)
       error = "horizon " + std::to_string(plan.horizon()) + ", scenario's is " +
               std::to_string(scenario_.planner.horizon);
     if (!error.empty()) {
@@ -326,9 +329,9 @@ class PlannerNode {
   // Start states at the instant step `step` takes effect. A robot whose pose is stale
   // (or that was never seen) is frozen: held at rest where it was last seen, so the
   // others plan around it; it thaws when a fresh pose arrives.
-  std::map<int, planner::RobotState> startStates(long step) {
+  std::map<int, plan::RobotState> startStates(long step) {
     const ros::Time at = stepTime(step);
-    std::map<int, planner::RobotState> start;
+    std::map<int, plan::RobotState> start;
     for (const auto& [id, m] : robots_) {
       const bool stale =
           m.stamp.isZero() || (ros::Time::now() - m.stamp).toSec() > settings_.pose_timeout;
@@ -342,10 +345,10 @@ class PlannerNode {
       }
       const auto plan = planner_.plans().find(id);
       const bool follows_plan = plan != planner_.plans().end() && !estop_ && !stale;
-      start[id] = planner::predictStart(*m.robot, follows_plan ? &plan->second : nullptr,
-                                        follows_plan ? stepTime(plan->second.step).toSec() : 0.0,
-                                        m.progress.u(), m.stamp.toSec(), at.toSec(),
-                                        settings_.goal_tolerance);
+      start[id] =
+          plan::predictStart(*m.robot, follows_plan ? &plan->second : nullptr,
+                             follows_plan ? stepTime(plan->second.step).toSec() : 0.0,
+                             m.progress.u(), m.stamp.toSec(), at.toSec(), settings_.goal_tolerance);
     }
     return start;
   }
@@ -368,11 +371,12 @@ class PlannerNode {
     }
     const planner::RoundReport report = planner_.plan(step, startStates(step));
     for (const auto& [id, plan] : planner_.plans()) {
-      publish(plan);
-      if (plan.fallback && plan.stats.path == planner::SolvePath::kFallback)
+      const planner::SolveStats& stats = planner_.solveStats(id);
+      publish(plan, stats);
+      if (plan.fallback && plan.solve_path == plan::SolvePath::kFallback)
         ROS_WARN_THROTTLE(2.0,
                           "planner_node: robot %d step %ld: keeping the shifted plan (4.18): %s",
-                          id, step, plan.stats.failure.c_str());
+                          id, step, stats.failure.c_str());
     }
     reportRound(report.step, report.wall_ms, report.fallbacks);
   }
@@ -381,7 +385,7 @@ class PlannerNode {
   void tryPlanOwn() {
     const long step = pending_step_;
     const std::vector<int> order = planner_.decisionOrder(step);
-    std::map<int, planner::RobotPlan> fresh;
+    std::map<int, plan::RobotPlan> fresh;
     for (int id : order) {
       if (id == settings_.robot_id) break;
       const auto plan = planner_.plans().find(id);
@@ -392,14 +396,14 @@ class PlannerNode {
     deadline_timer_.stop();
     const auto t0 = ros::WallTime::now();
     const auto previous = planner_.shiftedPlans(step, pending_start_);
-    planner::RobotPlan own = planner_.planRobot(
+    const planner::PlanOutcome own = planner_.planRobot(
         settings_.robot_id, step, pending_start_.at(settings_.robot_id), fresh, previous);
-    planner_.recordPlan(own);
-    publish(own);
-    if (own.fallback && own.stats.path == planner::SolvePath::kFallback)
+    planner_.recordPlan(own.plan, own.stats);
+    publish(own.plan, own.stats);
+    if (own.plan.fallback && own.plan.solve_path == plan::SolvePath::kFallback)
       ROS_WARN_THROTTLE(2.0, "planner_node: robot %d step %ld: keeping the shifted plan (4.18): %s",
-                        own.robot_id, step, own.stats.failure.c_str());
-    reportRound(step, (ros::WallTime::now() - t0).toSec() * 1e3, own.fallback ? 1 : 0);
+                        own.plan.robot_id, step, own.stats.failure.c_str());
+    reportRound(step, (ros::WallTime::now() - t0).toSec() * 1e3, own.plan.fallback ? 1 : 0);
   }
 
   void publishOwnFallback(const std::string& why) {
@@ -407,17 +411,17 @@ class PlannerNode {
     pending_step_ = -1;
     const int id = settings_.robot_id;
     const auto previous = planner_.shiftedPlans(step, pending_start_);
-    planner::RobotPlan own = previous.at(id);
+    plan::RobotPlan own = previous.at(id);
     own.fallback = true;
-    own.stats = {};
-    own.stats.failure = why;
-    planner_.recordPlan(own);
-    publish(own);
+    planner::SolveStats stats;
+    stats.failure = why;
+    planner_.recordPlan(own, stats);
+    publish(own, stats);
     ROS_WARN_THROTTLE(2.0, "planner_node: robot %d step %ld: %s; keeping the shifted plan (4.18)",
                       id, step, why.c_str());
   }
 
-  void publish(const planner::RobotPlan& plan) {
+  void publish(const plan::RobotPlan& plan, const planner::SolveStats& stats) {
     const ros::Time stamp = stepTime(plan.step);
     if (ros::Time::now() > stamp)
       ROS_WARN_THROTTLE(2.0, "planner_node: robot %d's plan for step %ld is %.3f s late",
@@ -425,9 +429,10 @@ class PlannerNode {
     int& in_a_row = consecutive_fallbacks_[plan.robot_id];
     in_a_row = plan.fallback ? in_a_row + 1 : 0;
     fallbacks_ += plan.fallback ? 1 : 0;
-    planner::RobotPlan expiring = plan;
-    expiring.lifetime = settings_.plan_lifetime * dt();
-    plan_pubs_.at(plan.robot_id).publish(toMsg(expiring, stamp));
+    mvpc_testbed::RobotPlan msg =
+        toMsg(plan, stamp, stamp + ros::Duration(settings_.plan_lifetime * dt()));
+    setSolveStats(stats, &msg);
+    plan_pubs_.at(plan.robot_id).publish(msg);
   }
 
   void reportRound(long step, double wall_ms, int fallbacks) {
@@ -439,7 +444,7 @@ class PlannerNode {
     last_round_ = {step, wall_ms, fallbacks};
     bool all_at_goal = true;
     for (const auto& [id, plan] : planner_.plans())
-      all_at_goal = all_at_goal && plan.stats.path == planner::SolvePath::kAtGoal;
+      all_at_goal = all_at_goal && plan.solve_path == plan::SolvePath::kAtGoal;
     if (all_at_goal && !finished_) {
       finished_ = true;
       ROS_INFO(
@@ -530,7 +535,7 @@ class PlannerNode {
   ros::Time epoch_;
   std::vector<double> round_ms_;  // wall time of each round until every robot arrived
   long pending_step_ = -1;        // distributed: the step waiting for earlier robots' plans
-  std::map<int, planner::RobotState> pending_start_;
+  std::map<int, plan::RobotState> pending_start_;
 };
 
 }  // namespace

@@ -117,13 +117,13 @@ class VisualiserNode {
   }
 
   void onPlan(int id, const mvpc_testbed::RobotPlan& msg) {
-    planner::RobotPlan plan;
+    plan::ScheduledPlan scheduled;
     std::string error;
     if (msg.robot_id != id)
       error = "plan for robot " + std::to_string(msg.robot_id) + " on robot_" + std::to_string(id) +
               "/plan";
-    if (!error.empty() || !fromMsg(msg, &plan, &error) ||
-        !scene_.addPlan(plan, msg.header.stamp.toSec(), &error))
+    if (!error.empty() || !fromMsg(msg, &scheduled, &error) ||
+        !scene_.addPlan(scheduled.plan, scheduled.effective, &error))
       ROS_WARN_THROTTLE(kWarnPeriod, "visualiser: robot_%d/plan rejected: %s", id, error.c_str());
   }
 

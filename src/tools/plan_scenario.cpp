@@ -111,11 +111,11 @@ int main(int argc, char** argv) {
         std::printf("%-5ld %7.1f %9.2f %5d ", r.step, r.step * sc.planner.dt, r.wall_ms,
                     r.fallbacks);
         for (const auto& robot : sc.robots) {
-          const planner::RobotPlan& plan = p.plan(robot.id);
+          const plan::RobotPlan& plan = p.plan(robot.id);
           std::printf(" %d:%.2f/%.2f%s", robot.id, plan.start_u, plan.start_s,
-                      plan.fallback                                            ? "F"
-                      : plan.stats.path == planner::SolvePath::kBranchAndBound ? "B"
-                                                                               : "");
+                      plan.fallback                                         ? "F"
+                      : plan.solve_path == plan::SolvePath::kBranchAndBound ? "B"
+                                                                            : "");
         }
         std::printf("%s\n", r.retried ? (r.retry_helped ? "  (re-ordered: helped)"
                                                         : "  (re-ordered: no help)")
@@ -130,10 +130,10 @@ int main(int argc, char** argv) {
   std::vector<double> solve_ms;
   int fallbacks = 0, bb = 0;
   for (const planner::OfflineStep& row : run.rows) {
-    if (row.stats.path == planner::SolvePath::kAtGoal) continue;
+    if (row.solve_path == plan::SolvePath::kAtGoal) continue;
     solve_ms.push_back(row.stats.wall_ms);
     fallbacks += row.fallback ? 1 : 0;
-    bb += row.stats.path == planner::SolvePath::kBranchAndBound ? 1 : 0;
+    bb += row.solve_path == plan::SolvePath::kBranchAndBound ? 1 : 0;
   }
   int retries = 0, helped = 0;
   for (const auto& r : run.rounds) {
@@ -179,7 +179,7 @@ int main(int argc, char** argv) {
       csv << row.step << ',' << row.time << ',' << row.robot << ',' << row.u << ','
           << row.position.x() << ',' << row.position.y() << ',' << row.s << ','
           << (row.fallback ? 1 : 0) << ',' << row.stats.wall_ms << ','
-          << planner::toString(row.stats.path) << ',' << row.stats.nlp_solves << ','
+          << plan::toString(row.solve_path) << ',' << row.stats.nlp_solves << ','
           << row.stats.bb_nodes << ',' << row.stats.ipopt_iterations << '\n';
     }
     if (!csv) {

@@ -152,13 +152,15 @@ BagContents readBag(const std::string& file, const fs::path& scratch) {
           addPose(m, &robot.ground_truth, &rejected[topic]);
         } else {
           const auto msg = m.instantiate<mvpc_testbed::RobotPlan>();
-          eval::TimedPlan plan;
+          plan::ScheduledPlan scheduled;
           std::string error;
-          if (!msg || msg->robot_id != id || !ros_adapters::fromMsg(*msg, &plan.plan, &error)) {
+          if (!msg || msg->robot_id != id || !ros_adapters::fromMsg(*msg, &scheduled, &error)) {
             ++rejected[topic];
             continue;
           }
-          plan.effective = msg->header.stamp.toSec();
+          eval::TimedPlan plan;
+          plan.plan = scheduled.plan;
+          plan.effective = scheduled.effective;
           plan.received = m.getTime().toSec();
           robot.plans.push_back(plan);
         }

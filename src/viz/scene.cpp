@@ -93,7 +93,7 @@ std::vector<Link> commLinks(const std::map<int, Eigen::Vector2d>& positions,
   return links;
 }
 
-const std::vector<int>& countedAt(const planner::RobotPlan& plan, double since_effect) {
+const std::vector<int>& countedAt(const plan::RobotPlan& plan, double since_effect) {
   static const std::vector<int> kNone;
   if (plan.links.empty()) return kNone;
   // Clamped as a double: a plan ticked far past its horizon must not overflow the index.
@@ -128,8 +128,7 @@ bool SceneBuilder::setPose(int robot_id, double stamp, const path::PlanarPose& p
   return true;
 }
 
-bool SceneBuilder::addPlan(const planner::RobotPlan& plan, double effective_time,
-                           std::string* error) {
+bool SceneBuilder::addPlan(const plan::RobotPlan& plan, double effective_time, std::string* error) {
   const auto slot = robots_.find(plan.robot_id);
   if (slot == robots_.end()) {
     *error =
@@ -140,18 +139,8 @@ bool SceneBuilder::addPlan(const planner::RobotPlan& plan, double effective_time
     *error = "empty plan, dt not > 0 or effective time not finite";
     return false;
   }
-  slot->second.plans.insert_or_assign(effective_time, plan);  // same instant: newer wins
+  slot->second.plans.add({plan, effective_time});  // same instant: newer wins
   return true;
-}
-
-const planner::RobotPlan* SceneBuilder::planInForce(RobotSlot& slot, double now,
-                                                    double* since) const {
-  const auto next = slot.plans.upper_bound(now);  // first plan not yet in force
-  if (next == slot.plans.begin()) return nullptr;
-  const auto current = std::prev(next);
-  slot.plans.erase(slot.plans.begin(), current);  // superseded for good
-  *since = now - current->first;
-  return &current->second;
 }
 
 int SceneBuilder::pairIndex(int a, int b) const {
@@ -225,15 +214,15 @@ Scene SceneBuilder::build(double now) {
   std::map<int, Eigen::Vector2d> fresh;
   std::map<int, std::vector<int>> counted_by;
   for (auto& [id, slot] : robots_) {
-    double since = 0.0;
-    if (const planner::RobotPlan* plan = planInForce(slot, now, &since)) {
+    if (const plan::ScheduledPlan* in_force = slot.plans.advanceTo(now)) {
+      const plan::RobotPlan* plan = &in_force->plan;
       Primitive p =
           make(ns::kPlans, id, Shape::kSphereList, kPalette[slot.index % kPalette.size()]);
       p.stamp = now;
       p.scale = Eigen::Vector3d::Constant(0.06);
       for (const Eigen::Vector2d& point : plan->points) p.points.push_back(at(point, kPlanZ));
       scene.primitives.push_back(p);
-      counted_by[id] = countedAt(*plan, since);
+      counted_by[id] = countedAt(*plan, now - in_force->effective);
     }
     if (!slot.has_pose || now - slot.pose_stamp > settings_.pose_timeout) {
       scene.not_drawn.push_back(id);

@@ -31,7 +31,7 @@
 
 #include "harness_main.h"
 #include "mvpc_testbed/RobotPlan.h"
-#include "mvpc_testbed/planner/robot_plan.h"
+#include "mvpc_testbed/plan/robot_plan.h"
 #include "node_params.h"
 #include "plan_conversions.h"
 #include "pose_conversions.h"
@@ -93,7 +93,7 @@ class Harness {
   // The steady plan, in force from now, and poses kBehind behind its reference at 30 Hz
   // (stamped when sent) until stopPoses().
   void startTracking() {
-    planner::RobotPlan plan;
+    plan::RobotPlan plan;
     plan.robot_id = robot_id_;
     plan.step = 1;
     plan.dt = 1.0;
@@ -101,7 +101,7 @@ class Harness {
     plan.start_s = kSpeed;
     plan.speeds.assign(20, kSpeed);
     plan.links.assign(plan.speeds.size(), {});
-    planner::integrate(robot().path, &plan);
+    plan::integrate(robot().path, &plan);
     const ros::Time effective = ros::Time::now();
     plan_pub_.publish(ros_adapters::toMsg(plan, effective));
     posing_ = true;

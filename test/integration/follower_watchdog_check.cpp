@@ -72,9 +72,9 @@ class Harness {
   }
 
   // A plan from rest at u0 for this robot, taking effect at `effective`.
-  planner::RobotPlan publishPlan(double u0, const std::vector<double>& speeds, double dt,
-                                 const ros::Time& effective) {
-    planner::RobotPlan plan;
+  plan::RobotPlan publishPlan(double u0, const std::vector<double>& speeds, double dt,
+                              const ros::Time& effective) {
+    plan::RobotPlan plan;
     plan.robot_id = robot_id_;
     plan.step = ++step_;
     plan.dt = dt;
@@ -82,14 +82,14 @@ class Harness {
     plan.start_s = 0.0;
     plan.speeds = speeds;
     plan.links.assign(speeds.size(), {});
-    planner::integrate(robot().path, &plan);
+    plan::integrate(robot().path, &plan);
     plan_pub_.publish(ros_adapters::toMsg(plan, effective));
     return plan;
   }
 
   // Poses at 30 Hz on the plan's reference (perfect tracking; before the plan takes
   // effect, at its start) until `until`. Returns the last pose's stamp.
-  ros::Time publishPoses(const planner::RobotPlan& plan, const ros::Time& effective,
+  ros::Time publishPoses(const plan::RobotPlan& plan, const ros::Time& effective,
                          const ros::Time& until) {
     ros::Rate rate(kPoseRate);
     ros::Time last_stamp;
@@ -159,7 +159,7 @@ TEST(FollowerWatchdog, StopsWithinTwoPeriodsOfAStalePose) {
   ASSERT_TRUE(h.waitForFollower(30.0)) << "follower_node not connected";
   const ros::Time effective = ros::Time::now() + ros::Duration(0.3);
   // From rest at the start, up at 0.1 m/s^2 to 0.2 m/s, back to rest by the 10th step.
-  const planner::RobotPlan plan =
+  const plan::RobotPlan plan =
       h.publishPlan(0.0, {0.1, 0.2, 0.2, 0.2, 0.2, 0.2, 0.2, 0.2, 0.1, 0.0}, 1.0, effective);
   const ros::Time last_pose = h.publishPoses(plan, effective, effective + ros::Duration(2.0));
 
@@ -194,7 +194,7 @@ TEST(FollowerWatchdog, HoldsTheRobotAtRestAfterItsPlanEnds) {
   ASSERT_TRUE(h.waitForFollower(30.0)) << "follower_node not connected";
   const ros::Time effective = ros::Time::now() + ros::Duration(0.3);
   const double dt = 0.5;
-  const planner::RobotPlan plan = h.publishPlan(1.0, {0.1, 0.1, 0.0}, dt, effective);
+  const plan::RobotPlan plan = h.publishPlan(1.0, {0.1, 0.1, 0.0}, dt, effective);
   const ros::Time end = effective + ros::Duration(plan.horizon() * dt);
   h.publishPoses(plan, effective, end + ros::Duration(2.0));
 

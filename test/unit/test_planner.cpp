@@ -19,14 +19,14 @@
 #include <vector>
 
 #include "mvpc_testbed/eval/audit.h"
+#include "mvpc_testbed/plan/robot_plan.h"
 #include "mvpc_testbed/planner/offline_run.h"
 #include "mvpc_testbed/planner/planner.h"
-#include "mvpc_testbed/planner/robot_plan.h"
 #include "mvpc_testbed/planner/turn_rate_cap.h"
 #include "mvpc_testbed/scenario/scenario_loader.h"
 
 using namespace mvpc;
-using planner::RobotPlan;
+using plan::RobotPlan;
 
 namespace {
 
@@ -134,7 +134,7 @@ TEST(RobotPlan, IntegrateIsTrapezoidal) {
   plan.start_u = 0.0;
   plan.start_s = 0.0;
   plan.speeds = {0.1, 0.2, 0.2, 0.0};
-  planner::integrate(line, &plan);
+  plan::integrate(line, &plan);
   // (0 + .1)/2 = .05; + (.1 + .2)/2 = .20; + (.2 + .2)/2 = .40; + (.2 + 0)/2 = .50
   const std::vector<double> expected = {0.05, 0.20, 0.40, 0.50};
   ASSERT_EQ(plan.arc_lengths.size(), 4u);
@@ -154,7 +154,7 @@ TEST(RobotPlan, IntegrateUsesStartStateAndDt) {
   plan.start_u = 0.3;
   plan.start_s = 0.2;
   plan.speeds = {0.1, 0.0, 0.3};
-  planner::integrate(line, &plan);
+  plan::integrate(line, &plan);
   // .3 + .5 (.2 + .1)/2 = .375; + .5 (.1 + 0)/2 = .400; + .5 (0 + .3)/2 = .475
   const std::vector<double> expected = {0.375, 0.400, 0.475};
   for (int k = 0; k < 3; ++k) {
@@ -169,7 +169,7 @@ TEST(RobotPlan, StateAtMidStep) {
   RobotPlan plan;
   plan.dt = 1.0;
   plan.speeds = {0.1, 0.2, 0.2, 0.0};
-  planner::integrate(line, &plan);
+  plan::integrate(line, &plan);
   // {tau, u, s}, each worked out by hand:
   //   tau = 1.5: u0 = .05, s0 = .1, s1 = .2 -> .05 + .1 * .5 + (.1 / 2) .25 = .1125, s = .15
   //   tau = 3.25: u0 = .4, s0 = .2, s1 = 0 -> .4 + .05 - (.2 / 2) .0625 = .44375, s = .15
@@ -191,7 +191,7 @@ TEST(RobotPlan, StateAtMidStep) {
   p2.start_u = 0.3;
   p2.start_s = 0.2;
   p2.speeds = {0.1, 0.0, 0.3};
-  planner::integrate(line, &p2);
+  plan::integrate(line, &p2);
   const double u_at[] = {0.3, 0.375, 0.400};
   const double s_at[] = {0.2, 0.1, 0.0, 0.3};
   for (double tau : {0.1, 0.25, 0.45, 0.6, 0.9, 1.1, 1.3}) {
@@ -218,8 +218,8 @@ TEST(RobotPlan, Shifted) {
   plan.speeds = {0.1, 0.2, 0.2, 0.0};
   plan.links = {{2}, {2, 5}, {5}, {7}};
   plan.fallback = false;
-  planner::integrate(line, &plan);
-  const RobotPlan next = planner::shifted(line, plan);
+  plan::integrate(line, &plan);
+  const RobotPlan next = plan::shifted(line, plan);
   EXPECT_EQ(next.robot_id, 3);
   EXPECT_EQ(next.step, 5);
   EXPECT_DOUBLE_EQ(next.dt, 1.0);
@@ -243,7 +243,7 @@ TEST(RobotPlan, Shifted) {
 TEST(RobotPlan, RestingPlanBrakesAtAMin) {
   const path::SplinePath line = straight(0.0, 0.0, 2.0, 0.0);
   // From s = .25 at a_min = -.1: .15, .05, 0, 0, 0; u = .5 + .2, + .1, + .025.
-  const RobotPlan p = planner::restingPlan(line, 4, 9, 1.0, 5, 0.5, 0.25, -0.1);
+  const RobotPlan p = plan::restingPlan(line, 4, 9, 1.0, 5, 0.5, 0.25, -0.1);
   EXPECT_EQ(p.robot_id, 4);
   EXPECT_EQ(p.step, 9);
   ASSERT_EQ(p.horizon(), 5);
@@ -254,7 +254,7 @@ TEST(RobotPlan, RestingPlanBrakesAtAMin) {
     EXPECT_NEAR(p.arc_lengths[k], ul[k], 1e-12) << k;
   }
   EXPECT_EQ(p.links.size(), 5u);
-  const RobotPlan rest = planner::restingPlan(line, 4, 0, 1.0, 3, 1.2, 0.0, -0.1);
+  const RobotPlan rest = plan::restingPlan(line, 4, 0, 1.0, 3, 1.2, 0.0, -0.1);
   for (int k = 0; k < 3; ++k) {
     EXPECT_EQ(rest.speeds[k], 0.0);
     EXPECT_NEAR(rest.arc_lengths[k], 1.2, 1e-12);
@@ -320,7 +320,7 @@ TEST_P(SingleRobot, CompletesWithinOneStepOfTheDiscreteMinimum) {
   EXPECT_EQ(a.connectivity_violations, 0);
   expectWithinLimits(sc.robots[0], c.dt, run.u[0], run.s[0]);
   for (const planner::OfflineStep& row : run.rows) {
-    if (row.stats.path != planner::SolvePath::kAtGoal) {
+    if (row.solve_path != plan::SolvePath::kAtGoal) {
       EXPECT_FALSE(row.fallback) << "step " << row.step << ": " << row.stats.failure;
     }
   }
@@ -505,7 +505,7 @@ TEST(Derivatives, IpoptCheckerFindsNoErrors) {
 
   // Start part-way along the curve, moving; warm start = a previous plan that keeps
   // accelerating and brakes to rest (so the derivatives are checked along the curve).
-  planner::RobotState start{0.6, 0.1};
+  plan::RobotState start{0.6, 0.1};
   RobotPlan previous;
   previous.robot_id = 1;
   previous.dt = dt;
@@ -513,7 +513,7 @@ TEST(Derivatives, IpoptCheckerFindsNoErrors) {
   previous.start_s = start.s;
   previous.speeds = {0.15, 0.18, 0.19, 0.2, 0.17, 0.12, 0.05, 0.0};
   previous.links.assign(h, {2});
-  planner::integrate(me.path, &previous);
+  plan::integrate(me.path, &previous);
   // The cap really is below s_max (and below the warm start) where the robot will be.
   double lowest = std::numeric_limits<double>::infinity();
   for (double u : previous.arc_lengths) lowest = std::min(lowest, cap.value(u));
@@ -527,7 +527,7 @@ TEST(Derivatives, IpoptCheckerFindsNoErrors) {
   theirs.start_s = 0.1;
   theirs.speeds = {0.15, 0.2, 0.2, 0.2, 0.2, 0.15, 0.05, 0.0};
   theirs.links.assign(h, {1});
-  planner::integrate(other.path, &theirs);
+  plan::integrate(other.path, &theirs);
   double closest = std::numeric_limits<double>::infinity();
   for (int k = 0; k < h; ++k) {
     closest = std::min(closest, (theirs.points[k] - previous.points[k]).norm());
@@ -884,7 +884,7 @@ TEST(Connectivity, BranchAndBoundFromTheRootKeepsConnectivity) {
   EXPECT_EQ(a.safety_violations, 0);
   int bb_plans = 0, nodes = 0;
   for (const planner::OfflineStep& row : run.rows) {
-    if (row.stats.path != planner::SolvePath::kBranchAndBound) continue;
+    if (row.solve_path != plan::SolvePath::kBranchAndBound) continue;
     ++bb_plans;
     nodes += row.stats.bb_nodes;
   }
@@ -906,17 +906,17 @@ TEST(Frozen, AStaleRobotIsHeldAndPlannedAround) {
   ASSERT_TRUE(planner.frozen(2));
   const Eigen::Vector2d frozen_at = sc.robot(2).path.position(1.0);
   const double dt = sc.planner.dt;
-  std::map<int, planner::RobotState> state = {{1, {0.0, 0.0}}, {2, {1.0, 0.0}}};
+  std::map<int, plan::RobotState> state = {{1, {0.0, 0.0}}, {2, {1.0, 0.0}}};
   double closest = std::numeric_limits<double>::infinity(), progress = 0.0;
   for (long step = 0; step < 25; ++step) {
     planner.plan(step, state);
-    const planner::RobotPlan& held = planner.plan(2);
-    EXPECT_EQ(held.stats.path, planner::SolvePath::kFrozen);
+    const plan::RobotPlan& held = planner.plan(2);
+    EXPECT_EQ(held.solve_path, plan::SolvePath::kFrozen);
     for (int k = 0; k < held.horizon(); ++k) {
       EXPECT_EQ(held.speeds[k], 0.0);
       EXPECT_DOUBLE_EQ(held.arc_lengths[k], 1.0);
     }
-    const planner::RobotPlan& p1 = planner.plan(1);
+    const plan::RobotPlan& p1 = planner.plan(1);
     for (int j = 0; j <= 10; ++j) {  // robot 1's executed first step, sub-sampled
       double u = 0.0, s = 0.0;
       p1.stateAt(dt * j / 10.0, &u, &s);

@@ -54,8 +54,8 @@ struct SyntheticRun {
     const Vector2d p = path.position(u) + offset;
     return {p.x(), p.y(), path.heading(u)};
   }
-  mvpc::planner::RobotPlan plan(int id, long step) const {
-    mvpc::planner::RobotPlan plan;
+  mvpc::plan::RobotPlan plan(int id, long step) const {
+    mvpc::plan::RobotPlan plan;
     plan.robot_id = id;
     plan.step = step;
     plan.dt = 1.0;
@@ -64,9 +64,9 @@ struct SyntheticRun {
     plan.speeds.assign(10, id == 1 ? 0.1 : 0.0);
     plan.links.assign(10, {id == 1 ? 2 : 1});
     plan.fallback = id == 1 && step == 3;
-    plan.stats.path =
-        plan.fallback ? mvpc::planner::SolvePath::kFallback : mvpc::planner::SolvePath::kFixedLinks;
-    mvpc::planner::integrate(scenario.robot(id).path, &plan);
+    plan.solve_path =
+        plan.fallback ? mvpc::plan::SolvePath::kFallback : mvpc::plan::SolvePath::kFixedLinks;
+    mvpc::plan::integrate(scenario.robot(id).path, &plan);
     return plan;
   }
 

@@ -6,9 +6,11 @@
 #include <limits>
 
 #include "plan_conversions.h"
+#include "solve_stats_conversions.h"
 
-using mvpc::planner::RobotPlan;
-using mvpc::planner::SolvePath;
+using mvpc::plan::RobotPlan;
+using mvpc::plan::ScheduledPlan;
+using mvpc::plan::SolvePath;
 using mvpc::ros_adapters::fromMsg;
 using mvpc::ros_adapters::toMsg;
 
@@ -26,9 +28,7 @@ RobotPlan threeStepPlan() {
   plan.points = {{1, 2}, {1.1, 2}, {1.2, 2}};
   plan.links = {{3}, {3, 4}, {}};
   plan.fallback = false;
-  plan.stats.path = SolvePath::kBranchAndBound;
-  plan.stats.wall_ms = 4.5;
-  plan.stats.bb_nodes = 3;
+  plan.solve_path = SolvePath::kBranchAndBound;
   return plan;
 }
 
@@ -36,7 +36,7 @@ RobotPlan threeStepPlan() {
 void expectRefused(const char* name, void (*spoil)(mvpc_testbed::RobotPlan*), const char* phrase) {
   auto msg = toMsg(threeStepPlan(), ros::Time(106.0));
   spoil(&msg);
-  RobotPlan out;
+  ScheduledPlan out;
   std::string error;
   EXPECT_FALSE(fromMsg(msg, &out, &error)) << name;
   EXPECT_NE(error.find(phrase), std::string::npos) << name << ": " << error;
@@ -49,9 +49,10 @@ TEST(PlanConversions, RoundTripKeepsEveryField) {
   const auto msg = toMsg(plan, ros::Time(106.0));
   EXPECT_EQ(msg.header.frame_id, "arena");
   EXPECT_EQ(msg.solve_path, "branch-and-bound");
-  RobotPlan back;
+  ScheduledPlan scheduled;
   std::string error;
-  ASSERT_TRUE(fromMsg(msg, &back, &error)) << error;
+  ASSERT_TRUE(fromMsg(msg, &scheduled, &error)) << error;
+  const RobotPlan& back = scheduled.plan;
   EXPECT_EQ(back.robot_id, 7);
   EXPECT_EQ(back.step, 12);
   EXPECT_DOUBLE_EQ(back.dt, 0.5);
@@ -60,24 +61,47 @@ TEST(PlanConversions, RoundTripKeepsEveryField) {
   EXPECT_EQ(back.arc_lengths, plan.arc_lengths);
   EXPECT_EQ(back.links, plan.links);
   EXPECT_DOUBLE_EQ(back.points[2].x(), 1.2);
-  EXPECT_EQ(back.stats.path, SolvePath::kBranchAndBound);
-  EXPECT_EQ(back.stats.bb_nodes, 3);
-  // No lifetime given: the plan expires at its horizon's end, 3 x 0.5 s after 106 s.
+  EXPECT_EQ(back.solve_path, SolvePath::kBranchAndBound);
+  // No expiry given: the plan expires at its horizon's end, 3 x 0.5 s after 106 s.
   EXPECT_EQ(msg.expires, ros::Time(107.5));
-  EXPECT_DOUBLE_EQ(back.lifetime, 1.5);
+  EXPECT_DOUBLE_EQ(scheduled.effective, 106.0);
+  EXPECT_DOUBLE_EQ(scheduled.expires, 107.5);
 }
 
-TEST(PlanConversions, ExpiryIsTheLifetimeOrTheHorizonIfSooner) {
-  RobotPlan plan = threeStepPlan();
-  plan.lifetime = 1.25;
-  auto msg = toMsg(plan, ros::Time(106.0));
+TEST(PlanConversions, ExpiryIsTheGivenOneOrTheHorizonIfSooner) {
+  const RobotPlan plan = threeStepPlan();
+  auto msg = toMsg(plan, ros::Time(106.0), ros::Time(107.25));
   EXPECT_EQ(msg.expires, ros::Time(107.25));
-  RobotPlan back;
+  ScheduledPlan back;
   std::string error;
   ASSERT_TRUE(fromMsg(msg, &back, &error)) << error;
-  EXPECT_DOUBLE_EQ(back.lifetime, 1.25);
-  plan.lifetime = 60.0;  // longer than the 1.5 s horizon
-  EXPECT_EQ(toMsg(plan, ros::Time(106.0)).expires, ros::Time(107.5));
+  EXPECT_DOUBLE_EQ(back.expires, 107.25);
+  // Later than the 1.5 s horizon's end: the end.
+  EXPECT_EQ(toMsg(plan, ros::Time(106.0), ros::Time(166.0)).expires, ros::Time(107.5));
+}
+
+TEST(PlanConversions, SolveStatsFillTheTelemetryFields) {
+  mvpc::planner::SolveStats stats;
+  stats.wall_ms = 4.5;
+  stats.nlp_solves = 6;
+  stats.bb_nodes = 3;
+  stats.ipopt_iterations = 71;
+  auto msg = toMsg(threeStepPlan(), ros::Time(106.0));
+  EXPECT_EQ(msg.bb_nodes, 0);  // the plan carries none
+  mvpc::ros_adapters::setSolveStats(stats, &msg);
+  EXPECT_DOUBLE_EQ(msg.solve_ms, 4.5);
+  EXPECT_EQ(msg.nlp_solves, 6);
+  EXPECT_EQ(msg.bb_nodes, 3);
+  EXPECT_EQ(msg.ipopt_iterations, 71);
+}
+
+TEST(PlanConversions, AnUnknownSolvePathIsTakenAsAFallback) {
+  auto msg = toMsg(threeStepPlan(), ros::Time(106.0));
+  msg.solve_path = "quantum-annealing";
+  ScheduledPlan back;
+  std::string error;
+  ASSERT_TRUE(fromMsg(msg, &back, &error)) << error;
+  EXPECT_EQ(back.plan.solve_path, SolvePath::kFallback);
 }
 
 TEST(PlanConversions, RefusesMalformedPlans) {
@@ -114,7 +138,7 @@ TEST(PlanConversions, RefusesMalformedPlans) {
   }
   auto msg = toMsg(threeStepPlan(), ros::Time(106.0));
   msg.start_u = nan;
-  RobotPlan out;
+  ScheduledPlan out;
   std::string error;
   EXPECT_FALSE(fromMsg(msg, &out, &error));
   EXPECT_NE(error.find("start state"), std::string::npos) << error;
@@ -125,10 +149,10 @@ TEST(PlanConversions, RefusesMalformedPlans) {
 TEST(PlanConversions, FarExpiryDoesNotThrow) {
   auto msg = toMsg(threeStepPlan(), ros::Time(1.0));
   msg.expires = ros::Time(4000000000u, 0);
-  RobotPlan out;
+  ScheduledPlan out;
   std::string error;
   ASSERT_TRUE(fromMsg(msg, &out, &error)) << error;
-  EXPECT_DOUBLE_EQ(out.lifetime, 3999999999.0);
+  EXPECT_DOUBLE_EQ(out.expires - out.effective, 3999999999.0);
 }
 
 // Found by fuzz/fuzz_plan_message: finite but absurd magnitudes, which made the follower's

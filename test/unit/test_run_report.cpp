@@ -14,7 +14,7 @@ using mvpc::eval::RunRecording;
 using mvpc::eval::RunReport;
 using mvpc::eval::TimedPlan;
 using mvpc::eval::TimedPose;
-using mvpc::planner::RobotPlan;
+using mvpc::plan::RobotPlan;
 using mvpc::scenario::Robot;
 using mvpc::scenario::Scenario;
 
@@ -53,7 +53,7 @@ TimedPlan planOf(const Robot& robot, long step, double effective, double u0, dou
   p.plan.start_s = s0;
   p.plan.speeds = std::move(speeds);
   p.plan.links.assign(p.plan.speeds.size(), {});
-  mvpc::planner::integrate(robot.path, &p.plan);
+  mvpc::plan::integrate(robot.path, &p.plan);
   return p;
 }
 
@@ -284,7 +284,7 @@ TEST(RunReport, ConstraintAuditFromActualPoses) {
   rec.epoch = kEpoch;
   TimedPlan resting;
   resting.effective = kEpoch;
-  resting.plan = mvpc::planner::restingPlan(r1.path, 1, 0, 1.0, 5, 0.0, 0.0, -0.1);
+  resting.plan = mvpc::plan::restingPlan(r1.path, 1, 0, 1.0, 5, 0.0, 0.0, -0.1);
   rec.robots[1].plans = {resting};
   rec.robots[2].plans = {planOf(r2, 0, 0.0, 0.0, 0.2, std::vector<double>(10, 0.2)),
                          planOf(r2, 1, 1.0, 0.2, 0.2, std::vector<double>(10, 0.2)),
@@ -293,7 +293,7 @@ TEST(RunReport, ConstraintAuditFromActualPoses) {
   rec.robots[2].plans[0].received = kEpoch - 0.5;
   rec.robots[2].plans[1].received = kEpoch + 1.25;
   rec.robots[2].plans[1].plan.fallback = true;
-  rec.robots[2].plans[1].plan.stats.path = mvpc::planner::SolvePath::kFallback;
+  rec.robots[2].plans[1].plan.solve_path = mvpc::plan::SolvePath::kFallback;
   for (int n = 0; n <= 200; ++n) {
     rec.robots[1].pose.push_back(poseAt(0.05 * n, 0.0, 0.0));
     rec.robots[2].pose.push_back(poseAt(0.05 * n, -1.0 + 0.01 * n, 0.4));

@@ -20,7 +20,7 @@ using mvpc::control::FollowerStatus;
 using mvpc::control::TrajectoryFollower;
 using mvpc::path::PlanarPose;
 using mvpc::path::SplinePath;
-using mvpc::planner::RobotPlan;
+using mvpc::plan::RobotPlan;
 using mvpc::scenario::Robot;
 
 namespace {
@@ -61,7 +61,7 @@ RobotPlan makePlan(const SplinePath& path, double start_u, double start_s,
   plan.start_s = start_s;
   plan.speeds = std::move(speeds);
   plan.links.assign(plan.speeds.size(), {});
-  mvpc::planner::integrate(path, &plan);
+  mvpc::plan::integrate(path, &plan);
   return plan;
 }
 
@@ -72,9 +72,11 @@ PlanarPose poseOnPath(const SplinePath& path, double u, double left = 0.0) {
   return {p.x(), p.y(), path.heading(u)};
 }
 
-void addPlan(TrajectoryFollower* follower, const RobotPlan& plan, double effective) {
+// `plan` in force from `effective` on, expiring at `expires`.
+void addPlan(TrajectoryFollower* follower, const RobotPlan& plan, double effective,
+             double expires = std::numeric_limits<double>::infinity()) {
   std::string error;
-  ASSERT_TRUE(follower->addPlan(plan, effective, &error)) << error;
+  ASSERT_TRUE(follower->addPlan({plan, effective, expires}, &error)) << error;
 }
 
 void expectStopped(const FollowerOutput& out, FollowerStatus status) {
@@ -285,17 +287,17 @@ TEST(TrajectoryFollower, SwitchesPlansByEffectiveTime) {
   EXPECT_NEAR(follower.update(12.5).reference_u, 5.0 + 0.2 * 0.5, 1e-12);
 
   std::string error;
-  EXPECT_FALSE(follower.addPlan(makePlan(robot.path, 1.0, 0.1, {0.1}), 11.0, &error));
+  EXPECT_FALSE(follower.addPlan({makePlan(robot.path, 1.0, 0.1, {0.1}), 11.0}, &error));
   EXPECT_NE(error.find("before the plan in force"), std::string::npos) << error;
   RobotPlan other = makePlan(robot.path, 1.0, 0.1, {0.1});
   other.robot_id = kId + 1;
-  EXPECT_FALSE(follower.addPlan(other, 13.0, &error));
+  EXPECT_FALSE(follower.addPlan({other, 13.0}, &error));
   EXPECT_NE(error.find("robot 5"), std::string::npos) << error;
   RobotPlan empty = other;
   empty.robot_id = kId;
   empty.speeds.clear();
   empty.arc_lengths.clear();
-  EXPECT_FALSE(follower.addPlan(empty, 13.0, &error));
+  EXPECT_FALSE(follower.addPlan({empty, 13.0}, &error));
 }
 
 // Missing or stale inputs stop the robot: exactly zero, with the reason as the status.
@@ -332,14 +334,13 @@ TEST(TrajectoryFollower, StopsWithoutFreshPlanOrPose) {
   expectStopped(follower.update(3.26), FollowerStatus::kPoseStale);
 }
 
-// A plan past its lifetime stops the robot although its horizon has not ended; a newer
+// A plan past its expiry stops the robot although its horizon has not ended; a newer
 // plan resumes tracking.
 TEST(TrajectoryFollower, StopsOnAnExpiredPlan) {
   const Robot robot = straightRobot(3.0);
   TrajectoryFollower follower(robot, FollowerSettings());
   RobotPlan plan = makePlan(robot.path, 0.0, 0.1, {0.1, 0.1, 0.1, 0.1});
-  plan.lifetime = 2.5;  // of a 4 s horizon
-  addPlan(&follower, plan, 0.0);
+  addPlan(&follower, plan, 0.0, 2.5);  // expires 2.5 s into a 4 s horizon
   follower.setPose({0.249, 0.0, 0.0}, 2.49);
   EXPECT_EQ(follower.update(2.49).status, FollowerStatus::kTracking);
   follower.setPose({0.251, 0.0, 0.0}, 2.51);
@@ -431,7 +432,7 @@ TEST(TrajectoryFollower, EmergencyStopHoldsZeroUntilReleased) {
 TEST(TrajectoryFollower, StopsAtGoal) {
   const Robot robot = straightRobot(2.0);
   TrajectoryFollower follower(robot, FollowerSettings());
-  addPlan(&follower, mvpc::planner::restingPlan(robot.path, kId, 30, 1.0, 5, 2.0, 0.0, -0.1), 30.0);
+  addPlan(&follower, mvpc::plan::restingPlan(robot.path, kId, 30, 1.0, 5, 2.0, 0.0, -0.1), 30.0);
   follower.setPose({2.01, 0.005, 0.0}, 31.0);
   expectStopped(follower.update(31.0), FollowerStatus::kAtGoal);
   follower.setPose({1.95, 0.0, 0.0}, 31.1);

@@ -28,8 +28,8 @@ robots:
 
 scenario::Scenario threeRobots() { return scenario::parseScenario(kThreeRobots, "viz_three"); }
 
-planner::RobotPlan planOf(int id, std::vector<std::vector<int>> links) {
-  planner::RobotPlan plan;
+plan::RobotPlan planOf(int id, std::vector<std::vector<int>> links) {
+  plan::RobotPlan plan;
   plan.robot_id = id;
   plan.dt = 1.0;
   plan.speeds.assign(links.size(), 0.0);
@@ -92,7 +92,7 @@ TEST(CommLinks, ExactlyEtaDApartIsOutOfRange) {
 }
 
 TEST(CountedAt, TheStepInstantTheRobotIsDrivingTowards) {
-  planner::RobotPlan plan = planOf(1, {{3}, {2}, {}});
+  plan::RobotPlan plan = planOf(1, {{3}, {2}, {}});
   plan.dt = 0.5;
   EXPECT_EQ(viz::countedAt(plan, 0.0), std::vector<int>{3});  // heading for stamp + 0.5
   EXPECT_EQ(viz::countedAt(plan, 0.49), std::vector<int>{3});
@@ -175,7 +175,7 @@ TEST(SceneBuilder, UnknownRobotsAndNonFinitePosesAreRefused) {
 TEST(SceneBuilder, ALaterPlanInForceReplacesTheEarlierOne) {
   viz::SceneBuilder builder(threeRobots(), {}, viz::SceneSettings());
   std::string error;
-  planner::RobotPlan first = planOf(1, {{2}, {2}}), second = planOf(1, {{}, {}});
+  plan::RobotPlan first = planOf(1, {{2}, {2}}), second = planOf(1, {{}, {}});
   second.points = {{3.0, 3.0}, {3.5, 3.5}};
   ASSERT_TRUE(builder.addPlan(first, 1.0, &error));
   ASSERT_TRUE(builder.addPlan(second, 2.0, &error));

@@ -10,13 +10,12 @@
 #pragma once
 
 #include <limits>
-#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "mvpc_testbed/path/planar_pose.h"
-#include "mvpc_testbed/planner/robot_plan.h"
+#include "mvpc_testbed/plan/plan_timeline.h"
 #include "mvpc_testbed/scenario/scenario.h"
 #include "mvpc_testbed/scenario/setting_fields.h"
 
@@ -75,7 +74,7 @@ enum class FollowerStatus {
   kTracking,     // following the plan in force
   kNoPlan,       // no plan has taken effect yet
   kPlanStale,    // the plan in force is past its horizon and was not replaced
-  kPlanExpired,  // the plan in force is past its lifetime (RobotPlan::lifetime)
+  kPlanExpired,  // the plan in force is past its expiry (ScheduledPlan::expires)
   kNoPose,       // no pose received yet
   kPoseStale,    // the latest pose is older than pose_timeout
   kPoseInvalid,  // the latest pose was not finite (rejected)
@@ -103,10 +102,11 @@ class TrajectoryFollower {
   // The robot's path and limits are copied; settings must be valid (the node validates).
   TrajectoryFollower(const scenario::Robot& robot, const FollowerSettings& settings);
 
-  // A plan that takes effect at effective_time (its stamp: run epoch + step * dt). Plans
-  // not yet in force are kept; the latest one in force is used. False (and *error says
-  // why) for another robot's plan, a malformed one, or one older than the plan in force.
-  bool addPlan(const planner::RobotPlan& plan, double effective_time, std::string* error);
+  // A plan that takes effect at scheduled.effective (its stamp: run epoch + step * dt)
+  // and is not acted on after scheduled.expires. Plans not yet in force are kept; the
+  // latest one in force is used. False (and *error says why) for another robot's plan, a
+  // malformed one, or one older than the plan in force.
+  bool addPlan(const plan::ScheduledPlan& scheduled, std::string* error);
 
   // The latest measured pose and its time. A non-finite pose is stored as invalid: the
   // follower stops until a finite one arrives.
@@ -132,8 +132,6 @@ class TrajectoryFollower {
     double along = 0.0, cross = 0.0, heading = 0.0;
     double offset = 0.0;  // m, from the pose to its projection onto the path
   };
-  // The plan in force at `now` (dropping older ones), or nullptr.
-  const planner::RobotPlan* planInForce(double now);
   // Desired arc length and speed of the plan in force at time t (its start state carried
   // back linearly for a t just before it took effect).
   void desiredAt(double t, double* u, double* s) const;
@@ -143,8 +141,9 @@ class TrajectoryFollower {
 
   scenario::Robot robot_;
   FollowerSettings settings_;
-  std::map<double, planner::RobotPlan> plans_;  // by effective time; front: in force
-  // Effective time of the plan in force (plans_.begin()); -infinity before the first.
+  plan::PlanTimeline plans_;
+  // The plan in force at the last tick (in plans_), or null; and since when it is.
+  const plan::ScheduledPlan* in_force_ = nullptr;
   double in_force_since_ = -std::numeric_limits<double>::infinity();
 
   bool estop_ = false;

@@ -14,7 +14,7 @@
 
 #include "mvpc_testbed/eval/measured_run.h"
 #include "mvpc_testbed/path/planar_pose.h"
-#include "mvpc_testbed/planner/robot_plan.h"
+#include "mvpc_testbed/plan/robot_plan.h"
 #include "mvpc_testbed/scenario/scenario.h"
 
 namespace mvpc::eval {
@@ -29,7 +29,7 @@ struct TimedPlan {
   // s on the run's clock when it was recorded (NaN: unknown). A plan received after its
   // stamp was not in force for the follower from its stamp on (a planner running late).
   double received = std::numeric_limits<double>::quiet_NaN();
-  planner::RobotPlan plan;
+  plan::RobotPlan plan;
 };
 
 // One robot's recorded messages, in any order (they are sorted; repeated stamps dropped).

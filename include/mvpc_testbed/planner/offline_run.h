@@ -16,7 +16,8 @@ struct OfflineStep {  // one robot at one step instant
   double u = 0.0, s = 0.0;
   Eigen::Vector2d position = Eigen::Vector2d::Zero();
   bool fallback = false;  // the plan executed from this instant was a fallback
-  SolveStats stats;       // of that plan's solve
+  SolvePath solve_path = SolvePath::kFallback;  // how that plan came about
+  SolveStats stats;                             // of that plan's solve
 };
 
 struct OfflineRun {

@@ -9,14 +9,36 @@
 #include <optional>
 #include <random>
 #include <set>
+#include <string>
 #include <vector>
 
-#include "mvpc_testbed/planner/robot_plan.h"
+#include "mvpc_testbed/plan/robot_plan.h"
 #include "mvpc_testbed/planner/turn_rate_cap.h"
 #include "mvpc_testbed/scenario/scenario.h"
 #include "mvpc_testbed/scenario/setting_fields.h"
 
 namespace mvpc::planner {
+
+// The plan type is the plan module's; the planner makes plans of it.
+using plan::RobotPlan;
+using plan::RobotState;
+using plan::SolvePath;
+
+// How one robot's plan was solved for: solver telemetry, beside the plan (it is not part
+// of what a plan promises). The plan message carries it for the logs.
+struct SolveStats {
+  int nlp_solves = 0;        // Ipopt calls (B&B nodes count one each)
+  int bb_nodes = 0;          // branch-and-bound nodes explored
+  int ipopt_iterations = 0;  // summed over every call
+  double wall_ms = 0.0;      // whole robot solve
+  std::string failure;       // why the last NLP failed, when it did
+};
+
+// A robot's new plan and how it was made.
+struct PlanOutcome {
+  RobotPlan plan;
+  SolveStats stats;
+};
 
 // How Ipopt solves its KKT systems.
 enum class LinearSolver {
@@ -58,11 +80,6 @@ std::vector<scenario::SettingField<PlannerOptions>> timeBudgetFields();
 // The one check of the time budgets, for planner_node's loader and live tuning alike: in
 // their bounds, and one NLP's and one robot's budget within the scenario's step dt (s).
 std::optional<scenario::SettingProblem> checkTimeBudgets(const PlannerOptions& options, double dt);
-
-struct RobotState {
-  double u = 0.0;  // m along the path (unwrapped for loops)
-  double s = 0.0;  // m/s
-};
 
 // A stretch [from, to] of a robot's path within the (effective) safety distance of
 // another robot's path. A robot resting there would block the other, so plans come to
@@ -110,7 +127,7 @@ class RobotSolver {
 
   // A fresh plan, or the request's previous plan shifted (fallback) when no solve
   // succeeds in time. Never returns a plan that violates the robot's own limits.
-  RobotPlan solve(const PlanRequest& request);
+  PlanOutcome solve(const PlanRequest& request);
   // The time budgets of `options` (timeBudgetFields) from the next solve on.
   void setTimeBudgets(const PlannerOptions& options);
 
@@ -148,11 +165,12 @@ class SequentialPlanner {
   // Robot `id`'s plan for `step` against `fresh` (new plans of robots before it in the
   // order; the links they count on bind) and `previous` (from shiftedPlans) for the rest.
   // time_budget (s, < 0: the robot's own) bounds the solve.
-  RobotPlan planRobot(int id, long step, const RobotState& start,
-                      const std::map<int, RobotPlan>& fresh,
-                      const std::map<int, RobotPlan>& previous, double time_budget = -1.0);
-  // Makes `plan` its robot's latest (another node's plan, or the own one once published).
-  void recordPlan(const RobotPlan& plan);
+  PlanOutcome planRobot(int id, long step, const RobotState& start,
+                        const std::map<int, RobotPlan>& fresh,
+                        const std::map<int, RobotPlan>& previous, double time_budget = -1.0);
+  // Makes `plan` its robot's latest (another node's plan, or the own one once published);
+  // `stats`: how it was made, when this planner made it.
+  void recordPlan(const RobotPlan& plan, const SolveStats& stats = SolveStats());
 
   // A robot whose pose is stale is frozen: it is not solved for but held at rest at its
   // start state's u (where it was last seen), so the others plan around it.
@@ -161,6 +179,8 @@ class SequentialPlanner {
 
   const std::map<int, RobotPlan>& plans() const { return plans_; }
   const RobotPlan& plan(int robot_id) const { return plans_.at(robot_id); }
+  // How the latest plan of `robot_id` was made (empty for a plan recorded from elsewhere).
+  const SolveStats& solveStats(int robot_id) const { return stats_.at(robot_id); }
   bool atGoal(int robot_id, const RobotState& state) const;
   // The time budgets of `options` (valid: checkTimeBudgets) from the next round on; the
   // other options stay as constructed.
@@ -172,16 +192,17 @@ class SequentialPlanner {
  private:
   RobotPlan holdAtGoal(const scenario::Robot& robot, long step,
                        const std::vector<Neighbour>& others) const;
-  std::map<int, RobotPlan> solveRound(long step, const std::map<int, RobotState>& start,
-                                      const std::vector<int>& order,
-                                      std::chrono::steady_clock::time_point deadline,
-                                      int* fallbacks);
+  std::map<int, PlanOutcome> solveRound(long step, const std::map<int, RobotState>& start,
+                                        const std::vector<int>& order,
+                                        std::chrono::steady_clock::time_point deadline,
+                                        int* fallbacks);
 
   const scenario::Scenario& scenario_;
   PlannerOptions options_;
   std::map<int, TurnRateCap> caps_;
   std::map<int, std::vector<ConflictZone>> zones_;
   std::map<int, RobotPlan> plans_;
+  std::map<int, SolveStats> stats_;  // of plans_, by robot
   std::set<int> frozen_;
   RobotSolver solver_;
 };

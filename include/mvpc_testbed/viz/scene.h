@@ -15,7 +15,7 @@
 
 #include "mvpc_testbed/localisation/camera_model.h"
 #include "mvpc_testbed/path/planar_pose.h"
-#include "mvpc_testbed/planner/robot_plan.h"
+#include "mvpc_testbed/plan/plan_timeline.h"
 #include "mvpc_testbed/scenario/scenario.h"
 
 namespace mvpc::viz {
@@ -73,7 +73,7 @@ std::vector<Link> commLinks(const std::map<int, Eigen::Vector2d>& positions,
 // The robots a plan counts on for the step instant it is driving towards, `since_effect` s
 // (>= 0) after it took effect: links[k] for the instant (k + 1) dt after its stamp, k =
 // floor(since_effect / dt), held at the last step past the horizon. Empty without links.
-const std::vector<int>& countedAt(const planner::RobotPlan& plan, double since_effect);
+const std::vector<int>& countedAt(const plan::RobotPlan& plan, double since_effect);
 
 struct SceneSettings {
   double pose_timeout = 0.5;   // s: an older pose is stale, its robot not drawn
@@ -105,7 +105,7 @@ class SceneBuilder {
   bool setPose(int robot_id, double stamp, const path::PlanarPose& pose, std::string* error);
   // A plan that takes effect at `effective_time`; kept until a later one is in force.
   // False (and *error says why) for a robot not in the scenario or an empty plan.
-  bool addPlan(const planner::RobotPlan& plan, double effective_time, std::string* error);
+  bool addPlan(const plan::RobotPlan& plan, double effective_time, std::string* error);
 
   // Everything at `now`: poses older than pose_timeout and plans not yet in force are left
   // out (a robot without a fresh pose has no body, disc, label or link; its path and plan
@@ -118,10 +118,8 @@ class SceneBuilder {
     bool has_pose = false;
     double pose_stamp = 0.0;
     path::PlanarPose pose;
-    std::map<double, planner::RobotPlan> plans;  // by effective time
+    plan::PlanTimeline plans;
   };
-  // The plan in force at `now` (dropping superseded ones) and when it took effect, or nullptr.
-  const planner::RobotPlan* planInForce(RobotSlot& slot, double now, double* since) const;
   void addStatic(const Fixtures& fixtures, std::vector<Primitive>* out) const;
   void addRobot(int id, const RobotSlot& slot, std::vector<Primitive>* out) const;
   int pairIndex(int a, int b) const;

@@ -1,10 +1,11 @@
-#include "mvpc_testbed/planner/robot_plan.h"
+#include "mvpc_testbed/plan/robot_plan.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 
-namespace mvpc::planner {
+#include "mvpc_testbed/check/check.h"
+
+namespace mvpc::plan {
 
 const char* toString(SolvePath path) {
   switch (path) {
@@ -22,6 +23,17 @@ const char* toString(SolvePath path) {
       return "frozen";
   }
   return "?";
+}
+
+bool solvePathFromString(const std::string& name, SolvePath* path) {
+  for (SolvePath p : {SolvePath::kAtGoal, SolvePath::kFixedLinks, SolvePath::kNearestLinks,
+                      SolvePath::kBranchAndBound, SolvePath::kFallback, SolvePath::kFrozen}) {
+    if (name == toString(p)) {
+      *path = p;
+      return true;
+    }
+  }
+  return false;
 }
 
 void RobotPlan::stateAt(double tau, double* u, double* s) const {
@@ -51,6 +63,7 @@ void RobotPlan::stateAt(double tau, double* u, double* s) const {
 
 void integrate(const path::SplinePath& path, RobotPlan* plan) {
   const int h = plan->horizon();
+  MVPC_CHECK(plan->dt > 0.0);
   plan->arc_lengths.resize(h);
   plan->points.resize(h);
   double u = plan->start_u, s = plan->start_s;
@@ -63,7 +76,13 @@ void integrate(const path::SplinePath& path, RobotPlan* plan) {
 }
 
 RobotPlan shifted(const path::SplinePath& path, const RobotPlan& plan) {
-  assert(plan.horizon() >= 1);
+  MVPC_CHECK(plan.horizon() >= 1);
+  MVPC_CHECK_MSG(plan.arc_lengths.size() == plan.speeds.size() &&
+                     (plan.links.empty() || plan.links.size() == plan.speeds.size()),
+                 "robot " + std::to_string(plan.robot_id) + ": " +
+                     std::to_string(plan.speeds.size()) + " speeds, " +
+                     std::to_string(plan.arc_lengths.size()) + " arc lengths, " +
+                     std::to_string(plan.links.size()) + " link sets");
   RobotPlan next = plan;
   next.step = plan.step + 1;
   next.start_u = plan.arc_lengths.front();
@@ -73,7 +92,7 @@ RobotPlan shifted(const path::SplinePath& path, const RobotPlan& plan) {
   std::rotate(next.links.begin(), next.links.begin() + 1, next.links.end());
   if (next.links.size() >= 2) next.links.back() = next.links[next.links.size() - 2];
   next.fallback = true;
-  next.stats = SolveStats();
+  next.solve_path = SolvePath::kFallback;
   integrate(path, &next);
   return next;
 }
@@ -95,9 +114,9 @@ RobotPlan restingPlan(const path::SplinePath& path, int robot_id, long step, dou
   if (horizon > 0) plan.speeds.back() = 0.0;
   plan.links.assign(horizon, {});
   plan.fallback = true;
-  plan.stats.path = SolvePath::kAtGoal;
+  plan.solve_path = SolvePath::kAtGoal;
   integrate(path, &plan);
   return plan;
 }
 
-}  // namespace mvpc::planner
+}  // namespace mvpc::plan

@@ -1,9 +1,9 @@
-#include "mvpc_testbed/planner/live_state.h"
+#include "mvpc_testbed/plan/path_progress.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace mvpc::planner {
+namespace mvpc::plan {
 
 PathProgress::PathProgress(const path::SplinePath& path, double window)
     : path_(&path), window_(window) {}
@@ -44,4 +44,4 @@ RobotState predictStart(const scenario::Robot& robot, const RobotPlan* plan, dou
   return state;
 }
 
-}  // namespace mvpc::planner
+}  // namespace mvpc::plan

@@ -1,18 +1,19 @@
 // A robot's broadcast plan: its speed profile along its path for the H step instants
 // after the instant the plan takes effect. Speed is linear within a step, so arc length
 // integrates trapezoidally: u(k) = u(k-1) + (s(k-1) + s(k)) dt / 2 (DESIGN.md 4.8*).
+// The plan module is what every consumer of plans shares (follower, visualiser, audits,
+// rmse_report, the planner itself); it does not link the solver.
 #pragma once
 
 #include <Eigen/Core>
-#include <limits>
 #include <string>
 #include <vector>
 
 #include "mvpc_testbed/path/spline_path.h"
 
-namespace mvpc::planner {
+namespace mvpc::plan {
 
-// How a plan came about (reported per solve).
+// How a plan came about (carried by the plan message as solve_path).
 enum class SolvePath {
   kAtGoal,          // arrived: holds its goal, nothing solved
   kFixedLinks,      // fast path: connectivity choices fixed, one NLP
@@ -22,14 +23,13 @@ enum class SolvePath {
   kFrozen,          // its pose is stale: held where last seen, an obstacle to the others
 };
 const char* toString(SolvePath path);
+// The SolvePath named `name` (toString's inverse); false for a name it does not know.
+bool solvePathFromString(const std::string& name, SolvePath* path);
 
-struct SolveStats {
-  SolvePath path = SolvePath::kFallback;
-  int nlp_solves = 0;        // Ipopt calls (B&B nodes count one each)
-  int bb_nodes = 0;          // branch-and-bound nodes explored
-  int ipopt_iterations = 0;  // summed over every call
-  double wall_ms = 0.0;      // whole robot solve
-  std::string failure;       // why the last NLP failed, when it did
+// Where a robot is along its path and how fast it goes there.
+struct RobotState {
+  double u = 0.0;  // m along the path (unwrapped for loops)
+  double s = 0.0;  // m/s
 };
 
 struct RobotPlan {
@@ -45,10 +45,7 @@ struct RobotPlan {
   // links[k-1]: ids of the robots this plan counts on at step k (its C_j(k) = 1).
   std::vector<std::vector<int>> links;
   bool fallback = false;  // true: not a fresh solve (4.18) — also true for the first plan
-  // s after the plan takes effect: a follower acts on it no longer (the planner replaces
-  // it every dt, so an older plan means the planner is gone). Infinite: its horizon.
-  double lifetime = std::numeric_limits<double>::infinity();
-  SolveStats stats;
+  SolvePath solve_path = SolvePath::kFallback;
 
   int horizon() const { return static_cast<int>(speeds.size()); }
   // Arc length and speed at time tau seconds after the plan takes effect (tau in
@@ -70,4 +67,4 @@ RobotPlan shifted(const path::SplinePath& path, const RobotPlan& plan);
 RobotPlan restingPlan(const path::SplinePath& path, int robot_id, long step, double dt, int horizon,
                       double u, double s, double a_min);
 
-}  // namespace mvpc::planner
+}  // namespace mvpc::plan

@@ -5,14 +5,14 @@
 
 #include <cmath>
 
-#include "mvpc_testbed/planner/live_state.h"
+#include "mvpc_testbed/plan/path_progress.h"
 
 using Eigen::Vector2d;
 using mvpc::path::SplinePath;
-using mvpc::planner::PathProgress;
-using mvpc::planner::predictStart;
-using mvpc::planner::RobotPlan;
-using mvpc::planner::RobotState;
+using mvpc::plan::PathProgress;
+using mvpc::plan::predictStart;
+using mvpc::plan::RobotPlan;
+using mvpc::plan::RobotState;
 
 namespace {
 
@@ -41,7 +41,7 @@ RobotPlan rampPlan(const SplinePath& path) {
   plan.start_u = 1.0;
   plan.start_s = 0.0;
   plan.speeds = {0.1, 0.2, 0.2, 0.0};
-  mvpc::planner::integrate(path, &plan);  // u: 1.05, 1.2, 1.4, 1.5
+  mvpc::plan::integrate(path, &plan);  // u: 1.05, 1.2, 1.4, 1.5
   return plan;
 }
 

@@ -5,9 +5,10 @@
 
 #include <Eigen/Core>
 
-#include "mvpc_testbed/planner/planner.h"
+#include "mvpc_testbed/plan/robot_plan.h"
+#include "mvpc_testbed/scenario/scenario.h"
 
-namespace mvpc::planner {
+namespace mvpc::plan {
 
 // Projects measured positions onto one robot's path, searching near the last projection
 // so a self-crossing path or a loop never jumps to another branch; u is unwrapped on a
@@ -43,4 +44,4 @@ class PathProgress {
 RobotState predictStart(const scenario::Robot& robot, const RobotPlan* plan, double plan_time,
                         double u_measured, double measured, double at, double goal_tolerance);
 
-}  // namespace mvpc::planner
+}  // namespace mvpc::plan
