@@ -1,7 +1,8 @@
 #include "mvpc_testbed/comm/radio_model.h"
 
-#include <cassert>
 #include <cmath>
+
+#include "mvpc_testbed/check/check.h"
 
 namespace mvpc::comm {
 
@@ -38,7 +39,7 @@ std::string validate(const RadioParameters& p) {
 double qFunction(double x) { return 0.5 * std::erfc(x / std::sqrt(2.0)); }
 
 double inverseQFunction(double p) {
-  assert(p > 0.0 && p < 1.0);
+  MVPC_CHECK(p > 0.0 && p < 1.0);
   // Q is strictly decreasing: bisection to a tight bracket, then Newton polish.
   double lo = -40.0, hi = 40.0;
   for (int i = 0; i < 200 && hi - lo > 1e-12; ++i) {

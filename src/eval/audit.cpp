@@ -1,8 +1,9 @@
 #include "mvpc_testbed/eval/audit.h"
 
-#include <cassert>
 #include <cmath>
 #include <limits>
+
+#include "mvpc_testbed/check/check.h"
 
 namespace mvpc::eval {
 
@@ -12,7 +13,7 @@ double arcLengthWithinStep(double u0, double s0, double s1, double dt, double ta
 
 AuditResult audit(const scenario::Scenario& sc, const std::vector<ExecutedTrajectory>& runs,
                   const AuditSettings& settings) {
-  assert(runs.size() == sc.robots.size());
+  MVPC_CHECK(runs.size() == sc.robots.size());
   AuditResult result;
   result.min_pair_distance = std::numeric_limits<double>::infinity();
   const std::size_t n = runs.size();
@@ -20,7 +21,7 @@ AuditResult audit(const scenario::Scenario& sc, const std::vector<ExecutedTrajec
   const double dt = sc.planner.dt;
   std::vector<const scenario::Robot*> robots;
   for (const ExecutedTrajectory& r : runs) {
-    assert(r.u.size() == instants && r.s.size() == instants);
+    MVPC_CHECK(r.u.size() == instants && r.s.size() == instants);
     robots.push_back(&sc.robot(r.robot_id));
   }
   // Positions at every sub-sample: [robot][k * m + j], j = 0..m-1, plus the last instant.

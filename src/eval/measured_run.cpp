@@ -1,9 +1,10 @@
 #include "mvpc_testbed/eval/measured_run.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <limits>
+
+#include "mvpc_testbed/check/check.h"
 
 namespace mvpc::eval {
 
@@ -15,7 +16,7 @@ bool PositionTrack::add(double t, const Eigen::Vector2d& p) {
 }
 
 Eigen::Vector2d PositionTrack::at(double t) const {
-  assert(!times_.empty());
+  MVPC_CHECK(!times_.empty());
   if (t <= times_.front()) return points_.front();
   if (t >= times_.back()) return points_.back();
   const size_t i = std::upper_bound(times_.begin(), times_.end(), t) - times_.begin();
@@ -26,7 +27,7 @@ Eigen::Vector2d PositionTrack::at(double t) const {
 MeasuredAudit auditTracks(const scenario::Scenario& scenario,
                           const std::map<int, PositionTrack>& tracks, double epoch, double from,
                           double to, double sample_period, double connectivity_tolerance) {
-  assert(sample_period > 0.0);
+  MVPC_CHECK(sample_period > 0.0);
   MeasuredAudit result;
   result.min_pair_distance = std::numeric_limits<double>::infinity();
   const std::vector<int> ids = scenario.robotIds();

@@ -1,8 +1,9 @@
 #include "mvpc_testbed/health/level.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
+
+#include "mvpc_testbed/check/check.h"
 
 namespace mvpc::health {
 
@@ -19,13 +20,13 @@ const char* toString(Level level) {
 }
 
 Level levelAbove(double value, double warn_above, double error_above) {
-  assert(warn_above <= error_above);
+  MVPC_CHECK(warn_above <= error_above);
   if (std::isnan(value) || value > error_above) return Level::kError;
   return value > warn_above ? Level::kWarn : Level::kOk;
 }
 
 Level levelBelow(double value, double warn_below, double error_below) {
-  assert(error_below <= warn_below);
+  MVPC_CHECK(error_below <= warn_below);
   if (std::isnan(value) || value < error_below) return Level::kError;
   return value < warn_below ? Level::kWarn : Level::kOk;
 }
