@@ -65,10 +65,10 @@ std::vector<run::RobotFix> MeasuredFleet::fixes() const {
   return fixes;
 }
 
-std::map<int, planner::RobotState> MeasuredFleet::startStates(
+std::map<int, plan::RobotState> MeasuredFleet::startStates(
     planner::SequentialPlanner& planner, const ros::Time& at,
     const std::function<ros::Time(long step)>& step_stamp) const {
-  std::map<int, planner::RobotState> start;
+  std::map<int, plan::RobotState> start;
   for (const auto& [id, m] : robots_) {
     const bool is_stale = stale(m, ros::Time::now());
     if (is_stale != planner.frozen(id)) {
@@ -81,10 +81,10 @@ std::map<int, planner::RobotState> MeasuredFleet::startStates(
     }
     const auto plan = planner.plans().find(id);
     const bool follows_plan = plan != planner.plans().end() && !estop_ && !is_stale;
-    start[id] = planner::predictStart(*m.robot, follows_plan ? &plan->second : nullptr,
-                                      follows_plan ? step_stamp(plan->second.step).toSec() : 0.0,
-                                      m.progress.u(), m.stamp.toSec(), at.toSec(),
-                                      settings_.goal_tolerance);
+    start[id] =
+        plan::predictStart(*m.robot, follows_plan ? &plan->second : nullptr,
+                           follows_plan ? step_stamp(plan->second.step).toSec() : 0.0,
+                           m.progress.u(), m.stamp.toSec(), at.toSec(), settings_.goal_tolerance);
   }
   return start;
 }

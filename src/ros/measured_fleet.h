@@ -15,7 +15,8 @@
 #include <map>
 #include <vector>
 
-#include "mvpc_testbed/planner/live_state.h"
+#include "mvpc_testbed/plan/path_progress.h"
+#include "mvpc_testbed/planner/planner.h"
 #include "mvpc_testbed/run/run_coordinator.h"
 #include "mvpc_testbed/scenario/scenario.h"
 #include "node_diagnostics.h"
@@ -38,7 +39,7 @@ class MeasuredFleet {
   // thaws when a fresh pose arrives. While the emergency stop holds the robots, they do
   // not follow their plans: they are taken at rest where they stand, so that a release
   // resumes from the truth.
-  std::map<int, planner::RobotState> startStates(
+  std::map<int, plan::RobotState> startStates(
       planner::SequentialPlanner& planner, const ros::Time& at,
       const std::function<ros::Time(long step)>& step_stamp) const;
 
@@ -46,7 +47,7 @@ class MeasuredFleet {
   struct Robot {
     Robot(const scenario::Robot& r, double window) : robot(&r), progress(r.path, window) {}
     const scenario::Robot* robot;
-    planner::PathProgress progress;
+    plan::PathProgress progress;
     Eigen::Vector2d position = Eigen::Vector2d::Zero();
     ros::Time stamp;  // of the latest accepted pose; zero: none yet
   };

@@ -7,6 +7,7 @@
 #include "mvpc_testbed/eval/statistics.h"
 #include "node_diagnostics.h"
 #include "plan_conversions.h"
+#include "solve_stats_conversions.h"
 
 namespace mvpc::ros_adapters {
 namespace {
@@ -52,31 +53,34 @@ PlanOutput::PlanOutput(ros::NodeHandle& nh, const std::vector<int>& robot_ids,
   addRoundStatus(updater, rounds_, dt, settings.round_warn, settings.fallback_warn_rounds);
 }
 
-void PlanOutput::publish(const planner::RobotPlan& plan, const ros::Time& stamp) {
+void PlanOutput::publish(const plan::RobotPlan& plan, const planner::SolveStats& stats,
+                         const ros::Time& stamp) {
   if (ros::Time::now() > stamp)
     ROS_WARN_THROTTLE(2.0, "planner_node: robot %d's plan for step %ld is %.3f s late",
                       plan.robot_id, plan.step, (ros::Time::now() - stamp).toSec());
   rounds_.planPublished(plan.robot_id, plan.fallback);
-  planner::RobotPlan expiring = plan;
-  expiring.lifetime = settings_.plan_lifetime * dt_;
-  publishers_.at(plan.robot_id).publish(toMsg(expiring, stamp));
+  mvpc_testbed::RobotPlan msg =
+      toMsg(plan, stamp, stamp + ros::Duration(settings_.plan_lifetime * dt_));
+  setSolveStats(stats, &msg);
+  publishers_.at(plan.robot_id).publish(msg);
 }
 
-void PlanOutput::publishSolved(const planner::RobotPlan& plan, const ros::Time& stamp) {
-  publish(plan, stamp);
-  if (plan.fallback && plan.stats.path == planner::SolvePath::kFallback)
+void PlanOutput::publishSolved(const plan::RobotPlan& plan, const planner::SolveStats& stats,
+                               const ros::Time& stamp) {
+  publish(plan, stats, stamp);
+  if (plan.fallback && plan.solve_path == plan::SolvePath::kFallback)
     ROS_WARN_THROTTLE(2.0, "planner_node: robot %d step %ld: keeping the shifted plan (4.18): %s",
-                      plan.robot_id, plan.step, plan.stats.failure.c_str());
+                      plan.robot_id, plan.step, stats.failure.c_str());
 }
 
 void PlanOutput::reportRound(long step, double wall_ms, int fallbacks,
-                             const std::map<int, planner::RobotPlan>& plans) {
+                             const std::map<int, plan::RobotPlan>& plans) {
   if (wall_ms > 1e3 * dt_)
     ROS_WARN_THROTTLE(2.0, "planner_node: step %ld took %.0f ms, longer than dt", step, wall_ms);
   ROS_DEBUG("planner_node: step %ld planned in %.1f ms, %d fallback(s)", step, wall_ms, fallbacks);
   bool all_at_goal = true;
   for (const auto& [id, plan] : plans)
-    all_at_goal = all_at_goal && plan.stats.path == planner::SolvePath::kAtGoal;
+    all_at_goal = all_at_goal && plan.solve_path == plan::SolvePath::kAtGoal;
   if (!rounds_.roundDone({step, wall_ms, fallbacks}, all_at_goal)) return;
   const std::vector<double>& ms = rounds_.roundTimes();
   ROS_INFO(

@@ -14,7 +14,8 @@
 #include <map>
 #include <vector>
 
-#include "mvpc_testbed/planner/robot_plan.h"
+#include "mvpc_testbed/plan/robot_plan.h"
+#include "mvpc_testbed/planner/planner.h"
 #include "mvpc_testbed/run/round_log.h"
 #include "planner_node_settings.h"
 
@@ -26,13 +27,15 @@ class PlanOutput {
   PlanOutput(ros::NodeHandle& nh, const std::vector<int>& robot_ids,
              const PlannerNodeSettings& settings, double dt, diagnostic_updater::Updater& updater);
 
-  // `plan`, taking effect at `stamp`.
-  void publish(const planner::RobotPlan& plan, const ros::Time& stamp);
+  // `plan` with its solve's telemetry, taking effect at `stamp`.
+  void publish(const plan::RobotPlan& plan, const planner::SolveStats& stats,
+               const ros::Time& stamp);
   // A plan from the solver: publish, and warn when it kept the shifted plan.
-  void publishSolved(const planner::RobotPlan& plan, const ros::Time& stamp);
+  void publishSolved(const plan::RobotPlan& plan, const planner::SolveStats& stats,
+                     const ros::Time& stamp);
   // A round ended, leaving `plans` as every robot's latest.
   void reportRound(long step, double wall_ms, int fallbacks,
-                   const std::map<int, planner::RobotPlan>& plans);
+                   const std::map<int, plan::RobotPlan>& plans);
 
  private:
   const PlannerNodeSettings settings_;

@@ -95,12 +95,13 @@ class PlannerNode {
   }
 
   void onPlan(int id, const mvpc_testbed::RobotPlan& msg) {
-    planner::RobotPlan plan;
+    plan::ScheduledPlan scheduled;
+    const plan::RobotPlan& plan = scheduled.plan;
     std::string error;
     if (msg.robot_id != id)
       error = "robot_id " + std::to_string(msg.robot_id) + " on the topic of robot " +
               std::to_string(id);
-    else if (fromMsg(msg, &plan, &error) && plan.horizon() != scenario_.planner.horizon)
+    else if (fromMsg(msg, &scheduled, &error) && plan.horizon() != scenario_.planner.horizon)
       error = "horizon " + std::to_string(plan.horizon()) + ", scenario's is " +
               std::to_string(scenario_.planner.horizon);
     if (!error.empty()) {
@@ -121,7 +122,7 @@ class PlannerNode {
     planStep(first);
   }
 
-  std::map<int, planner::RobotState> startStates(long step) {
+  std::map<int, plan::RobotState> startStates(long step) {
     return fleet_.startStates(planner_, stepStamp(step), [this](long k) { return stepStamp(k); });
   }
 
@@ -141,7 +142,7 @@ class PlannerNode {
     }
     const planner::RoundReport report = planner_.plan(step, startStates(step));
     for (const auto& [id, plan] : planner_.plans())
-      output_.publishSolved(plan, stepStamp(plan.step));
+      output_.publishSolved(plan, planner_.solveStats(id), stepStamp(plan.step));
     output_.reportRound(report.step, report.wall_ms, report.fallbacks, planner_.plans());
   }
 
@@ -154,7 +155,7 @@ class PlannerNode {
 
   // Solves the own robot against the predecessors' new plans for the step.
   void planOwn(long step) {
-    std::map<int, planner::RobotPlan> fresh;
+    std::map<int, plan::RobotPlan> fresh;
     for (int id : planner_.decisionOrder(step)) {
       if (id == settings_.robot_id) break;
       MVPC_CHECK_MSG(planner_.plan(id).step == step, "robot " + std::to_string(id) +
@@ -164,21 +165,21 @@ class PlannerNode {
     }
     const auto t0 = ros::WallTime::now();
     const auto previous = planner_.shiftedPlans(step, pending_start_);
-    planner::RobotPlan own = planner_.planRobot(
+    const planner::PlanOutcome own = planner_.planRobot(
         settings_.robot_id, step, pending_start_.at(settings_.robot_id), fresh, previous);
-    planner_.recordPlan(own);
-    output_.publishSolved(own, stepStamp(step));
-    output_.reportRound(step, (ros::WallTime::now() - t0).toSec() * 1e3, own.fallback ? 1 : 0,
+    planner_.recordPlan(own.plan, own.stats);
+    output_.publishSolved(own.plan, own.stats, stepStamp(step));
+    output_.reportRound(step, (ros::WallTime::now() - t0).toSec() * 1e3, own.plan.fallback ? 1 : 0,
                         planner_.plans());
   }
 
   void publishOwnFallback(long step, const std::string& why) {
-    planner::RobotPlan own = planner_.shiftedPlans(step, pending_start_).at(settings_.robot_id);
+    plan::RobotPlan own = planner_.shiftedPlans(step, pending_start_).at(settings_.robot_id);
     own.fallback = true;
-    own.stats = {};
-    own.stats.failure = why;
-    planner_.recordPlan(own);
-    output_.publish(own, stepStamp(step));
+    planner::SolveStats stats;
+    stats.failure = why;
+    planner_.recordPlan(own, stats);
+    output_.publish(own, stats, stepStamp(step));
     ROS_WARN_THROTTLE(2.0, "planner_node: robot %d step %ld: %s; keeping the shifted plan (4.18)",
                       own.robot_id, step, why.c_str());
   }
@@ -196,7 +197,7 @@ class PlannerNode {
   ros::Publisher scenario_pub_;
   ros::Timer round_timer_, deadline_timer_;
   ros::Time epoch_;  // t0 as stamped and published (run_'s, to the ns)
-  std::map<int, planner::RobotState> pending_start_;  // distributed: of the waiting step
+  std::map<int, plan::RobotState> pending_start_;  // distributed: of the waiting step
   RunStart start_;
 };
 
