@@ -51,6 +51,7 @@ class PlannerNode {
   PlannerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
       : scenario_(loadScenarioParam(pnh)),
         settings_(loadPlannerSettings(pnh, scenario_)),
+        leader_(isLeader(settings_, scenario_)),
         planner_(scenario_, settings_.options),
         run_(runSettings(settings_, dt())),
         diagnostics_(nh),
@@ -60,14 +61,14 @@ class PlannerNode {
               [this](const planner::PlannerOptions& o) { planner_.setTimeBudgets(o); }),
         nh_(nh),
         start_(
-            nh, isLeader(settings_, scenario_), run_, [this] { return fleet_.fixes(); },
+            nh, leader_, run_, [this] { return fleet_.fixes(); },
             [this](const ros::Time& t0) { begin(t0); }) {
     for (const scenario::Robot& r : scenario_.robots)
       if (settings_.distributed && r.id != settings_.robot_id)
         subs_.push_back(nh.subscribe<mvpc_testbed::RobotPlan>(
             "/robot_" + std::to_string(r.id) + "/plan", 10,
             [this, id = r.id](const mvpc_testbed::RobotPlanConstPtr& m) { onPlan(id, *m); }));
-    if (isLeader(settings_, scenario_)) publishScenario(nh);
+    if (leader_) publishScenario(nh);
     ROS_INFO(
         "planner_node: %s%s, scenario %s: %zu robots, dt %.3f s, H %d, n_conn %d, "
         "eta_d %.3f m; %s",
@@ -75,9 +76,8 @@ class PlannerNode {
         settings_.distributed ? std::to_string(settings_.robot_id).c_str() : "",
         scenario_.source.c_str(), scenario_.robots.size(), dt(), scenario_.planner.horizon,
         scenario_.planner.n_conn, scenario_.planner.eta_d,
-        isLeader(settings_, scenario_)
-            ? (settings_.auto_start ? "starts once armed" : "starts on /start once armed")
-            : "starts on the leader's /run_epoch");
+        leader_ ? (settings_.auto_start ? "starts once armed" : "starts on /start once armed")
+                : "starts on the leader's /run_epoch");
   }
 
  private:
@@ -186,6 +186,7 @@ class PlannerNode {
 
   scenario::Scenario scenario_;
   PlannerNodeSettings settings_;
+  bool leader_;  // latches /run_epoch and /scenario
   planner::SequentialPlanner planner_;
   run::RunCoordinator run_;
   NodeDiagnostics diagnostics_;
