@@ -90,7 +90,7 @@ TEST(Fault, AffectedRobotsStopAndTheRunCompletesOnceItClears) {
   std::map<int, eval::PositionTrack> truth;
   std::map<int, double> last_pose;  // sim s of each robot's latest measured pose
   // Each robot's plans: the latest expiry heard, and the stamp of the first plan heard
-  // after `plans_since` (a restarted planner's).
+  // after `plans_since` (a restarted planner's: respawned 5 s after the kill).
   std::map<int, double> last_expiry, first_new_plan;
   double plans_since = std::numeric_limits<double>::infinity();
   std::vector<ros::Subscriber> subs;
@@ -138,7 +138,9 @@ TEST(Fault, AffectedRobotsStopAndTheRunCompletesOnceItClears) {
   if (fault == "planner_killed") {
     const int pid = nodePid(planner_node);
     ASSERT_GT(pid, 0) << "no pid for " << planner_node;
-    plans_since = t_fault;
+    // A plan heard in the first second after the kill is the killed planner's, published
+    // before it died (a round begins on the epoch's whole seconds, as the kill does).
+    plans_since = t_fault + 1.0;
     ASSERT_EQ(::kill(pid, SIGKILL), 0) << "kill " << pid;
     std::printf("planner %s (pid %d) killed at epoch + %.2f s\n", planner_node.c_str(), pid,
                 monitor.sinceEpoch());
