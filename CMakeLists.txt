@@ -28,12 +28,14 @@ find_package(catkin REQUIRED COMPONENTS
   dynamic_reconfigure message_generation)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
+# JSON, read and written (report_json.h): Debian's nlohmann-json3-dev, header-only.
+find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 # Ipopt's flags (they carry -DHAVE_CSTDDEF, without which its headers do not compile).
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
-add_message_files(FILES LinkSet.msg RobotPlan.msg)
-generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+add_message_files(FILES LinkSet.msg RobotPlan.msg ScenarioInfo.msg)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs diagnostic_msgs)
 # Live tuning (src/ros/live_settings.h): mvpc_testbed/<Name>Config.h into the devel space.
 generate_dynamic_reconfigure_options(cfg/Follower.cfg cfg/Planner.cfg cfg/Localiser.cfg)
 
@@ -103,9 +105,10 @@ mvpc_strict(mvpc_dense_kkt)
 add_dependencies(mvpc_planner mvpc_dense_kkt)
 install(TARGETS mvpc_dense_kkt LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 
-add_library(mvpc_eval src/eval/audit.cpp src/eval/measured_run.cpp src/eval/safety.cpp src/eval/run_report.cpp)
+add_library(mvpc_eval src/eval/audit.cpp src/eval/measured_run.cpp src/eval/safety.cpp
+  src/eval/run_report.cpp src/eval/report_json.cpp)
 target_include_directories(mvpc_eval PUBLIC include)
-target_link_libraries(mvpc_eval PUBLIC mvpc_scenario mvpc_planner)
+target_link_libraries(mvpc_eval PUBLIC mvpc_scenario mvpc_planner nlohmann_json::nlohmann_json)
 mvpc_strict(mvpc_eval)
 
 # --- health module: stamp checks and diagnostic levels of the live system ---
@@ -159,7 +162,8 @@ mvpc_strict(mvpc_viz)
 # does not.
 include_directories(${catkin_INCLUDE_DIRS})
 add_library(mvpc_ros src/ros/plan_conversions.cpp src/ros/pose_conversions.cpp
-  src/ros/node_params.cpp src/ros/run_monitor.cpp src/ros/node_diagnostics.cpp)
+  src/ros/scenario_conversions.cpp src/ros/node_params.cpp src/ros/run_monitor.cpp
+  src/ros/node_diagnostics.cpp)
 target_include_directories(mvpc_ros PUBLIC include src/ros)
 target_link_libraries(mvpc_ros PUBLIC mvpc_planner mvpc_eval mvpc_health ${catkin_LIBRARIES})
 add_dependencies(mvpc_ros ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
@@ -310,6 +314,10 @@ if(CATKIN_ENABLE_TESTING)
   mvpc_unit_test(test_run_report mvpc_eval)
   mvpc_unit_test(test_rmse_report_tool mvpc_ros mvpc_eval)
   add_dependencies(test_rmse_report_tool rmse_report)  # runs the tool itself
+  mvpc_unit_test(test_report_json mvpc_eval)
+  add_dependencies(test_report_json plan_scenario)  # runs the tool itself
+  mvpc_unit_test(test_scenario_conversions mvpc_ros)
+  mvpc_unit_test(test_node_params mvpc_ros)
   # --- bad input ---
   mvpc_unit_test(test_localiser_config mvpc_localisation)
   set(MVPC_TOOLS describe_scenario generate_scenario plan_scenario render_footage

@@ -1,6 +1,7 @@
 <!-- Records a run so it can be reported on later (rmse_report): every robot's pose, plan,
      reference, cmd_vel and the simulator's ground truth, /tf and /tf_static, the latched
-     /scenario (the scenario's text and eta_d: the bag describes its own run) and
+     /scenario (mvpc_testbed/ScenarioInfo: the scenario's text, the eta_d in force and the
+     planner's settings: the bag describes its own run) and
      /run_epoch, /clock, and with images:=true the cameras' frames. Included by sim.launch
      and testbed.launch with record:=true. The bag is <bag_dir>/<scenario name>_<date-time>.bag.
      split_seconds:=S (S > 0) splits it every S seconds into <...>_0.bag, <...>_1.bag, ...,

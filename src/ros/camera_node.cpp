@@ -39,7 +39,13 @@ struct CameraNodeSettings {
   std::string intrinsics;                // camera_calibration YAML; its size must match the frames
 };
 
+// Every private parameter loadSettings reads (an unknown one is refused).
+const std::vector<std::string> kCameraParams = {"camera_name", "device",   "video_file",
+                                                "loop",        "width",    "height",
+                                                "fps",         "encoding", "intrinsics"};
+
 CameraNodeSettings loadSettings(const ros::NodeHandle& pnh) {
+  refuseUnknownParams(pnh, namesOf({kCameraParams, kDiagnosticsParams}));
   CameraNodeSettings s;
   s.camera_name = pnh.param("camera_name", s.camera_name);
   s.device = pnh.param("device", s.device);

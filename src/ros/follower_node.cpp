@@ -14,7 +14,6 @@
 // robot whose poses are all rejected stops when the last good one times out.
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/Twist.h>
-#include <ros/param.h>
 #include <ros/ros.h>
 #include <std_msgs/Bool.h>
 
@@ -43,35 +42,11 @@ constexpr double kWarnPeriod = 2.0;  // s between repeats of one warning
 // Private parameters (defaults: FollowerSettings): limit_margin (v_max, w_max default to
 // it times the robot's s_max, omega_max) and every field of followerSettingFields, checked
 // by checkFollowerSettings (the validator live tuning runs too). Besides them only robot_id,
-// scenario_file, the diagnostics' thresholds (FollowerDiagnosticsSettings) and the
-// reconfigure server's own copies of the fields (their .cfg names) may be set: a misspelt
-// gain is refused, not ignored.
-void refuseUnknownParams(
-    const ros::NodeHandle& private_nh,
-    const std::vector<scenario::SettingField<control::FollowerSettings>>& fields) {
-  std::vector<std::string> names;
-  if (!ros::param::getParamNames(names)) return;  // master unreachable: nothing to check
-  std::vector<std::string> known = {"robot_id", "scenario_file"};
-  std::string settings = "limit_margin";
-  for (const auto& f : fields) {
-    known.insert(known.end(), {f.name, cfgName(f.name)});
-    settings += ", " + f.name;
-  }
-  known.push_back("limit_margin");
-  for (const char* diagnostics : {"latency_budget", "future_tolerance", "tracking_warn",
-                                  "tracking_error", "heading_warn", "heading_error"}) {
-    known.push_back(diagnostics);
-    settings += std::string(", ") + diagnostics;
-  }
-  const std::string prefix = private_nh.getNamespace() + "/";
-  for (const std::string& name : names) {
-    if (name.compare(0, prefix.size(), prefix) != 0) continue;
-    const std::string relative = name.substr(prefix.size());
-    if (std::find(known.begin(), known.end(), relative) == known.end())
-      throw ParameterError("parameter " + name + " is not a follower setting (known: " + settings +
-                           ")");
-  }
-}
+// scenario_file and the diagnostics' settings (FollowerDiagnosticsSettings) may be set: a
+// misspelt gain is refused, not ignored.
+const std::vector<std::string> kFollowerParams = {"robot_id",      "scenario_file",  "limit_margin",
+                                                  "tracking_warn", "tracking_error", "heading_warn",
+                                                  "heading_error"};
 
 // The validator for a robot of these limits (the loader's and live tuning's).
 auto followerCheck(const scenario::Limits& limits) {
@@ -84,7 +59,9 @@ auto followerCheck(const scenario::Limits& limits) {
 control::FollowerSettings loadFollowerSettings(const ros::NodeHandle& nh,
                                                const scenario::Limits& limits) {
   const auto fields = control::followerSettingFields(limits);
-  refuseUnknownParams(nh, fields);
+  refuseUnknownParams(
+      nh, namesOf({settingNames(fields), kFollowerParams, kStampCheckParams, kDiagnosticsParams}),
+      reconfigureParamNames<mvpc_testbed::FollowerConfig>());
   const double margin = loadBoundedParam(nh, "limit_margin", control::kLimitMargin, 1.0, 3.0);
   return loadSettingParams(nh, fields, control::followerSettingsFor(limits, margin),
                            followerCheck(limits));

@@ -53,9 +53,13 @@ std::vector<LinkPair> loadLinks(const ros::NodeHandle& pnh) {
   return links;
 }
 
+// Every private parameter the node reads (an unknown one is refused).
+const std::vector<std::string> kLinkRelayParams = {"links", "latency", "jitter", "loss", "seed"};
+
 class LinkRelayNode {
  public:
   LinkRelayNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : nh_(nh), diagnostics_(nh) {
+    refuseUnknownParams(pnh, namesOf({kLinkRelayParams, kDiagnosticsParams}));
     sim::LinkFaultSettings fault;
     fault.latency = loadBoundedParam(pnh, "latency", 0.15, 0.0, 10.0);
     fault.jitter = loadBoundedParam(pnh, "jitter", 0.05, 0.0, 10.0);

@@ -69,6 +69,10 @@ struct CameraHealth {
   long frames = 0, sightings = 0;  // since the last report
 };
 
+// The private parameters above (an unknown one is refused).
+const std::vector<std::string> kLocaliserParams = {"scenario_file", "cameras_file", "settings_file",
+                                                   "queue_size", "reference_tags_file"};
+
 class LocaliserNode {
  public:
   LocaliserNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
@@ -87,6 +91,8 @@ class LocaliserNode {
                 localiser_.setSettings(c.detector, c.tracking, c.fusion);
               }),
         diagnostics_(nh) {
+    refuseUnknownParams(pnh, namesOf({kLocaliserParams, kStampCheckParams, kDiagnosticsParams}),
+                        reconfigureParamNames<mvpc_testbed::LocaliserConfig>());
     std::vector<geometry_msgs::TransformStamped> optical;
     for (size_t c = 0; c < cameras_.size(); ++c) {
       const localisation::CameraConfig& camera = cameras_[c];

@@ -9,6 +9,7 @@
 #include <ros/timer.h>
 
 #include <string>
+#include <vector>
 
 #include "mvpc_testbed/health/level.h"
 #include "mvpc_testbed/health/stamp_check.h"
@@ -20,6 +21,9 @@ using diagnostic_updater::DiagnosticStatusWrapper;
 // A node's diagnostic_updater, published every ~diagnostic_period s of ROS time (the
 // updater's own parameter, default 1 s) with the host name as hardware id: on the testbed
 // it says which PC a status comes from. Tasks are added to updater().
+// The updater's private parameters (refuseUnknownParams).
+inline const std::vector<std::string> kDiagnosticsParams = {"diagnostic_period"};
+
 class NodeDiagnostics {
  public:
   explicit NodeDiagnostics(ros::NodeHandle& nh);
@@ -63,6 +67,7 @@ class StampMonitor {
 };
 
 // ~latency_budget and ~future_tolerance (s; unset: the node's defaults, in `defaults`).
+inline const std::vector<std::string> kStampCheckParams = {"latency_budget", "future_tolerance"};
 // Throws ParameterError naming the parameter.
 health::StampCheckSettings loadStampCheckSettings(const ros::NodeHandle& pnh,
                                                   health::StampCheckSettings defaults);

@@ -2,6 +2,7 @@
 
 #include <ros/ros.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "mvpc_testbed/scenario/scenario_loader.h"
@@ -48,6 +49,48 @@ double loadBoundedParam(const ros::NodeHandle& nh, const std::string& name, doub
     throw ParameterError("parameter " + nh.resolveName(name) + " = " + std::to_string(value) +
                          " is outside [" + std::to_string(min) + ", " + std::to_string(max) + "]");
   return value;
+}
+
+std::vector<std::string> privateParamNames(const ros::NodeHandle& private_nh) {
+  std::vector<std::string> all, names;
+  if (!ros::param::getParamNames(all)) return names;
+  const std::string prefix = private_nh.getNamespace() + "/";
+  for (const std::string& name : all)
+    if (name.compare(0, prefix.size(), prefix) == 0) names.push_back(name.substr(prefix.size()));
+  return names;
+}
+
+std::vector<std::string> unknownParamNames(const std::vector<std::string>& names,
+                                           const std::vector<std::string>& known) {
+  std::vector<std::string> unknown;
+  for (const std::string& name : names) {
+    const bool covered = std::any_of(known.begin(), known.end(), [&name](const std::string& k) {
+      return name == k ||
+             (name.size() > k.size() && name.compare(0, k.size(), k) == 0 && name[k.size()] == '/');
+    });
+    if (!covered) unknown.push_back(name);
+  }
+  return unknown;
+}
+
+std::vector<std::string> namesOf(std::initializer_list<std::vector<std::string>> lists) {
+  std::vector<std::string> names;
+  for (const std::vector<std::string>& list : lists)
+    names.insert(names.end(), list.begin(), list.end());
+  return names;
+}
+
+void refuseUnknownParams(const ros::NodeHandle& private_nh,
+                         const std::vector<std::string>& settings,
+                         const std::vector<std::string>& left) {
+  std::vector<std::string> known = settings;
+  known.insert(known.end(), left.begin(), left.end());
+  const std::vector<std::string> unknown = unknownParamNames(privateParamNames(private_nh), known);
+  if (unknown.empty()) return;
+  std::string names;
+  for (const std::string& s : settings) names += (names.empty() ? "" : ", ") + s;
+  throw ParameterError("parameter " + private_nh.resolveName(unknown.front()) +
+                       " is not a setting of this node (known: " + names + ")");
 }
 
 int runNode(int argc, char** argv, const std::string& name,

@@ -5,6 +5,7 @@
 #include <ros/node_handle.h>
 
 #include <functional>
+#include <initializer_list>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -51,6 +52,45 @@ Settings loadSettingParams(const ros::NodeHandle& nh,
     throw ParameterError("parameter " + nh.resolveName(problem->name) + " = " +
                          problem->valueAndWhat());
   return settings;
+}
+
+// The names of the node's private parameters on the parameter server, relative to its
+// namespace (e.g. "pose_timeout", "speed_bias/3"); empty when the master cannot be reached.
+std::vector<std::string> privateParamNames(const ros::NodeHandle& private_nh);
+
+// Of `names`, those that no name of `known` covers; a name covers itself and everything
+// under it ("speed_bias" covers "speed_bias/3", a map parameter's entries).
+std::vector<std::string> unknownParamNames(const std::vector<std::string>& names,
+                                           const std::vector<std::string>& known);
+
+// Refuses a private parameter that is not one of the node's `settings`, so that a typo
+// (~pose_timout) stops the node instead of leaving the setting at its default. `left` are
+// names that others leave in the node's namespace and the node does not read: its
+// dynamic_reconfigure server's copies (reconfigureParamNames), which a respawned node finds
+// from its previous life. Throws ParameterError naming the parameter and the settings.
+void refuseUnknownParams(const ros::NodeHandle& private_nh,
+                         const std::vector<std::string>& settings,
+                         const std::vector<std::string>& left = {});
+
+// The parameters a dynamic_reconfigure server of the generated `Config` sets in the node's
+// namespace (one per .cfg parameter; the C++ server sets no group entries).
+template <typename Config>
+std::vector<std::string> reconfigureParamNames() {
+  std::vector<std::string> names;
+  for (const auto& description : Config::__getParamDescriptions__())
+    names.push_back(description->name);
+  return names;
+}
+
+// The lists one after the other.
+std::vector<std::string> namesOf(std::initializer_list<std::vector<std::string>> lists);
+
+// The names of a field table's settings.
+template <typename Settings>
+std::vector<std::string> settingNames(const std::vector<scenario::SettingField<Settings>>& fields) {
+  std::vector<std::string> names;
+  for (const scenario::SettingField<Settings>& f : fields) names.push_back(f.name);
+  return names;
 }
 
 // A node's main: ros::init, then `make` loads and validates the settings and builds the

@@ -11,7 +11,7 @@
 // armed; it starts on /start (std_msgs/Empty), or at once with ~auto_start (simulation).
 // The plans of step k take effect at t0 + k dt and are computed from t0 + (k-1) dt; step 0
 // is computed when the run starts, so t0 = start + dt. The epoch is latched on /run_epoch
-// (std_msgs/Time) and the scenario on /scenario (std_msgs/String) by the centralised node,
+// (std_msgs/Time) and the scenario on /scenario (ScenarioInfo) by the centralised node,
 // or in distributed mode by the node of the first robot in the priority order (the leader);
 // the other nodes start from the leader's /run_epoch.
 //
@@ -26,7 +26,6 @@
 #include <ros/ros.h>
 #include <std_msgs/Bool.h>
 #include <std_msgs/Empty.h>
-#include <std_msgs/String.h>
 #include <std_msgs/Time.h>
 
 #include <algorithm>
@@ -44,6 +43,7 @@
 #include "node_params.h"
 #include "plan_conversions.h"
 #include "pose_conversions.h"
+#include "scenario_conversions.h"
 
 namespace mvpc::ros_adapters {
 namespace {
@@ -77,7 +77,18 @@ auto budgetCheck(double dt) {
   return [dt](const planner::PlannerOptions& o) { return planner::checkTimeBudgets(o, dt); };
 }
 
+// Every private parameter loadSettings reads (an unknown one is refused).
+const std::vector<std::string> kPlannerParams = {
+    "scenario_file",     "mode",           "robot_id",
+    "auto_start",        "pose_timeout",   "start_tolerance",
+    "projection_window", "goal_tolerance", "wait_budget",
+    "plan_lifetime",     "round_warn",     "fallback_warn_rounds"};
+
 PlannerNodeSettings loadSettings(const ros::NodeHandle& pnh, const scenario::Scenario& sc) {
+  refuseUnknownParams(pnh,
+                      namesOf({kPlannerParams, settingNames(planner::timeBudgetFields()),
+                               kStampCheckParams, kDiagnosticsParams}),
+                      reconfigureParamNames<mvpc_testbed::PlannerConfig>());
   PlannerNodeSettings s;
   const std::string mode = pnh.param<std::string>("mode", "centralised");
   if (mode != "centralised" && mode != "distributed")
@@ -148,12 +159,8 @@ class PlannerNode {
     }
     if (leader_) {
       epoch_pub_ = nh.advertise<std_msgs::Time>("/run_epoch", 1, true);
-      scenario_pub_ = nh.advertise<std_msgs::String>("/scenario", 1, true);
-      std_msgs::String text;
-      std::ostringstream head;
-      head << "# scenario " << scenario_.source << "; eta_d: " << scenario_.planner.eta_d << " m\n";
-      text.data = head.str() + scenario_.text;
-      scenario_pub_.publish(text);
+      scenario_pub_ = nh.advertise<mvpc_testbed::ScenarioInfo>("/scenario", 1, true);
+      scenario_pub_.publish(toScenarioInfo(scenario_, privateParamTexts(pnh)));
       start_sub_ =
           nh.subscribe<std_msgs::Empty>("/start", 1, [this](const std_msgs::EmptyConstPtr&) {
             start_requested_ = true;

@@ -12,10 +12,15 @@
 
 using namespace mvpc;
 
+// Every private parameter the node reads (an unknown one is refused).
+const std::vector<std::string> kRunMonitorParams = {"scenario_file", "actual", "sim_time_limit"};
+
 int main(int argc, char** argv) {
   ros::init(argc, argv, "run_monitor");
   ros::NodeHandle nh, pnh("~");
   try {
+    ros_adapters::refuseUnknownParams(
+        pnh, ros_adapters::namesOf({kRunMonitorParams, ros_adapters::kDiagnosticsParams}));
     const scenario::Scenario sc = ros_adapters::loadScenarioParam(pnh);
     ros_adapters::RunMonitorSettings settings;
     settings.actual_topic = pnh.param<std::string>("actual", settings.actual_topic);

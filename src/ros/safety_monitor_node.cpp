@@ -24,6 +24,10 @@
 namespace mvpc::ros_adapters {
 namespace {
 
+// Every private parameter the node reads (an unknown one is refused).
+const std::vector<std::string> kSafetyMonitorParams = {"scenario_file", "trip_fraction",
+                                                       "pose_timeout"};
+
 class SafetyMonitorNode {
  public:
   SafetyMonitorNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
@@ -33,6 +37,8 @@ class SafetyMonitorNode {
         pose_timeout_(loadBoundedParam(pnh, "pose_timeout", 0.5, 1e-3, 10.0)),
         pose_stamps_(loadStampCheckSettings(pnh, health::StampCheckSettings())),
         diagnostics_(nh) {
+    refuseUnknownParams(pnh,
+                        namesOf({kSafetyMonitorParams, kStampCheckParams, kDiagnosticsParams}));
     estop_pub_ = nh.advertise<std_msgs::Bool>("/estop", 1, true);
     estop_sub_ = nh.subscribe<std_msgs::Bool>(
         "/estop", 1, [this](const std_msgs::BoolConstPtr& m) { engaged_ = m->data; });

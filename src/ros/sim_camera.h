@@ -26,6 +26,9 @@ namespace mvpc::ros_adapters {
 // `~camera_render`: RenderSettings fields (blur_sigma, noise_sigma, supersampling,
 // body_radius, distort). Throws ParameterError naming the field.
 sim::RenderSettings loadRenderSettings(const ros::NodeHandle& nh);
+inline const std::vector<std::string> kRenderParams = {
+    "camera_render/blur_sigma", "camera_render/noise_sigma", "camera_render/supersampling",
+    "camera_render/body_radius", "camera_render/distort"};
 
 class SimCameraPublisher {
  public:

@@ -119,8 +119,30 @@ std::map<int, double> loadSpeedBiasParam(const ros::NodeHandle& nh,
   return biases;
 }
 
+// Every private parameter loadSimSettings reads besides loadRenderSettings' (an unknown
+// one is refused); speed_bias is a map.
+const std::vector<std::string> kSimParams = {"scenario_file",
+                                             "rate",
+                                             "integration_rate",
+                                             "clock_rate",
+                                             "pose_rate",
+                                             "publish_pose",
+                                             "cmd_timeout",
+                                             "start_time",
+                                             "seed",
+                                             "wheel_base",
+                                             "wheel_radius",
+                                             "max_wheel_speed",
+                                             "max_wheel_acceleration",
+                                             "actuator_time_constant",
+                                             "position_noise",
+                                             "heading_noise",
+                                             "speed_bias",
+                                             "cameras_file"};
+
 // Every setting, read and checked in one place.
 SimNodeSettings loadSimSettings(const ros::NodeHandle& nh, const scenario::Scenario& scenario) {
+  refuseUnknownParams(nh, namesOf({kSimParams, kRenderParams, kDiagnosticsParams}));
   SimNodeSettings s;
   s.rate = loadPositiveParam(nh, "rate", s.rate, 20.0);
   s.integration_rate = loadBoundedParam(nh, "integration_rate", s.integration_rate,

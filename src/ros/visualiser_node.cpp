@@ -50,8 +50,14 @@ void loadOptionalFile(const ros::NodeHandle& pnh, const std::string& name, const
   }
 }
 
+// Every private parameter the node reads (an unknown one is refused).
+const std::vector<std::string> kVisualiserParams = {
+    "scenario_file", "rate",         "pose_timeout",       "body_radius",
+    "path_spacing",  "cameras_file", "reference_tags_file"};
+
 // Every setting, read and checked in one place.
 VisualiserSettings loadVisualiserSettings(const ros::NodeHandle& pnh) {
+  refuseUnknownParams(pnh, namesOf({kVisualiserParams, kDiagnosticsParams}));
   VisualiserSettings s;
   s.rate = loadBoundedParam(pnh, "rate", s.rate, 0.1, 30.0);
   s.scene.pose_timeout = loadBoundedParam(pnh, "pose_timeout", s.scene.pose_timeout, 0.01, 10.0);

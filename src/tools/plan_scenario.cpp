@@ -8,12 +8,14 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
 
 #include "cli.h"
 #include "mvpc_testbed/eval/audit.h"
+#include "mvpc_testbed/eval/report_json.h"
 #include "mvpc_testbed/eval/statistics.h"
 #include "mvpc_testbed/planner/offline_run.h"
 #include "mvpc_testbed/scenario/scenario_loader.h"
@@ -188,28 +190,27 @@ int main(int argc, char** argv) {
     }
   }
   if (!json_path.empty()) {
-    std::ofstream js(json_path);
-    js << "{\n  \"scenario\": \"" << sc.name << "\",\n  \"n_conn\": " << sc.planner.n_conn
-       << ",\n  \"completion_time\": ";
-    if (a.completion_time >= 0.0)
-      js << a.completion_time;
-    else
-      js << "null";
-    js << ",\n  \"arrival_times\": {";
-    bool first = true;
-    for (const auto& [id, t] : a.arrival_time) {
-      js << (first ? "" : ", ") << '"' << id << "\": " << t;
-      first = false;
-    }
-    js << "},\n  \"min_pair_distance\": " << a.min_pair_distance
-       << ",\n  \"connectivity_violations\": " << a.connectivity_violations
-       << ",\n  \"safety_violations\": " << a.safety_violations
-       << ",\n  \"fallbacks\": " << fallbacks
-       << ",\n  \"solve_ms\": {\"median\": " << percentile(solve_ms, 0.5)
-       << ", \"p99\": " << percentile(solve_ms, 0.99) << ", \"max\": "
-       << (solve_ms.empty() ? 0.0 : *std::max_element(solve_ms.begin(), solve_ms.end()))
-       << "}\n}\n";
-    if (!js) {
+    eval::Json js;
+    js["scenario"] = sc.name;
+    js["n_conn"] = sc.planner.n_conn;
+    eval::putNumber(
+        &js, "completion_time",
+        a.completion_time >= 0.0 ? std::optional<double>(a.completion_time) : std::nullopt,
+        "not every robot reached its goal within --max-steps");
+    eval::Json arrivals = eval::Json::object();
+    for (const auto& [id, t] : a.arrival_time) arrivals[std::to_string(id)] = t;
+    js["arrival_times"] = arrivals;
+    eval::putNumber(&js, "min_pair_distance", a.min_pair_distance, "fewer than two robots");
+    js["connectivity_violations"] = a.connectivity_violations;
+    js["safety_violations"] = a.safety_violations;
+    js["fallbacks"] = fallbacks;
+    js["solve_ms"] = {
+        {"median", percentile(solve_ms, 0.5)},
+        {"p99", percentile(solve_ms, 0.99)},
+        {"max", solve_ms.empty() ? 0.0 : *std::max_element(solve_ms.begin(), solve_ms.end())}};
+    std::ofstream out(json_path);
+    out << js.dump(2) << "\n";
+    if (!out) {
       std::cerr << "error: cannot write " << json_path << "\n";
       return 1;
     }

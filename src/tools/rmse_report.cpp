@@ -24,16 +24,19 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <regex>
 #include <set>
 #include <sstream>
 #include <string>
 
 #include "cli.h"
+#include "mvpc_testbed/eval/report_json.h"
 #include "mvpc_testbed/eval/run_report.h"
 #include "mvpc_testbed/scenario/scenario_loader.h"
 #include "plan_conversions.h"
 #include "pose_conversions.h"
+#include "scenario_conversions.h"
 
 using namespace mvpc;
 namespace fs = std::filesystem;
@@ -64,10 +67,10 @@ struct BagContents {
   eval::RunRecording recording;
   bool has_epoch = false;
   bool reindexed = false;  // read from a reindexed copy: the run may be cut short
-  std::string scenario_text, scenario_header;  // /scenario: its first line apart
-  double first_stamp = 0.0;                    // s, the bag's clock: the first message read
-  double last_stamp = 0.0;                     // s, the bag's clock: the last message read
-  long messages = 0;                           // read on the topics used
+  std::optional<ros_adapters::RecordedScenario> scenario;  // /scenario, either format
+  double first_stamp = 0.0;  // s, the bag's clock: the first message read
+  double last_stamp = 0.0;   // s, the bag's clock: the last message read
+  long messages = 0;         // read on the topics used
   std::vector<std::string> warnings;
 };
 
@@ -131,12 +134,13 @@ BagContents readBag(const std::string& file, const fs::path& scratch) {
       bag_contents.last_stamp = last_read;
       std::smatch match;
       if (topic == "/scenario") {
-        const auto msg = m.instantiate<std_msgs::String>();
-        if (msg && bag_contents.scenario_text.empty()) {
-          const std::string& text = msg->data;
-          bag_contents.scenario_header = text.substr(0, text.find('\n'));
-          bag_contents.scenario_text = text;
-        }
+        if (bag_contents.scenario) continue;
+        if (const auto info = m.instantiate<mvpc_testbed::ScenarioInfo>())
+          bag_contents.scenario = ros_adapters::fromMsg(*info);
+        else if (const auto legacy = m.instantiate<std_msgs::String>())  // recorded before it
+          bag_contents.scenario = ros_adapters::fromLegacyScenarioString(legacy->data);
+        else
+          ++rejected[topic];
       } else if (topic == "/run_epoch") {
         const auto msg = m.instantiate<std_msgs::Time>();
         if (msg && !msg->data.isZero() && !bag_contents.has_epoch) {
@@ -202,13 +206,11 @@ BagContents readRecording(const std::vector<std::string>& files, const fs::path&
       return std::runtime_error(first_file + " and " + file +
                                 " are not parts of one recording: " + what + " differ");
     };
-    if (!part.scenario_text.empty()) {
-      if (run.scenario_text.empty()) {
-        run.scenario_text = part.scenario_text;
-        run.scenario_header = part.scenario_header;
-      } else if (part.scenario_text != run.scenario_text) {
+    if (part.scenario) {
+      if (!run.scenario)
+        run.scenario = part.scenario;
+      else if (!(*part.scenario == *run.scenario))
         throw notOneRun("their /scenario messages");
-      }
     }
     if (part.has_epoch) {
       if (!run.has_epoch) {
@@ -237,34 +239,35 @@ BagContents readRecording(const std::vector<std::string>& files, const fs::path&
   return run;
 }
 
-// The scenario the run used: --scenario, else the bag's /scenario with the eta_d it
-// announces (derived from the radio model at run time).
+// The scenario the run used: --scenario, else the bag's /scenario with the eta_d in force
+// in the run (derived from the radio model at run time).
 scenario::Scenario runScenario(const tools::CommandLine& args, const std::string& bag_file,
                                const BagContents& bag, std::vector<std::string>* warnings) {
   if (args.has("--scenario")) {
-    if (!bag.scenario_text.empty())
+    if (bag.scenario)
       warnings->push_back("using --scenario " + args.value("--scenario") +
-                          " instead of the bag's /scenario (" + bag.scenario_header + ")");
+                          " instead of the bag's /scenario (" + bag.scenario->source + ")");
     return scenario::loadScenario(args.value("--scenario"));
   }
-  if (bag.scenario_text.empty())
+  if (!bag.scenario)
     throw std::runtime_error(bag_file + " has no /scenario message: give --scenario FILE");
-  scenario::Scenario sc = scenario::parseScenario(bag.scenario_text, bag_file + " /scenario");
-  const std::regex header("# scenario (.*); eta_d: ([-+0-9.eE]+) m");
-  std::smatch match;
-  if (std::regex_match(bag.scenario_header, match, header)) {
-    double eta_d = 0.0;
-    // The header is printed to 6 significant digits.
-    if (tools::parseDouble(match[2], &eta_d) &&
-        std::abs(eta_d - sc.planner.eta_d) > 1e-5 * std::max(1.0, std::abs(eta_d))) {
-      warnings->push_back("the bag's /scenario announces eta_d " + match[2].str() +
-                          " m, its text gives " + std::to_string(sc.planner.eta_d) +
-                          " m: using the announced one");
-      sc.planner.eta_d = eta_d;
+  return ros_adapters::scenarioOf(*bag.scenario, bag_file + " /scenario", warnings);
+}
+
+// summary.json: the report's, and the planner's settings the bag's /scenario gives (each a
+// JSON text).
+eval::Json summaryJson(const scenario::Scenario& sc, const eval::RunReport& report,
+                       const eval::ReportSource& info, const BagContents& bag) {
+  eval::Json summary = eval::runReportJson(sc, report, info);
+  if (bag.scenario && !bag.scenario->settings.empty()) {
+    eval::Json settings = eval::Json::object();
+    for (const auto& [name, text] : bag.scenario->settings) {
+      eval::Json value = eval::Json::parse(text, nullptr, false);
+      settings[name] = value.is_discarded() ? eval::Json(text) : value;
     }
-    sc.source = match[1];
+    summary["planner_settings"] = settings;
   }
-  return sc;
+  return summary;
 }
 
 // Without /run_epoch (cut off before it?): a plan of step k takes effect at t0 + k dt.
@@ -284,34 +287,17 @@ void settleEpoch(BagContents* bag, std::vector<std::string>* warnings) {
   bag->recording.epoch = epoch;
 }
 
-// ---- output ----------------------------------------------------------------------
+// ---- output (summary.json: eval::runReportJson) ------------------------------------
 
-std::string number(double v, const char* format = "%.9g") {
-  if (!std::isfinite(v)) return "null";
+// summary.md's figures; "—" for one the report does not have.
+std::string number(double v, const char* format) {
+  if (!std::isfinite(v)) return "—";
   char text[64];
   std::snprintf(text, sizeof text, format, v);
   return text;
 }
 // Summary fields: -1 means "none".
-std::string optional(double v, const char* format = "%.9g") {
-  return v < 0.0 ? "null" : number(v, format);
-}
 std::string cell(double v, const char* format) { return v < 0.0 ? "—" : number(v, format); }
-
-std::string jsonString(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\')
-      out += std::string("\\") + c;
-    else if (c == '\n')
-      out += "\\n";
-    else if (static_cast<unsigned char>(c) < 0x20)
-      out += ' ';
-    else
-      out += c;
-  }
-  return out + "\"";
-}
 
 constexpr double kDegrees = 180.0 / M_PI;
 double degrees(double rad) { return rad < 0.0 ? rad : rad * kDegrees; }
@@ -358,85 +344,8 @@ void writePairs(const fs::path& dir, const eval::PairDistances& pairs) {
   }
 }
 
-struct RunInfo {
-  std::vector<std::string> bags;  // the recording's parts, as given
-  std::string actual;             // pose | ground_truth
-  double epoch = 0.0;
-  double first = 0.0, last = 0.0;  // s after the epoch: the actual poses read
-};
-
-void writeJson(const fs::path& dir, const scenario::Scenario& sc, const eval::RunReport& report,
-               const RunInfo& info) {
-  std::ofstream out(dir / "summary.json");
-  const scenario::PlannerSettings& p = sc.planner;
-  out << "{\n  \"bag\": " << jsonString(info.bags.front()) << ",\n  \"parts\": [";
-  for (size_t i = 0; i < info.bags.size(); ++i) out << (i ? ", " : "") << jsonString(info.bags[i]);
-  out << "],\n  \"scenario\": " << jsonString(sc.name)
-      << ",\n  \"actual\": " << jsonString(info.actual) << ",\n  \"epoch\": " << number(info.epoch)
-      << ",\n  \"actual_from\": " << number(info.first)
-      << ",\n  \"actual_to\": " << number(info.last) << ",\n  \"dt\": " << number(p.dt)
-      << ",\n  \"d_safe\": " << number(p.d_safe) << ",\n  \"eta_d\": " << number(p.eta_d)
-      << ",\n  \"n_conn\": " << p.n_conn << ",\n  \"arena\": {\"width\": " << number(sc.arena.width)
-      << ", \"height\": " << number(sc.arena.height) << "},\n  \"robots\": [";
-  for (size_t i = 0; i < report.robots.size(); ++i) {
-    const eval::RobotReport& r = report.robots[i];
-    const scenario::Robot& robot = sc.robot(r.robot_id);
-    out << (i ? "," : "") << "\n    {\"id\": " << r.robot_id
-        << ", \"samples\": " << r.samples.size() << ", \"arrival\": " << optional(r.arrival)
-        << ", \"position_rmse\": " << optional(r.position.rms)
-        << ", \"position_max\": " << optional(r.position.max)
-        << ", \"along_rmse\": " << optional(r.along.rms)
-        << ", \"cross_rmse\": " << optional(r.cross.rms)
-        << ", \"heading_rmse_deg\": " << optional(degrees(r.heading.rms))
-        << ", \"localisation_rmse\": " << optional(r.localisation_position.rms)
-        << ", \"localisation_heading_rmse_deg\": " << optional(degrees(r.localisation_heading.rms))
-        << ", \"localisation_samples\": " << r.localisation_position.samples
-        << ", \"plans\": " << r.plans << ", \"fallbacks\": " << r.fallbacks
-        << ", \"late_plans\": " << r.late_plans << ", \"max_lateness\": " << number(r.max_lateness)
-        << ",\n     \"rmse_by_step\": {";
-    bool first = true;
-    for (const auto& [step, e] : r.position_by_step) {
-      out << (first ? "" : ", ") << "\"" << step << "\": " << number(e.rms);
-      first = false;
-    }
-    // The whole path every 2 cm, for the plots.
-    out << "},\n     \"loop\": " << (robot.loop ? "true" : "false") << ", \"path\": [";
-    const double length = robot.path.length();
-    const int n = std::max(2, static_cast<int>(std::ceil(length / 0.02)) + 1);
-    for (int k = 0; k < n; ++k) {
-      const Eigen::Vector2d q = robot.path.position(length * k / (n - 1));
-      out << (k ? ", " : "") << "[" << number(q.x(), "%.4f") << ", " << number(q.y(), "%.4f")
-          << "]";
-    }
-    out << "]}";
-  }
-  const eval::RunAudit& a = report.audit;
-  out << "\n  ],\n  \"audit\": {\"audited\": " << (a.audited ? "true" : "false");
-  if (a.audited) {
-    out << ", \"from\": " << number(a.from) << ", \"to\": " << number(a.to)
-        << ", \"min_pair_distance\": " << number(a.measured.min_pair_distance)
-        << ", \"closest_pair\": [" << a.measured.closest_a << ", " << a.measured.closest_b
-        << "], \"closest_time\": " << number(a.measured.closest_time)
-        << ", \"time_short\": " << number(a.time_short) << ", \"time_short_by_robot\": {";
-    bool first = true;
-    for (const auto& [id, t] : a.time_short_by_robot) {
-      out << (first ? "" : ", ") << "\"" << id << "\": " << number(t);
-      first = false;
-    }
-    out << "}, \"step_instants\": " << a.measured.step_instants
-        << ", \"step_instants_short\": " << a.measured.connectivity_violations
-        << ", \"worst_link_gap\": " << number(a.worst_link_gap);
-  }
-  out << ", \"plans\": " << a.plans << ", \"fallbacks\": " << a.fallbacks
-      << ", \"late_plans\": " << a.late_plans << ", \"max_lateness\": " << number(a.max_lateness)
-      << "},\n  \"warnings\": [";
-  for (size_t i = 0; i < report.warnings.size(); ++i)
-    out << (i ? ", " : "") << jsonString(report.warnings[i]);
-  out << "]\n}\n";
-}
-
 std::string markdown(const scenario::Scenario& sc, const eval::RunReport& report,
-                     const RunInfo& info) {
+                     const eval::ReportSource& info) {
   std::ostringstream md;
   const scenario::PlannerSettings& p = sc.planner;
   md << "# Run report: " << sc.name << " (" << fs::path(info.bags.front()).filename().string();
@@ -564,8 +473,9 @@ int main(int argc, char** argv) {
     settleEpoch(&bag, &warnings);
     eval::RunReport report = eval::makeRunReport(sc, bag.recording, settings);
     warnings.insert(warnings.end(), report.warnings.begin(), report.warnings.end());
-    RunInfo info{bag_files, actual, bag.recording.epoch, std::numeric_limits<double>::infinity(),
-                 -std::numeric_limits<double>::infinity()};
+    eval::ReportSource info{bag_files, actual, bag.recording.epoch,
+                            std::numeric_limits<double>::infinity(),
+                            -std::numeric_limits<double>::infinity()};
     for (const eval::RobotReport& r : report.robots) {
       if (r.samples.empty()) continue;
       info.first = std::min(info.first, r.samples.front().t);
@@ -586,7 +496,7 @@ int main(int argc, char** argv) {
     writePairs(dir, report.audit.pair_distances);
     const auto writeSummaries = [&]() {
       report.warnings = warnings;
-      writeJson(dir, sc, report, info);
+      std::ofstream(dir / "summary.json") << summaryJson(sc, report, info, bag).dump(1) << "\n";
       std::ofstream(dir / "summary.md") << markdown(sc, report, info);
     };
     writeSummaries();  // the plots read summary.json

@@ -1,10 +1,10 @@
 // rmse_report on bags written here with the rosbag API (no roscore): an intact bag gives
 // the offsets put into it (worked out by hand) and the core's own numbers; a copy cut off
 // at 60 % of its size is reported on as far as it goes, with a warning; the same run split
-// into parts gives the same figures.
+// into parts gives the same figures; a bag stored in test/data from before ScenarioInfo
+// (/scenario as std_msgs/String) still gives its figures.
 #include <gtest/gtest.h>
 #include <rosbag/bag.h>
-#include <std_msgs/String.h>
 #include <std_msgs/Time.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -14,12 +14,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "mvpc_testbed/eval/run_report.h"
 #include "mvpc_testbed/scenario/scenario_loader.h"
 #include "plan_conversions.h"
 #include "pose_conversions.h"
+#include "scenario_conversions.h"
 
 namespace fs = std::filesystem;
 using Eigen::Vector2d;
@@ -79,8 +81,8 @@ struct SyntheticRun {
   // robot's step-0 plan).
   void writeParts(const std::vector<std::string>& files, uint32_t chunk_bytes) {
     const ros::Time start(kEpoch - 1.0);
-    std_msgs::String text;
-    text.data = "# scenario " + kScenarioFile + "; eta_d: 3 m\n" + scenario.text;
+    const mvpc_testbed::ScenarioInfo info = mvpc::ros_adapters::toScenarioInfo(
+        scenario, {{"pose_timeout", "0.5"}, {"mode", "\"centralised\""}});
     std_msgs::Time epoch;
     epoch.data = ros::Time(kEpoch);
     recording.epoch = kEpoch;
@@ -100,7 +102,7 @@ struct SyntheticRun {
         bag.open(files[part], rosbag::bagmode::Write);
         bag.setChunkThreshold(chunk_bytes);
         const ros::Time part_start = part == 0 ? start : ros::Time(kEpoch + t);
-        bag.write("/scenario", part_start, text);
+        bag.write("/scenario", part_start, info);
         bag.write("/run_epoch", part_start, epoch);
         for (int id : {1, 2})
           if (part > 0)
@@ -159,17 +161,25 @@ ToolRun runTool(const std::string& arguments, const fs::path& logs) {
   return run;
 }
 
-// The number after "key": in summary.json: in the robot's entry when robot > 0, in the
-// audit when robot < 0, else the first.
-double jsonValue(const std::string& json, const std::string& key, int robot = 0) {
-  size_t at = 0;
-  if (robot != 0) {
-    at = json.find(robot > 0 ? "{\"id\": " + std::to_string(robot) + "," : "\"audit\": {");
-    if (at == std::string::npos) return NAN;
-  }
-  at = json.find("\"" + key + "\": ", at);
-  if (at == std::string::npos) return NAN;
-  return std::strtod(json.c_str() + at + key.size() + 4, nullptr);
+using Json = nlohmann::json;
+
+Json readJson(const fs::path& file) {
+  std::ifstream in(file);
+  return Json::parse(in);
+}
+
+// summary.json's entry of robot `id`.
+const Json& robot(const Json& summary, int id) {
+  for (const Json& r : summary.at("robots"))
+    if (r.at("id") == id) return r;
+  throw std::runtime_error("no robot " + std::to_string(id) + " in summary.json");
+}
+
+// A number of summary.json: in robot `id`'s entry when id > 0, in the audit when id < 0,
+// else at the top.
+double number(const Json& summary, const std::string& key, int id = 0) {
+  const Json& object = id > 0 ? robot(summary, id) : id < 0 ? summary.at("audit") : summary;
+  return object.at(key).get<double>();
 }
 
 class RmseReportTool : public ::testing::Test {
@@ -196,40 +206,44 @@ TEST_F(RmseReportTool, IntactBagGivesTheOffsetsAndTheCoresNumbers) {
   EXPECT_EQ(tool.err.find("warning"), std::string::npos) << tool.err;
   const fs::path out = dir_ / "run_report";  // the default: next to the bag
   EXPECT_NE(tool.out.find("report: " + out.string()), std::string::npos) << tool.out;
-  const std::string json = slurp(out / "summary.json");
+  const Json json = readJson(out / "summary.json");
   // By hand: robot 1 is 3 cm left of its desired point at every pose (all cross-track),
   // robot 2 2 cm ahead (along-track desired - actual = -0.02); both poses are that far
   // from the ground truth. Poses at 30 Hz over [0, 20] s under a plan: 601 each.
-  EXPECT_NEAR(jsonValue(json, "position_rmse", 1), 0.03, 1e-6);
-  EXPECT_NEAR(jsonValue(json, "cross_rmse", 1), 0.03, 1e-6);
-  EXPECT_NEAR(jsonValue(json, "along_rmse", 1), 0.0, 1e-6);
-  EXPECT_NEAR(jsonValue(json, "position_rmse", 2), 0.02, 1e-6);
-  EXPECT_NEAR(jsonValue(json, "along_rmse", 2), 0.02, 1e-6);
-  EXPECT_NEAR(jsonValue(json, "localisation_rmse", 1), 0.03, 1e-6);
-  EXPECT_NEAR(jsonValue(json, "localisation_rmse", 2), 0.02, 1e-6);
-  EXPECT_EQ(jsonValue(json, "samples", 1), 601);
-  EXPECT_EQ(jsonValue(json, "fallbacks", 1), 1);
-  EXPECT_EQ(jsonValue(json, "fallbacks", -1), 1);
-  EXPECT_EQ(jsonValue(json, "plans", -1), 42);  // 21 steps (0..20) for each robot
+  EXPECT_NEAR(number(json, "position_rmse", 1), 0.03, 1e-6);
+  EXPECT_NEAR(number(json, "cross_rmse", 1), 0.03, 1e-6);
+  EXPECT_NEAR(number(json, "along_rmse", 1), 0.0, 1e-6);
+  EXPECT_NEAR(number(json, "position_rmse", 2), 0.02, 1e-6);
+  EXPECT_NEAR(number(json, "along_rmse", 2), 0.02, 1e-6);
+  EXPECT_NEAR(number(json, "localisation_rmse", 1), 0.03, 1e-6);
+  EXPECT_NEAR(number(json, "localisation_rmse", 2), 0.02, 1e-6);
+  EXPECT_EQ(number(json, "samples", 1), 601);
+  EXPECT_EQ(number(json, "fallbacks", 1), 1);
+  EXPECT_EQ(number(json, "fallbacks", -1), 1);
+  EXPECT_EQ(number(json, "plans", -1), 42);  // 21 steps (0..20) for each robot
   // Robot 2's point (2.5, 0.5) + 0.02 (-1, 1)/sqrt2 from robot 1's line, shifted 3 cm to
   // its left (y = x + 0.06/sqrt2): |2.485858 - 0.514142 + 0.042426| / sqrt2 = 1.424214 m,
   // at robot 1's u = 2/sqrt2 = 1.414214, t = 14.14 s.
-  EXPECT_NEAR(jsonValue(json, "min_pair_distance"), 1.424214, 1e-5);
-  EXPECT_NEAR(jsonValue(json, "closest_time"), 14.14, 0.02);
-  EXPECT_EQ(jsonValue(json, "step_instants_short"), 0);
+  EXPECT_NEAR(number(json, "min_pair_distance", -1), 1.424214, 1e-5);
+  EXPECT_NEAR(number(json, "closest_time", -1), 14.14, 0.02);
+  EXPECT_EQ(number(json, "step_instants_short", -1), 0);
 
   // The core on the recording the test wrote gives the same figures.
   const auto core = mvpc::eval::makeRunReport(run.scenario, run.recording);
   for (const auto& r : core.robots) {
-    EXPECT_NEAR(jsonValue(json, "position_rmse", r.robot_id), r.position.rms, 1e-8);
-    EXPECT_NEAR(jsonValue(json, "position_max", r.robot_id), r.position.max, 1e-8);
-    EXPECT_NEAR(jsonValue(json, "along_rmse", r.robot_id), r.along.rms, 1e-8);
-    EXPECT_NEAR(jsonValue(json, "cross_rmse", r.robot_id), r.cross.rms, 1e-8);
-    EXPECT_NEAR(jsonValue(json, "heading_rmse_deg", r.robot_id), r.heading.rms * 180 / M_PI, 1e-6);
-    EXPECT_NEAR(jsonValue(json, "localisation_rmse", r.robot_id), r.localisation_position.rms,
-                1e-8);
+    EXPECT_NEAR(number(json, "position_rmse", r.robot_id), r.position.rms, 1e-8);
+    EXPECT_NEAR(number(json, "position_max", r.robot_id), r.position.max, 1e-8);
+    EXPECT_NEAR(number(json, "along_rmse", r.robot_id), r.along.rms, 1e-8);
+    EXPECT_NEAR(number(json, "cross_rmse", r.robot_id), r.cross.rms, 1e-8);
+    EXPECT_NEAR(number(json, "heading_rmse_deg", r.robot_id), r.heading.rms * 180 / M_PI, 1e-6);
+    EXPECT_NEAR(number(json, "localisation_rmse", r.robot_id), r.localisation_position.rms, 1e-8);
   }
-  EXPECT_NEAR(jsonValue(json, "min_pair_distance"), core.audit.measured.min_pair_distance, 1e-8);
+  EXPECT_NEAR(number(json, "min_pair_distance", -1), core.audit.measured.min_pair_distance, 1e-8);
+  // The scenario and the planner's settings from the bag's /scenario.
+  EXPECT_EQ(json.at("scenario"), "two_robots_crossing");
+  EXPECT_EQ(number(json, "eta_d"), 3.0);
+  EXPECT_EQ(json.at("planner_settings"),
+            Json::parse(R"({"pose_timeout": 0.5, "mode": "centralised"})"));
 
   // Files: one CSV row and one TUM line per sample; the table in summary.md.
   for (int id : {1, 2}) {
@@ -251,9 +265,9 @@ TEST_F(RmseReportTool, IntactBagGivesTheOffsetsAndTheCoresNumbers) {
   const ToolRun truth = runTool(
       bag.string() + " --actual ground_truth --no-plots --out " + (dir_ / "truth").string(), dir_);
   ASSERT_EQ(truth.status, 0) << truth.err;
-  const std::string truth_json = slurp(dir_ / "truth" / "summary.json");
-  EXPECT_NEAR(jsonValue(truth_json, "position_rmse", 1), 0.0, 1e-6);
-  EXPECT_NEAR(jsonValue(truth_json, "position_rmse", 2), 0.0, 1e-6);
+  const Json truth_json = readJson(dir_ / "truth" / "summary.json");
+  EXPECT_NEAR(number(truth_json, "position_rmse", 1), 0.0, 1e-6);
+  EXPECT_NEAR(number(truth_json, "position_rmse", 2), 0.0, 1e-6);
 }
 
 TEST_F(RmseReportTool, TruncatedBagIsReportedAsFarAsItGoes) {
@@ -273,14 +287,14 @@ TEST_F(RmseReportTool, TruncatedBagIsReportedAsFarAsItGoes) {
   EXPECT_NE(tool.err.find("warning"), std::string::npos) << tool.err;
   EXPECT_NE(tool.err.find("reindexed copy"), std::string::npos) << tool.err;
   const fs::path out = dir_ / "cut_report";
-  const std::string json = slurp(out / "summary.json");
+  const Json json = readJson(out / "summary.json");
   // Messages were written in time order: the surviving part covers a prefix of the
   // 21 s, roughly 60 % of it, less the chunk that was cut through.
-  const double covered = jsonValue(json, "actual_to");
+  const double covered = number(json, "actual_to");
   EXPECT_GT(covered, 5.0) << json;
   EXPECT_LT(covered, 0.7 * (kSeconds + 1.0)) << json;
-  EXPECT_NEAR(jsonValue(json, "position_rmse", 1), 0.03, 1e-6);
-  EXPECT_NEAR(jsonValue(json, "position_rmse", 2), 0.02, 1e-6);
+  EXPECT_NEAR(number(json, "position_rmse", 1), 0.03, 1e-6);
+  EXPECT_NEAR(number(json, "position_rmse", 2), 0.02, 1e-6);
   const std::string md = slurp(out / "summary.md");
   EXPECT_NE(md.find("| 1 | — | 0.0300"), std::string::npos) << md;
   EXPECT_NE(md.find("Warnings:"), std::string::npos) << md;
@@ -300,18 +314,18 @@ TEST_F(RmseReportTool, SplitRecordingIsReportedAsOneRun) {
   ASSERT_EQ(tool.status, 0) << tool.err;
   EXPECT_EQ(tool.err.find("warning"), std::string::npos) << tool.err;
   const fs::path out = dir_ / "run_report";  // the split suffix is dropped
-  const std::string json = slurp(out / "summary.json");
-  EXPECT_NEAR(jsonValue(json, "position_rmse", 1), 0.03, 1e-6);
-  EXPECT_NEAR(jsonValue(json, "cross_rmse", 1), 0.03, 1e-6);
-  EXPECT_NEAR(jsonValue(json, "along_rmse", 2), 0.02, 1e-6);
-  EXPECT_EQ(jsonValue(json, "samples", 1), 601);
-  EXPECT_EQ(jsonValue(json, "samples", 2), 601);
-  EXPECT_EQ(jsonValue(json, "plans", -1), 42);  // the repeated step-0 plans are not counted
-  EXPECT_EQ(jsonValue(json, "late_plans", -1), 0);
-  EXPECT_EQ(jsonValue(json, "fallbacks", -1), 1);
-  EXPECT_NEAR(jsonValue(json, "min_pair_distance"), 1.424214, 1e-5);
-  EXPECT_NEAR(jsonValue(json, "actual_from"), 0.0, 1e-9);
-  EXPECT_NEAR(jsonValue(json, "actual_to"), kSeconds, 1e-9);
+  const Json json = readJson(out / "summary.json");
+  EXPECT_NEAR(number(json, "position_rmse", 1), 0.03, 1e-6);
+  EXPECT_NEAR(number(json, "cross_rmse", 1), 0.03, 1e-6);
+  EXPECT_NEAR(number(json, "along_rmse", 2), 0.02, 1e-6);
+  EXPECT_EQ(number(json, "samples", 1), 601);
+  EXPECT_EQ(number(json, "samples", 2), 601);
+  EXPECT_EQ(number(json, "plans", -1), 42);  // the repeated step-0 plans are not counted
+  EXPECT_EQ(number(json, "late_plans", -1), 0);
+  EXPECT_EQ(number(json, "fallbacks", -1), 1);
+  EXPECT_NEAR(number(json, "min_pair_distance", -1), 1.424214, 1e-5);
+  EXPECT_NEAR(number(json, "actual_from"), 0.0, 1e-9);
+  EXPECT_NEAR(number(json, "actual_to"), kSeconds, 1e-9);
   EXPECT_NE(slurp(out / "summary.md").find("(run_2.bag and 2 more part(s))"), std::string::npos);
 
   // A part of another run (another epoch) is refused, naming both files.
@@ -350,9 +364,9 @@ TEST_F(RmseReportTool, BagWithoutScenarioNeedsTheOption) {
   ASSERT_EQ(given.status, 0) << given.err;
   // No /run_epoch: taken from the plans (step k at t0 + k); robot 2 has nothing.
   EXPECT_NE(given.err.find("no /run_epoch"), std::string::npos) << given.err;
-  const std::string json = slurp(dir_ / "bare_report" / "summary.json");
-  EXPECT_NEAR(jsonValue(json, "epoch"), kEpoch, 1e-9);
-  EXPECT_NEAR(jsonValue(json, "position_rmse", 1), 0.03, 1e-6);
+  const Json json = readJson(dir_ / "bare_report" / "summary.json");
+  EXPECT_NEAR(number(json, "epoch"), kEpoch, 1e-9);
+  EXPECT_NEAR(number(json, "position_rmse", 1), 0.03, 1e-6);
 }
 
 TEST_F(RmseReportTool, PlotsWhenMatplotlibIsThere) {
@@ -368,4 +382,68 @@ TEST_F(RmseReportTool, PlotsWhenMatplotlibIsThere) {
     ASSERT_TRUE(fs::exists(dir_ / "out" / png)) << png << "\n" << tool.err;
     EXPECT_GT(fs::file_size(dir_ / "out" / png), 1000u) << png;
   }
+}
+
+// test/data/old_scenario_string.bag: the recording format up to ce688f1, /scenario a
+// std_msgs/String "# scenario SOURCE; eta_d: X m" + the YAML text. Written once by that
+// commit's SyntheticRun above, shortened: 4 s after the epoch (10 s), poses and ground
+// truth at 10 Hz from t0 - 1 s, a plan per robot per step 0..4 (robot 1's step 3 a
+// fallback); its header announces eta_d 2.5 m where the text gives 3 m, as a range
+// derived by an older radio model would: the announced one is the run's.
+TEST_F(RmseReportTool, BagRecordedBeforeScenarioInfoIsReported) {
+  const std::string bag = MVPC_SOURCE_DIR "/test/data/old_scenario_string.bag";
+  const ToolRun tool = runTool(bag + " --no-plots --out " + (dir_ / "old").string(), dir_);
+  ASSERT_EQ(tool.status, 0) << tool.err;
+  EXPECT_NE(tool.err.find("announces eta_d 2.5 m, its text gives 3.000000 m: using the "
+                          "announced one"),
+            std::string::npos)
+      << tool.err;
+  const Json json = readJson(dir_ / "old" / "summary.json");
+  EXPECT_EQ(json.at("scenario"), "two_robots_crossing");
+  EXPECT_EQ(number(json, "eta_d"), 2.5);
+  EXPECT_EQ(number(json, "d_safe"), 0.5);
+  EXPECT_FALSE(json.contains("planner_settings"));
+  // Poses at t = 0, 0.1, ..., 4 s under a plan: 41 per robot; 3 cm left of the path
+  // (robot 1) and 2 cm ahead (robot 2), as above.
+  for (int id : {1, 2}) EXPECT_EQ(number(json, "samples", id), 41);
+  EXPECT_NEAR(number(json, "position_rmse", 1), 0.03, 1e-6);
+  EXPECT_NEAR(number(json, "cross_rmse", 1), 0.03, 1e-6);
+  EXPECT_NEAR(number(json, "position_rmse", 2), 0.02, 1e-6);
+  EXPECT_NEAR(number(json, "along_rmse", 2), 0.02, 1e-6);
+  EXPECT_NEAR(number(json, "localisation_rmse", 2), 0.02, 1e-6);
+  EXPECT_EQ(number(json, "plans", -1), 10);
+  EXPECT_EQ(number(json, "fallbacks", -1), 1);
+  // Closest at the end, t = 4 s: robot 1 at u = 0.4 on y = x from (0.5, 0.5), 3 cm to the
+  // left: (0.5 + 0.37/sqrt2, 0.5 + 0.43/sqrt2); robot 2 at (2.5, 0.5) + 0.02 (-1, 1)/sqrt2:
+  // 1.748432 m apart. Farthest at t = 0: (0.5 - 0.03/sqrt2, 0.5 + 0.03/sqrt2) to robot 2,
+  // 2.007084 m, so robot 1's only neighbour is 0.492916 m inside the announced 2.5 m.
+  EXPECT_NEAR(number(json, "min_pair_distance", -1), 1.748432, 1e-5);
+  EXPECT_NEAR(number(json, "closest_time", -1), 4.0, 1e-9);
+  EXPECT_NEAR(number(json, "worst_link_gap", -1), 2.007084 - 2.5, 1e-5);
+  EXPECT_EQ(number(json, "time_short", -1), 0.0);
+}
+
+// A figure the report does not have is null with a reason, never inf or nan: with n_conn 0
+// no link is needed, so there is no worst link gap; neither robot reached its goal.
+TEST_F(RmseReportTool, MissingFiguresAreNullWithAReason) {
+  SyntheticRun run;
+  const fs::path bag = dir_ / "run.bag";
+  run.write(bag.string(), 768 * 1024);
+  const fs::path scenario = dir_ / "no_links.yaml";
+  {
+    std::string text = run.scenario.text;
+    const std::string from = "n_conn: 1";
+    ASSERT_NE(text.find(from), std::string::npos);
+    text.replace(text.find(from), from.size(), "n_conn: 0");
+    std::ofstream(scenario) << text;
+  }
+  const ToolRun tool = runTool(bag.string() + " --no-plots --scenario " + scenario.string(), dir_);
+  ASSERT_EQ(tool.status, 0) << tool.err;
+  // It parses, so it holds no inf or nan (JSON has neither).
+  const Json json = readJson(dir_ / "run_report" / "summary.json");
+  EXPECT_EQ(json.at("n_conn"), 0);
+  EXPECT_TRUE(json.at("audit").at("worst_link_gap").is_null());
+  EXPECT_EQ(json.at("audit").at("worst_link_gap_reason"), "n_conn is 0: no link is needed");
+  EXPECT_TRUE(robot(json, 1).at("arrival").is_null());
+  EXPECT_EQ(robot(json, 1).at("arrival_reason"), "not seen at rest at its goal");
 }
