@@ -11,7 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <regex>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "node_params.h"
@@ -70,13 +70,11 @@ TEST(RecordReport, RmseReportAgreesWithTheLiveMeasurement) {
                               " --no-plots --out " + out.string() + " > /dev/null 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
   std::ifstream in(out / "summary.json");
-  const std::string json((std::istreambuf_iterator<char>(in)), {});
-  const std::regex robot_entry("\\{\"id\": (\\d+),[^{]*?\"position_rmse\": ([0-9.eE+-]+)");
+  const nlohmann::json json = nlohmann::json::parse(in);
   int compared = 0;
-  for (auto it = std::sregex_iterator(json.begin(), json.end(), robot_entry);
-       it != std::sregex_iterator(); ++it) {
-    const int id = std::stoi((*it)[1]);
-    const double reported = std::stod((*it)[2]);
+  for (const nlohmann::json& robot : json.at("robots")) {
+    const int id = robot.at("id");
+    const double reported = robot.at("position_rmse");
     const double measured = live.rms_error.at(id);
     std::printf("robot %d: rmse_report %.5f m, live %.5f m\n", id, reported, measured);
     EXPECT_NEAR(reported, measured, 0.05 * measured) << "robot " << id;
