@@ -68,9 +68,8 @@ SettingTexts privateParamTexts(const ros::NodeHandle& private_nh) {
   return texts;
 }
 
-bool RecordedScenario::operator==(const RecordedScenario& other) const {
-  return source == other.source && text == other.text && eta_d == other.eta_d &&
-         settings == other.settings;
+bool sameScenario(const RecordedScenario& a, const RecordedScenario& b) {
+  return a.source == b.source && a.text == b.text && a.eta_d == b.eta_d;
 }
 
 RecordedScenario fromMsg(const mvpc_testbed::ScenarioInfo& msg) {

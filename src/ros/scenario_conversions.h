@@ -31,8 +31,11 @@ struct RecordedScenario {
   std::string text;             // its YAML
   std::optional<double> eta_d;  // m, in force in the run (an old bag without the header: none)
   SettingTexts settings;        // the planner's as given (none in an old bag)
-  bool operator==(const RecordedScenario& other) const;
 };
+
+// The same scenario and range: what the parts of one recording share. (The settings may
+// differ: a planner restarted mid-run publishes its own, e.g. after a live change.)
+bool sameScenario(const RecordedScenario& a, const RecordedScenario& b);
 
 RecordedScenario fromMsg(const mvpc_testbed::ScenarioInfo& msg);
 

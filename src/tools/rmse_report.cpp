@@ -211,7 +211,7 @@ BagContents readRecording(const std::vector<std::string>& files, const fs::path&
     if (part.scenario) {
       if (!run.scenario)
         run.scenario = part.scenario;
-      else if (!(*part.scenario == *run.scenario))
+      else if (!ros_adapters::sameScenario(*part.scenario, *run.scenario))
         throw notOneRun("their /scenario messages");
     }
     if (part.has_epoch) {

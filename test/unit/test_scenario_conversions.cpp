@@ -1,5 +1,6 @@
 // The scenario on /scenario: the message the planner latches gives back the scenario and
-// its range in force; an old bag's std_msgs/String (header line + YAML) does too.
+// its range in force; an old bag's std_msgs/String (header line + YAML) does too; the
+// parts of one recording are told by their scenario, not the planner's settings.
 #include <gtest/gtest.h>
 
 #include "mvpc_testbed/scenario/scenario_loader.h"
@@ -89,3 +90,15 @@ TEST(ScenarioConversions, LegacyStringWithoutAHeaderIsAllYaml) {
 }
 
 }  // namespace
+
+// The parts of one recording: the same scenario and range; a planner restarted mid-run
+// may publish other settings.
+TEST(ScenarioConversions, SameScenarioWhateverTheSettings) {
+  const mvpc::scenario::Scenario sc = mvpc::scenario::loadScenario(kFile);
+  const RecordedScenario first = fromMsg(toScenarioInfo(sc, {{"max_cpu_time", "0.1"}}));
+  RecordedScenario restarted = fromMsg(toScenarioInfo(sc, {{"max_cpu_time", "0.2"}}));
+  EXPECT_TRUE(mvpc::ros_adapters::sameScenario(first, restarted));
+  restarted.eta_d = 2.0;
+  EXPECT_FALSE(mvpc::ros_adapters::sameScenario(first, restarted));
+  EXPECT_FALSE(mvpc::ros_adapters::sameScenario(first, fromLegacyScenarioString(sc.text)));
+}
