@@ -1,0 +1,307 @@
+#include "mvpc_testbed/planner/constraint_sets.h"
+
+#include <algorithm>
+
+namespace mvpc::planner {
+
+void VariableBounds::fill(const SpeedProfile& profile, double* lo, double* hi) const {
+  const int h = profile.horizon();
+  for (int i = 0; i < h; ++i) {
+    lo[i] = 0.0;
+    hi[i] = s_max;
+  }
+  if (turn_cap != nullptr)
+    hi[0] = std::min(hi[0], std::max(0.0, turn_cap->value(profile.startU())));
+  if (end_at_rest) hi[h - 1] = 0.0;
+  for (int c = 0; c < binaries(); ++c) {
+    lo[h + c] = binary_lo[c];
+    hi[h + c] = binary_hi[c];
+  }
+}
+
+// ---- acceleration ------------------------------------------------------------------------
+
+AccelerationSet::AccelerationSet(int horizon, double a_min, double a_max)
+    : ConstraintSet("acceleration"), horizon_(horizon), a_min_(a_min), a_max_(a_max) {}
+
+void AccelerationSet::bounds(const SpeedProfile& profile, double* lo, double* hi) const {
+  const double dv_lo = a_min_ * profile.dt(), dv_hi = a_max_ * profile.dt();
+  // Row 1 is s(1) alone: s(0) is the known start speed.
+  lo[0] = profile.startS() + dv_lo;
+  hi[0] = profile.startS() + dv_hi;
+  for (int k = 1; k < horizon_; ++k) {
+    lo[k] = dv_lo;
+    hi[k] = dv_hi;
+  }
+}
+
+void AccelerationSet::values(const ProfilePoint& at, double* g) const {
+  const double* x = at.x();
+  g[0] = x[0];
+  for (int k = 1; k < horizon_; ++k) g[k] = x[k] - x[k - 1];
+}
+
+void AccelerationSet::jacobianPattern(const SpeedProfile&, JacobianPattern& out) const {
+  out.add(0, 0);
+  for (int k = 1; k < horizon_; ++k) {
+    out.add(k, k - 1);
+    out.add(k, k);
+  }
+}
+
+void AccelerationSet::jacobianValues(const ProfilePoint&, JacobianValues& out) const {
+  out.add(1.0);
+  for (int k = 1; k < horizon_; ++k) {
+    out.add(-1.0);
+    out.add(1.0);
+  }
+}
+
+// ---- arc length at the step instants: goal and resting gap -------------------------------
+
+StepArcRows::StepArcRows(std::string name, int first_step, int last_step)
+    : ConstraintSet(std::move(name)), first_(first_step), last_(last_step) {}
+
+void StepArcRows::values(const ProfilePoint& at, double* g) const {
+  for (int k = first_; k <= last_; ++k) g[k - first_] = at.stepU(k) - at.profile().stepArc(k).c0;
+}
+
+void StepArcRows::jacobianPattern(const SpeedProfile& profile, JacobianPattern& out) const {
+  for (int k = first_; k <= last_; ++k) {
+    for (std::size_t m = 0; m < profile.stepArc(k).w.size(); ++m)
+      out.add(k - first_, static_cast<int>(m));
+  }
+}
+
+void StepArcRows::jacobianValues(const ProfilePoint& at, JacobianValues& out) const {
+  for (int k = first_; k <= last_; ++k) {
+    for (double w : at.profile().stepArc(k).w) out.add(w);
+  }
+}
+
+GoalProgressSet::GoalProgressSet(int horizon, double goal_u)
+    : StepArcRows("goal progress", 1, horizon - 1), goal_u_(goal_u) {}
+
+void GoalProgressSet::bounds(const SpeedProfile& profile, double* lo, double* hi) const {
+  for (int k = first_; k <= last_; ++k) {
+    lo[k - first_] = -kInfinity;
+    hi[k - first_] = goal_u_ - profile.stepArc(k).c0;
+  }
+}
+
+RestingGapSet::RestingGapSet(int horizon, double goal_u)
+    : StepArcRows("resting gap", horizon, horizon), goal_u_(goal_u) {}
+
+void RestingGapSet::setWindow(double lo, double hi) {
+  lo_ = lo;
+  hi_ = hi;
+}
+
+void RestingGapSet::bounds(const SpeedProfile& profile, double* lo, double* hi) const {
+  const double c0 = profile.stepArc(last_).c0;
+  lo[0] = lo_ > -kInfinity ? lo_ - c0 : -kInfinity;
+  hi[0] = std::min(goal_u_, hi_) - c0;
+}
+
+// ---- turn-rate cap ------------------------------------------------------------------------
+
+TurnRateCapSet::TurnRateCapSet(int horizon, const TurnRateCap& cap)
+    : ConstraintSet("turn-rate cap"), horizon_(horizon), cap_(&cap) {}
+
+// Row r is s(k) - v_turn(u(k-1)) <= 0 for k = r + 2 (s(1)'s cap is a variable bound).
+void TurnRateCapSet::bounds(const SpeedProfile&, double* lo, double* hi) const {
+  for (int r = 0; r < rows(); ++r) {
+    lo[r] = -kInfinity;
+    hi[r] = 0.0;
+  }
+}
+
+void TurnRateCapSet::values(const ProfilePoint& at, double* g) const {
+  for (int k = 2; k <= horizon_; ++k) g[k - 2] = at.speed(k) - cap_->value(at.stepU(k - 1));
+}
+
+void TurnRateCapSet::jacobianPattern(const SpeedProfile& profile, JacobianPattern& out) const {
+  for (int k = 2; k <= horizon_; ++k) {
+    for (std::size_t m = 0; m < profile.stepArc(k - 1).w.size(); ++m)
+      out.add(k - 2, static_cast<int>(m));
+    out.add(k - 2, speedColumn(k));
+  }
+}
+
+void TurnRateCapSet::jacobianValues(const ProfilePoint& at, JacobianValues& out) const {
+  for (int k = 2; k <= horizon_; ++k) {
+    double v = 0.0, dv = 0.0, ddv = 0.0;
+    cap_->evaluate(at.stepU(k - 1), &v, &dv, &ddv);
+    for (double w : at.profile().stepArc(k - 1).w) out.add(-dv * w);
+    out.add(1.0);
+  }
+}
+
+void TurnRateCapSet::addHessian(const ProfilePoint& at, const double* lambda,
+                                HessianAccumulator& out) const {
+  for (int k = 2; k <= horizon_; ++k) {
+    double v = 0.0, dv = 0.0, ddv = 0.0;
+    cap_->evaluate(at.stepU(k - 1), &v, &dv, &ddv);
+    out.addOuter(at.profile().stepArc(k - 1).w, -lambda[k - 2] * ddv);
+  }
+}
+
+// ---- distance to another robot's planned point ---------------------------------------------
+
+int DistanceRows::addRow(const Row& row) {
+  rows_.push_back(row);
+  return static_cast<int>(rows_.size()) - 1;
+}
+
+void DistanceRows::bounds(const SpeedProfile&, double* lo, double* hi) const {
+  for (std::size_t r = 0; r < rows_.size(); ++r) {
+    lo[r] = rows_[r].lo;
+    hi[r] = rows_[r].hi;
+  }
+}
+
+void DistanceRows::values(const ProfilePoint& at, double* g) const {
+  for (std::size_t r = 0; r < rows_.size(); ++r)
+    g[r] = squaredDistance(at.sample(rows_[r].sample), rows_[r].target);
+}
+
+void DistanceRows::jacobianPattern(const SpeedProfile& profile, JacobianPattern& out) const {
+  for (std::size_t r = 0; r < rows_.size(); ++r) {
+    for (std::size_t m = 0; m < profile.sampleArc(rows_[r].sample).w.size(); ++m)
+      out.add(static_cast<int>(r), static_cast<int>(m));
+  }
+}
+
+void DistanceRows::jacobianValues(const ProfilePoint& at, JacobianValues& out) const {
+  for (const Row& row : rows_) {
+    const double slope = squaredDistanceSlope(at.sample(row.sample), row.target);
+    for (double w : at.profile().sampleArc(row.sample).w) out.add(slope * w);
+  }
+}
+
+void DistanceRows::addHessian(const ProfilePoint& at, const double* lambda,
+                              HessianAccumulator& out) const {
+  for (std::size_t r = 0; r < rows_.size(); ++r) {
+    const double l = lambda[r];
+    if (l == 0.0) continue;
+    const Row& row = rows_[r];
+    out.addOuter(at.profile().sampleArc(row.sample).w,
+                 l * squaredDistanceCurvature(at.sample(row.sample), row.target));
+  }
+}
+
+int PairSafetySet::add(int sample, const Eigen::Vector2d& target, double d_eff) {
+  return addRow({sample, target, d_eff * d_eff, kInfinity});
+}
+
+void PairSafetySet::bindLink(int row, double eta) {
+  MVPC_CHECK_MSG(row >= 0 && row < rows(), "no safety row " + std::to_string(row));
+  rows_[row].hi = eta * eta;
+}
+
+void LinkDistanceSet::add(int sample, const Eigen::Vector2d& target, double eta) {
+  addRow({sample, target, -kInfinity, eta * eta});
+}
+
+// ---- big-M relaxed link ---------------------------------------------------------------------
+
+// Row: |p - q|^2 - (M (1 - C) + eta)^2 <= 0.
+void BigMLinkSet::add(int sample, const Eigen::Vector2d& target, int binary, double big_m,
+                      double eta) {
+  MVPC_CHECK(binary >= 0);
+  rows_.push_back({sample, target, binary, big_m, eta});
+}
+
+int BigMLinkSet::binariesRead() const {
+  int n = 0;
+  for (const Row& row : rows_) n = std::max(n, row.binary + 1);
+  return n;
+}
+
+void BigMLinkSet::bounds(const SpeedProfile&, double* lo, double* hi) const {
+  for (std::size_t r = 0; r < rows_.size(); ++r) {
+    lo[r] = -kInfinity;
+    hi[r] = 0.0;
+  }
+}
+
+void BigMLinkSet::values(const ProfilePoint& at, double* g) const {
+  for (std::size_t r = 0; r < rows_.size(); ++r) {
+    const Row& row = rows_[r];
+    const double radius = row.big_m * (1.0 - at.binary(row.binary)) + row.eta;
+    g[r] = squaredDistance(at.sample(row.sample), row.target) - radius * radius;
+  }
+}
+
+void BigMLinkSet::jacobianPattern(const SpeedProfile& profile, JacobianPattern& out) const {
+  for (std::size_t r = 0; r < rows_.size(); ++r) {
+    for (std::size_t m = 0; m < profile.sampleArc(rows_[r].sample).w.size(); ++m)
+      out.add(static_cast<int>(r), static_cast<int>(m));
+    out.add(static_cast<int>(r), binaryColumn(profile, rows_[r].binary));
+  }
+}
+
+void BigMLinkSet::jacobianValues(const ProfilePoint& at, JacobianValues& out) const {
+  for (const Row& row : rows_) {
+    const double slope = squaredDistanceSlope(at.sample(row.sample), row.target);
+    for (double w : at.profile().sampleArc(row.sample).w) out.add(slope * w);
+    const double radius = row.big_m * (1.0 - at.binary(row.binary)) + row.eta;
+    out.add(2.0 * row.big_m * radius);
+  }
+}
+
+void BigMLinkSet::addHessian(const ProfilePoint& at, const double* lambda,
+                             HessianAccumulator& out) const {
+  for (std::size_t r = 0; r < rows_.size(); ++r) {
+    const double l = lambda[r];
+    if (l == 0.0) continue;
+    const Row& row = rows_[r];
+    out.addOuter(at.profile().sampleArc(row.sample).w,
+                 l * squaredDistanceCurvature(at.sample(row.sample), row.target));
+    out.addBinaryDiagonal(row.binary, -l * 2.0 * row.big_m * row.big_m);
+  }
+}
+
+// ---- link count -----------------------------------------------------------------------------
+
+void LinkCountSet::add(const std::vector<int>& binaries, double rhs) {
+  for (int b : binaries) MVPC_CHECK(b >= 0);
+  rows_.push_back({binaries, rhs});
+}
+
+int LinkCountSet::binariesRead() const {
+  int n = 0;
+  for (const Row& row : rows_) {
+    for (int b : row.binaries) n = std::max(n, b + 1);
+  }
+  return n;
+}
+
+void LinkCountSet::bounds(const SpeedProfile&, double* lo, double* hi) const {
+  for (std::size_t r = 0; r < rows_.size(); ++r) {
+    lo[r] = rows_[r].rhs;
+    hi[r] = kInfinity;
+  }
+}
+
+void LinkCountSet::values(const ProfilePoint& at, double* g) const {
+  for (std::size_t r = 0; r < rows_.size(); ++r) {
+    double sum = 0.0;
+    for (int b : rows_[r].binaries) sum += at.binary(b);
+    g[r] = sum;
+  }
+}
+
+void LinkCountSet::jacobianPattern(const SpeedProfile& profile, JacobianPattern& out) const {
+  for (std::size_t r = 0; r < rows_.size(); ++r) {
+    for (int b : rows_[r].binaries) out.add(static_cast<int>(r), binaryColumn(profile, b));
+  }
+}
+
+void LinkCountSet::jacobianValues(const ProfilePoint&, JacobianValues& out) const {
+  for (const Row& row : rows_) {
+    for (std::size_t j = 0; j < row.binaries.size(); ++j) out.add(1.0);
+  }
+}
+
+}  // namespace mvpc::planner
