@@ -88,6 +88,7 @@ mvpc_strict(mvpc_scenario)
 add_library(mvpc_planner src/planner/robot_plan.cpp src/planner/turn_rate_cap.cpp
   src/planner/constraint_set.cpp src/planner/constraint_sets.cpp
   src/planner/problem_evaluator.cpp src/planner/ipopt_adapter.cpp src/planner/ipopt_runner.cpp
+  src/planner/branch_and_bound.cpp
   src/planner/speed_profile_nlp.cpp src/planner/planner.cpp src/planner/offline_run.cpp
   src/planner/live_state.cpp src/planner/ipopt_clock.cpp)
 target_include_directories(mvpc_planner PUBLIC include)
@@ -283,6 +284,7 @@ if(CATKIN_ENABLE_TESTING)
   mvpc_unit_test(test_planner mvpc_planner mvpc_eval)
   target_link_libraries(test_planner PkgConfig::IPOPT)
   mvpc_unit_test(test_constraint_sets mvpc_planner)
+  mvpc_unit_test(test_branch_and_bound mvpc_planner)
   mvpc_unit_test(test_dense_kkt mvpc_dense_kkt)
   mvpc_unit_test(test_live_state mvpc_planner)
   mvpc_unit_test(test_measured_run mvpc_eval)

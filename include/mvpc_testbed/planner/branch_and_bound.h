@@ -1,0 +1,44 @@
+// NLP-based branch-and-bound over the relaxed binaries C_j(k) (4.14-4.16) of the steps
+// whose fixed links do not reach n_conn. Depth-first, the C = 1 branch first, pruned by
+// the incumbent's objective. It asks an oracle for the NLPs — Ipopt in the planner, a
+// scripted fake in the tests — so the search itself is solver-free.
+#pragma once
+
+#include <vector>
+
+#include "mvpc_testbed/planner/ipopt_runner.h"
+#include "mvpc_testbed/planner/links.h"
+
+namespace mvpc::planner {
+
+// node[b]: 0 or 1 fixes binary b, -1 leaves it relaxed in [0, 1].
+using Node = std::vector<signed char>;
+
+class RelaxationOracle {
+ public:
+  virtual ~RelaxationOracle() = default;
+  // False once the budget for more nodes is spent.
+  virtual bool timeLeft() const = 0;
+  // The relaxation at `node`, warm-started from the speeds `warm`; false: none found
+  // (infeasible, or the solve failed).
+  virtual bool relax(const Node& node, const std::vector<double>& warm, NlpResult* out) = 0;
+  // The NLP with `links` fixed (every binary decided), warm-started from `warm`.
+  virtual bool fixLinks(const Links& links, const std::vector<double>& warm, NlpResult* out) = 0;
+};
+
+struct BranchAndBoundResult {
+  bool found = false;  // an integral choice that solved
+  Links links;         // the best one
+  NlpResult best;      // its NLP solution
+  int nodes = 0;       // nodes explored
+};
+
+// `must`: the links fixed in every node; `rows` count over `binaries`; `warm`: the speeds
+// the first relaxation starts from (later ones from the last relaxation rounded). At most
+// max_nodes nodes; a relaxation within `gap` of the incumbent is not branched on.
+BranchAndBoundResult branchAndBound(int horizon, const Links& must,
+                                    const std::vector<Binary>& binaries,
+                                    const std::vector<LinkCountRow>& rows, std::vector<double> warm,
+                                    int max_nodes, double gap, RelaxationOracle& oracle);
+
+}  // namespace mvpc::planner
