@@ -11,9 +11,6 @@
 
 namespace mvpc::planner {
 
-// node[b]: 0 or 1 fixes binary b, -1 leaves it relaxed in [0, 1].
-using Node = std::vector<signed char>;
-
 class RelaxationOracle {
  public:
   virtual ~RelaxationOracle() = default;

@@ -7,16 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "mvpc_testbed/planner/planner_options.h"
 #include "mvpc_testbed/planner/problem_evaluator.h"
 
 namespace mvpc::planner {
-
-// How Ipopt solves its KKT systems.
-enum class LinearSolver {
-  kDense,  // own dense Bunch-Kaufman (LAPACK, src/planner/dense_kkt) for small systems,
-           // MUMPS for large ones and when the dense library cannot be loaded
-  kMumps,  // MUMPS for every system
-};
 
 struct NlpResult {
   bool solved = false;  // Ipopt converged (to its tolerance or to the acceptable one)

@@ -16,6 +16,9 @@ struct Binary {
   int id = -1;
 };
 
+// A branch-and-bound node: node[b] = 0 or 1 fixes binary b, -1 leaves it in [0, 1].
+using Node = std::vector<signed char>;
+
 // sum of C(binaries) >= rhs at one step (4.15): indices into the list of Binary.
 struct LinkCountRow {
   std::vector<int> binaries;

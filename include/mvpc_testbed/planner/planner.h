@@ -1,120 +1,26 @@
 // The receding-horizon planner (seed 4.2.7, DESIGN.md): each robot in the decision
 // order solves its MINLP against the others' plans — new plans of robots before it,
 // shifted previous plans of robots after it — or keeps its shifted previous plan (4.18).
+// RobotSolver puts together the parts of one robot's solve (problem_builder.h,
+// link_choice.h, right_of_way.h, branch_and_bound.h, ipopt_runner.h); SequentialPlanner
+// runs the round.
 #pragma once
 
-#include <chrono>
 #include <map>
 #include <memory>
-#include <optional>
 #include <random>
 #include <set>
 #include <string>
 #include <vector>
 
-#include "mvpc_testbed/plan/robot_plan.h"
+#include "mvpc_testbed/planner/deadline.h"
+#include "mvpc_testbed/planner/plan_request.h"
+#include "mvpc_testbed/planner/planner_options.h"
+#include "mvpc_testbed/planner/right_of_way.h"
 #include "mvpc_testbed/planner/turn_rate_cap.h"
 #include "mvpc_testbed/scenario/scenario.h"
-#include "mvpc_testbed/scenario/setting_fields.h"
 
 namespace mvpc::planner {
-
-// The plan type is the plan module's; the planner makes plans of it.
-using plan::RobotPlan;
-using plan::RobotState;
-using plan::SolvePath;
-
-// How one robot's plan was solved for: solver telemetry, beside the plan (it is not part
-// of what a plan promises). The plan message carries it for the logs.
-struct SolveStats {
-  int nlp_solves = 0;        // Ipopt calls (B&B nodes count one each)
-  int bb_nodes = 0;          // branch-and-bound nodes explored
-  int ipopt_iterations = 0;  // summed over every call
-  double wall_ms = 0.0;      // whole robot solve
-  std::string failure;       // why the last NLP failed, when it did
-};
-
-// A robot's new plan and how it was made.
-struct PlanOutcome {
-  RobotPlan plan;
-  SolveStats stats;
-};
-
-// How Ipopt solves its KKT systems.
-enum class LinearSolver {
-  kDense,  // own dense Bunch-Kaufman (LAPACK, src/planner/dense_kkt) for small systems,
-           // MUMPS for large ones and when the dense library cannot be loaded
-  kMumps,  // MUMPS for every system
-};
-
-// Solver settings (not part of the scenario: how hard to try, not what to solve).
-struct PlannerOptions {
-  LinearSolver linear_solver = LinearSolver::kDense;
-  double max_cpu_time = 0.1;            // s, Ipopt budget per NLP
-  double robot_time_budget = 0.25;      // s, all NLPs of one robot in one round
-  double round_time_budget = 0.9;       // x dt: a whole round (and its re-ordered retry) ends
-                                        // within this; robots whose turn comes after it is
-                                        // spent keep their shifted plans (4.18), so the plans
-                                        // are out before they take effect
-  int max_iterations = 150;             // Ipopt iterations per NLP
-  int exploratory_iterations = 40;      // ... per NLP that tries a farther resting gap first
-  double tolerance = 1e-6;              // Ipopt tol
-  double feasibility_tolerance = 1e-7;  // own check of the returned plan
-  int safety_subsamples = 1;            // d_safe enforced at this many instants per step
-  int max_bb_nodes = 40;                // branch-and-bound nodes per robot solve
-  double bb_gap = 1e-3;                 // m of summed distance-to-goal: closer is optimal enough
-  bool fast_path = true;                // fixed-link NLPs before branch-and-bound (off: B&B
-                                        // from the root, to test it and measure the saving)
-  bool end_at_rest = true;              // s(t+H) = 0 (DESIGN.md; keep on)
-  bool reorder_on_fallback = true;      // retry a round with fallen-back robots moved first
-  bool keep_relied_links = true;        // later robots keep links earlier new plans count on
-                                        // (DESIGN.md; off only to show what it prevents)
-  double arrival_tolerance = 1e-3;      // m and m/s: at the goal and at rest
-};
-
-// The time budgets (max_cpu_time, robot_time_budget, round_time_budget), the options that
-// may change between rounds, named as in config/planner.yaml, with their fixed bounds.
-// cfg/Planner.cfg offers them under the same names and bounds.
-std::vector<scenario::SettingField<PlannerOptions>> timeBudgetFields();
-
-// The one check of the time budgets, for planner_node's loader and live tuning alike: in
-// their bounds, and one NLP's and one robot's budget within the scenario's step dt (s).
-std::optional<scenario::SettingProblem> checkTimeBudgets(const PlannerOptions& options, double dt);
-
-// A stretch [from, to] of a robot's path within the (effective) safety distance of
-// another robot's path. A robot resting there would block the other, so plans come to
-// rest outside the zones of higher-priority robots that still have to pass: the round
-// is then free of deadlock (robots stopped in each other's way for good).
-struct ConflictZone {
-  int other = -1;
-  double from = 0.0, to = 0.0;  // m along this robot's path
-  double other_until = 0.0;     // m along the other's path: past this, it has passed
-};
-
-// Zones of `robot`'s path against `other`'s (sampled every 2 cm).
-std::vector<ConflictZone> conflictZones(const scenario::Robot& robot, const scenario::Robot& other,
-                                        double distance);
-
-// What one robot in the order sees of another.
-struct Neighbour {
-  const scenario::Robot* robot = nullptr;
-  const RobotPlan* plan = nullptr;  // starting at the same instant as the plan being made
-  // counts_on_me[k-1]: the neighbour's plan relies on this robot at step k.
-  std::vector<char> counts_on_me;
-};
-
-struct PlanRequest {
-  const scenario::Robot* robot = nullptr;
-  const TurnRateCap* cap = nullptr;
-  const scenario::PlannerSettings* settings = nullptr;
-  long step = 0;
-  RobotState start;
-  const RobotPlan* previous = nullptr;  // own previous plan shifted to this step, if any
-  std::vector<Neighbour> others;
-  const std::vector<ConflictZone>* zones = nullptr;  // of this robot's path; may be null
-  double time_budget = -1.0;  // s for this solve (< 0: PlannerOptions::robot_time_budget);
-                              // never more than robot_time_budget
-};
 
 // Solves one robot's problem. Owns its Ipopt application and buffers (reused across
 // solves); not thread-safe — one per planning thread.
@@ -193,8 +99,7 @@ class SequentialPlanner {
   RobotPlan holdAtGoal(const scenario::Robot& robot, long step,
                        const std::vector<Neighbour>& others) const;
   std::map<int, PlanOutcome> solveRound(long step, const std::map<int, RobotState>& start,
-                                        const std::vector<int>& order,
-                                        std::chrono::steady_clock::time_point deadline,
+                                        const std::vector<int>& order, const Deadline& deadline,
                                         int* fallbacks);
 
   const scenario::Scenario& scenario_;

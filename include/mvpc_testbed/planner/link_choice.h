@@ -1,0 +1,38 @@
+// The connectivity choices of one request (4.14-4.16, DESIGN.md "links others rely on are
+// kept"): the links earlier robots' new plans count on, the fast path's heuristic choice,
+// and the binaries branch-and-bound decides.
+#pragma once
+
+#include <vector>
+
+#include "mvpc_testbed/planner/links.h"
+#include "mvpc_testbed/planner/plan_request.h"
+#include "mvpc_testbed/planner/request_geometry.h"
+
+namespace mvpc::planner {
+
+// Links the earlier robots' new plans rely on (they must be kept, and they count).
+Links mustLinks(const PlanRequest& request);
+
+// Tops each step's `must` links up to n_conn: first with `preferred` (previous choices)
+// whose robot is within eta_d of `guess` then, then with the nearest robots to `guess`
+// that can be in range.
+Links chooseLinks(const PlanRequest& request, const RequestGeometry& geometry, const Links& must,
+                  const Links* preferred, const RobotPlan& guess);
+
+// The motion the robot would make with nobody else around: flat out, at rest at the end
+// of the horizon (end_at_rest) and at its goal. Links chosen near it let the robot make
+// progress.
+RobotPlan freeMotion(const PlanRequest& request, bool end_at_rest);
+
+// The motion of the warm start's speeds.
+RobotPlan warmStartMotion(const PlanRequest& request, const std::vector<double>& speeds);
+
+// The binaries C_j(k) of the steps whose must-links do not reach n_conn, one per robot
+// that can be in range then (RequestGeometry::linkable), with the count rows (4.15) over
+// them. Where fewer robots can be in range than needed, the row asks for as many as can
+// be (the shortfall is unavoidable, and refusing to plan would strand the robot).
+void relaxedBinaries(const PlanRequest& request, const RequestGeometry& geometry, const Links& must,
+                     std::vector<Binary>* binaries, std::vector<LinkCountRow>* rows);
+
+}  // namespace mvpc::planner

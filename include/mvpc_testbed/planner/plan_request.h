@@ -1,0 +1,75 @@
+// What one robot's solve takes (PlanRequest: the robot, its start, the others' plans) and
+// gives (PlanOutcome: a plan and how it was made).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "mvpc_testbed/plan/robot_plan.h"
+#include "mvpc_testbed/planner/turn_rate_cap.h"
+#include "mvpc_testbed/scenario/scenario.h"
+
+namespace mvpc::planner {
+
+// The plan type is the plan module's; the planner makes plans of it.
+using plan::RobotPlan;
+using plan::RobotState;
+using plan::SolvePath;
+
+// How one robot's plan was solved for: solver telemetry, beside the plan (it is not part
+// of what a plan promises). The plan message carries it for the logs.
+struct SolveStats {
+  int nlp_solves = 0;        // Ipopt calls (B&B nodes count one each)
+  int bb_nodes = 0;          // branch-and-bound nodes explored
+  int ipopt_iterations = 0;  // summed over every call
+  double wall_ms = 0.0;      // whole robot solve
+  std::string failure;       // why the last NLP failed, when it did
+};
+
+// A robot's new plan and how it was made.
+struct PlanOutcome {
+  RobotPlan plan;
+  SolveStats stats;
+};
+
+// A stretch [from, to] of a robot's path within the (effective) safety distance of
+// another robot's path. A robot resting there would block the other, so plans come to
+// rest outside the zones of higher-priority robots that still have to pass: the round
+// is then free of deadlock (robots stopped in each other's way for good).
+struct ConflictZone {
+  int other = -1;
+  double from = 0.0, to = 0.0;  // m along this robot's path
+  double other_until = 0.0;     // m along the other's path: past this, it has passed
+};
+
+// What one robot in the order sees of another.
+struct Neighbour {
+  const scenario::Robot* robot = nullptr;
+  const RobotPlan* plan = nullptr;  // starting at the same instant as the plan being made
+  // counts_on_me[k-1]: the neighbour's plan relies on this robot at step k.
+  std::vector<char> counts_on_me;
+};
+
+struct PlanRequest {
+  const scenario::Robot* robot = nullptr;
+  const TurnRateCap* cap = nullptr;
+  const scenario::PlannerSettings* settings = nullptr;
+  long step = 0;
+  RobotState start;
+  const RobotPlan* previous = nullptr;  // own previous plan shifted to this step, if any
+  std::vector<Neighbour> others;
+  const std::vector<ConflictZone>* zones = nullptr;  // of this robot's path; may be null
+  double time_budget = -1.0;  // s for this solve (< 0: PlannerOptions::robot_time_budget);
+                              // never more than robot_time_budget
+};
+
+// Index in request.others of robot `id`, which must be one of them.
+std::size_t neighbourIndex(const PlanRequest& request, int id);
+
+// d_safe enforced at `subsamples` instants per step so that it also holds between them
+// (DESIGN.md 4.13*): two robots moving (s_i + s_j) dt / subsamples relative to each other
+// between checked instants pass no closer than sqrt(D^2 - (that / 2)^2).
+double effectiveSafeDistance(double d_safe, double s_max_a, double s_max_b, double dt,
+                             int subsamples);
+
+}  // namespace mvpc::planner

@@ -1,0 +1,113 @@
+#include "mvpc_testbed/planner/link_choice.h"
+
+#include <algorithm>
+#include <utility>
+
+namespace mvpc::planner {
+
+Links mustLinks(const PlanRequest& rq) {
+  const int h = rq.settings->horizon;
+  Links must(h);
+  for (const Neighbour& nb : rq.others) {
+    for (int k = 0; k < h && k < static_cast<int>(nb.counts_on_me.size()); ++k) {
+      if (nb.counts_on_me[k]) must[k].push_back(nb.robot->id);
+    }
+  }
+  return must;
+}
+
+Links chooseLinks(const PlanRequest& rq, const RequestGeometry& geo, const Links& must,
+                  const Links* preferred, const RobotPlan& guess) {
+  const int h = rq.settings->horizon, need = rq.settings->n_conn;
+  const double eta = rq.settings->eta_d;
+  Links links = must;
+  for (int k = 1; k <= h; ++k) {
+    std::vector<int>& chosen = links[k - 1];
+    const auto has = [&chosen](int id) {
+      return std::find(chosen.begin(), chosen.end(), id) != chosen.end();
+    };
+    const auto near_guess = [&](std::size_t n) {
+      return (geo.instantTarget(n, k) - guess.points[k - 1]).norm();
+    };
+    if (preferred != nullptr && k - 1 < static_cast<int>(preferred->size())) {
+      // Keep a previous choice only where it does not hold the robot back.
+      for (int id : (*preferred)[k - 1]) {
+        if (static_cast<int>(chosen.size()) >= need) break;
+        for (std::size_t n = 0; n < rq.others.size(); ++n) {
+          if (rq.others[n].robot->id == id && !has(id) && near_guess(n) <= eta)
+            chosen.push_back(id);
+        }
+      }
+    }
+    std::vector<std::pair<double, int>> by_distance;
+    for (std::size_t n = 0; n < rq.others.size(); ++n) {
+      const int id = rq.others[n].robot->id;
+      if (has(id) || !geo.withinReach(n, k, eta)) continue;
+      by_distance.emplace_back(near_guess(n), id);
+    }
+    std::sort(by_distance.begin(), by_distance.end());
+    for (const auto& [d, id] : by_distance) {
+      if (static_cast<int>(chosen.size()) >= need) break;
+      chosen.push_back(id);
+    }
+  }
+  return links;
+}
+
+RobotPlan freeMotion(const PlanRequest& rq, bool end_at_rest) {
+  const scenario::Limits& l = rq.robot->limits;
+  const int h = rq.settings->horizon;
+  const double dt = rq.settings->dt;
+  RobotPlan free;
+  free.dt = dt;
+  free.start_u = rq.start.u;
+  free.start_s = rq.start.s;
+  free.speeds.resize(h);
+  double s = rq.start.s;
+  for (int k = 0; k < h; ++k) free.speeds[k] = s = std::min(l.s_max, s + l.a_max * dt);
+  if (end_at_rest) {
+    double next = 0.0;
+    for (int k = h - 1; k >= 0; --k) {
+      free.speeds[k] = next = std::min(free.speeds[k], k == h - 1 ? 0.0 : next - l.a_min * dt);
+    }
+  }
+  plan::integrate(rq.robot->path, &free);
+  if (!rq.robot->loop) {
+    for (int k = 0; k < h; ++k) {
+      free.points[k] =
+          rq.robot->path.position(std::min(free.arc_lengths[k], rq.robot->path.length()));
+    }
+  }
+  return free;
+}
+
+RobotPlan warmStartMotion(const PlanRequest& rq, const std::vector<double>& speeds) {
+  RobotPlan guess;
+  guess.dt = rq.settings->dt;
+  guess.start_u = rq.start.u;
+  guess.start_s = rq.start.s;
+  guess.speeds.assign(speeds.begin(), speeds.begin() + rq.settings->horizon);
+  plan::integrate(rq.robot->path, &guess);
+  return guess;
+}
+
+void relaxedBinaries(const PlanRequest& rq, const RequestGeometry& geo, const Links& must,
+                     std::vector<Binary>* binaries, std::vector<LinkCountRow>* rows) {
+  const int h = rq.settings->horizon;
+  for (int k = 1; k <= h; ++k) {
+    const int need = rq.settings->n_conn - static_cast<int>(must[k - 1].size());
+    if (need <= 0) continue;
+    LinkCountRow row;
+    for (std::size_t n = 0; n < rq.others.size(); ++n) {
+      const int id = rq.others[n].robot->id;
+      if (std::find(must[k - 1].begin(), must[k - 1].end(), id) != must[k - 1].end()) continue;
+      if (!geo.linkable(n, k)) continue;
+      row.binaries.push_back(static_cast<int>(binaries->size()));
+      binaries->push_back({k, n, id});
+    }
+    row.rhs = std::min<double>(need, row.binaries.size());
+    if (row.rhs > 0) rows->push_back(row);
+  }
+}
+
+}  // namespace mvpc::planner

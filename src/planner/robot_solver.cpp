@@ -1,0 +1,245 @@
+// One robot's solve: the fast path (connectivity choices fixed from the previous plan,
+// then re-fixed to the nearest robots), branch-and-bound when both fail, the fallback
+// (4.18) when nothing solves in time.
+#include <algorithm>
+#include <chrono>
+#include <sstream>
+#include <utility>
+
+#include "mvpc_testbed/planner/branch_and_bound.h"
+#include "mvpc_testbed/planner/ipopt_runner.h"
+#include "mvpc_testbed/planner/link_choice.h"
+#include "mvpc_testbed/planner/planner.h"
+#include "mvpc_testbed/planner/problem_builder.h"
+#include "mvpc_testbed/planner/right_of_way.h"
+
+namespace mvpc::planner {
+
+using Gaps = std::vector<std::pair<double, double>>;
+
+namespace {
+
+// The NLPs of one robot's solve, within its budget and counted in its stats.
+class NlpAttempts {
+ public:
+  NlpAttempts(IpoptRunner& runner, const PlannerOptions& options, const Deadline& deadline,
+              SolveStats* stats)
+      : runner_(runner), options_(options), deadline_(deadline), stats_(stats) {}
+
+  const Deadline& deadline() const { return deadline_; }
+
+  // One NLP within what is left of the budget; max_iterations < 0: the options'. The
+  // returned point is re-checked on its own, never trusted.
+  bool run(ProblemEvaluator& problem, const std::vector<double>& start, NlpResult* out,
+           int max_iterations = -1) {
+    double max_seconds = kNoTimeLimit;
+    if (deadline_.limited()) {
+      const double left = deadline_.secondsLeft();
+      if (left <= 1e-3) {
+        stats_->failure = "robot time budget used up";
+        return false;
+      }
+      max_seconds = std::min(options_.max_cpu_time, left);
+    }
+    *out = runner_.solve(
+        problem, start, max_iterations < 0 ? options_.max_iterations : max_iterations, max_seconds);
+    ++stats_->nlp_solves;
+    stats_->ipopt_iterations += out->iterations;
+    if (!out->solved) {
+      stats_->failure = out->status;
+      return false;
+    }
+    const double violation = problem.maxViolation(out->x);
+    if (violation > options_.feasibility_tolerance) {
+      std::ostringstream why;
+      why << "returned point violates a constraint by " << violation;
+      stats_->failure = why.str();
+      return false;
+    }
+    return true;
+  }
+
+  // `links` fixed, resting in each gap in turn (best first).
+  bool withLinks(const ProblemBuilder& builder, const Gaps& gaps, const Links& links,
+                 const std::vector<double>& warm, NlpResult* out) {
+    SpeedProblem problem = builder.withLinks(links);
+    for (std::size_t g = 0; g < gaps.size(); ++g) {
+      if (problem.resting_gap != nullptr)
+        problem.resting_gap->setWindow(gaps[g].first, gaps[g].second);
+      // A farther gap that is reachable converges in a handful of iterations from the
+      // warm start; proving one unreachable can take a hundred. Cap the exploratory ones.
+      const bool last = g + 1 == gaps.size();
+      if (run(*problem.evaluator, warm, out, last ? -1 : options_.exploratory_iterations))
+        return true;
+    }
+    return false;
+  }
+
+ private:
+  IpoptRunner& runner_;
+  const PlannerOptions& options_;
+  const Deadline& deadline_;
+  SolveStats* stats_;
+};
+
+// Branch-and-bound's NLPs, solved by Ipopt within the robot's budget.
+class IpoptOracle : public RelaxationOracle {
+ public:
+  IpoptOracle(NlpAttempts& attempts, const ProblemBuilder& builder, const Gaps& gaps,
+              const Links& must, const std::vector<Binary>& binaries,
+              const std::vector<LinkCountRow>& rows, const Links& heuristic)
+      : attempts_(attempts),
+        builder_(builder),
+        gaps_(gaps),
+        must_(must),
+        binaries_(binaries),
+        rows_(rows),
+        heuristic_(heuristic) {}
+
+  bool timeLeft() const override { return !attempts_.deadline().passed(); }
+  bool relax(const Node& node, const std::vector<double>& warm, NlpResult* out) override {
+    SpeedProblem problem = builder_.relaxation(must_, binaries_, rows_, node);
+    return attempts_.run(*problem.evaluator,
+                         builder_.relaxationStart(warm, binaries_, node, heuristic_), out);
+  }
+  bool fixLinks(const Links& links, const std::vector<double>& warm, NlpResult* out) override {
+    return attempts_.withLinks(builder_, gaps_, links, warm, out);
+  }
+
+ private:
+  NlpAttempts& attempts_;
+  const ProblemBuilder& builder_;
+  const Gaps& gaps_;
+  const Links& must_;
+  const std::vector<Binary>& binaries_;
+  const std::vector<LinkCountRow>& rows_;
+  const Links& heuristic_;
+};
+
+}  // namespace
+
+struct RobotSolver::Impl {
+  explicit Impl(const PlannerOptions& o) : options(o), runner(o.linear_solver, o.tolerance) {}
+
+  RobotPlan makePlan(const PlanRequest& rq, const NlpResult& result, const Links& links,
+                     SolvePath solve_path) const {
+    RobotPlan plan;
+    plan.robot_id = rq.robot->id;
+    plan.step = rq.step;
+    plan.dt = rq.settings->dt;
+    plan.start_u = rq.start.u;
+    plan.start_s = rq.start.s;
+    plan.speeds.assign(result.x.begin(), result.x.begin() + rq.settings->horizon);
+    for (double& s : plan.speeds) s = std::clamp(s, 0.0, rq.robot->limits.s_max);
+    if (options.end_at_rest) plan.speeds.back() = 0.0;
+    plan.links = links;
+    for (auto& l : plan.links) std::sort(l.begin(), l.end());
+    plan.fallback = false;
+    plan.solve_path = solve_path;
+    plan::integrate(rq.robot->path, &plan);
+    if (!rq.robot->loop) {
+      // Ipopt stops within its tolerance of u <= U; never report a point past the goal.
+      for (double& u : plan.arc_lengths) u = std::min(u, rq.robot->path.length());
+    }
+    return plan;
+  }
+
+  PlanOutcome solve(const PlanRequest& rq);
+
+  PlannerOptions options;
+  IpoptRunner runner;
+};
+
+PlanOutcome RobotSolver::Impl::solve(const PlanRequest& rq) {
+  const Deadline::Clock::time_point t0 = Deadline::Clock::now();
+  const double budget = rq.time_budget >= 0.0 ? std::min(rq.time_budget, options.robot_time_budget)
+                                              : options.robot_time_budget;
+  const Deadline deadline = options.deterministic ? Deadline::none() : Deadline::after(t0, budget);
+  SolveStats stats;
+  NlpAttempts nlp(runner, options, deadline, &stats);
+  SolvePath path = SolvePath::kFixedLinks;
+  const ProblemBuilder builder(rq, options);
+  const Gaps gaps = restingGaps(rq, builder.geometry().reach(rq.settings->horizon));
+  const std::vector<double>& warm = builder.warmStart();
+  const Links must = mustLinks(rq);
+  NlpResult result;
+  Links links;
+  bool ok = false;
+  if (rq.settings->n_conn == 0) {
+    links = must;
+    ok = nlp.withLinks(builder, gaps, links, warm, &result);
+  } else if (options.fast_path) {
+    links = chooseLinks(rq, builder.geometry(), must,
+                        rq.previous != nullptr ? &rq.previous->links : nullptr,
+                        freeMotion(rq, options.end_at_rest));
+    ok = nlp.withLinks(builder, gaps, links, warm, &result);
+    if (!ok) {
+      const Links nearest =
+          chooseLinks(rq, builder.geometry(), must, nullptr, warmStartMotion(rq, warm));
+      if (nearest != links) {
+        links = nearest;
+        ok = nlp.withLinks(builder, gaps, links, warm, &result);
+        path = SolvePath::kNearestLinks;
+      }
+    }
+  }
+  if (!ok && rq.settings->n_conn > 0) {
+    std::vector<Binary> binaries;
+    std::vector<LinkCountRow> rows;
+    relaxedBinaries(rq, builder.geometry(), must, &binaries, &rows);
+    const Links heuristic =
+        chooseLinks(rq, builder.geometry(), must, nullptr, freeMotion(rq, options.end_at_rest));
+    IpoptOracle oracle(nlp, builder, gaps, must, binaries, rows, heuristic);
+    BranchAndBoundResult bb = branchAndBound(rq.settings->horizon, must, binaries, rows, warm,
+                                             options.max_bb_nodes, options.bb_gap, oracle);
+    stats.bb_nodes += bb.nodes;
+    ok = bb.found;
+    links = std::move(bb.links);
+    result = std::move(bb.best);
+    path = SolvePath::kBranchAndBound;
+  }
+  if (ok) {
+    stats.wall_ms = millisecondsSince(t0);
+    return {makePlan(rq, result, links, path), stats};
+  }
+  RobotPlan fallback =
+      rq.previous != nullptr
+          ? *rq.previous
+          : plan::restingPlan(rq.robot->path, rq.robot->id, rq.step, rq.settings->dt,
+                              rq.settings->horizon, rq.start.u, rq.start.s, rq.robot->limits.a_min);
+  fallback.fallback = true;
+  fallback.solve_path = SolvePath::kFallback;
+  stats.wall_ms = millisecondsSince(t0);
+  return {fallback, stats};
+}
+
+RobotSolver::RobotSolver(const PlannerOptions& options) : impl_(new Impl(options)) {}
+RobotSolver::~RobotSolver() = default;
+
+PlanOutcome RobotSolver::solve(const PlanRequest& request) { return impl_->solve(request); }
+
+void RobotSolver::setTimeBudgets(const PlannerOptions& options) {
+  copyTimeBudgets(options, &impl_->options);
+}
+
+std::string RobotSolver::checkDerivatives(const PlanRequest& rq, bool relaxed) {
+  const ProblemBuilder builder(rq, impl_->options);
+  const Links must = mustLinks(rq);
+  const Links links =
+      chooseLinks(rq, builder.geometry(), must, nullptr, warmStartMotion(rq, builder.warmStart()));
+  if (!relaxed) {
+    SpeedProblem problem = builder.withLinks(links);
+    return IpoptRunner::checkDerivatives(*problem.evaluator, builder.warmStart());
+  }
+  // The branch-and-bound root: every binary free, strictly inside (0, 1).
+  std::vector<Binary> binaries;
+  std::vector<LinkCountRow> rows;
+  relaxedBinaries(rq, builder.geometry(), must, &binaries, &rows);
+  const Node root(binaries.size(), -1);
+  SpeedProblem problem = builder.relaxation(must, binaries, rows, root);
+  std::vector<double> start = builder.warmStart();
+  start.resize(start.size() + binaries.size(), 0.6);
+  return IpoptRunner::checkDerivatives(*problem.evaluator, start);
+}
+
+}  // namespace mvpc::planner
