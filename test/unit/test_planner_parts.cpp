@@ -1,0 +1,310 @@
+// The parts of one robot's solve, each on its own: right of way (conflict zones, resting
+// gaps), link choice (must links, the heuristic choice, free motion, the binaries) and the
+// problem builder (which rows each NLP gets). Robots on parallel straight lanes, so every
+// expected value is worked out by hand; no Ipopt solve.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <vector>
+
+#include "mvpc_testbed/planner/link_choice.h"
+#include "mvpc_testbed/planner/problem_builder.h"
+#include "mvpc_testbed/planner/right_of_way.h"
+
+using namespace mvpc;
+using namespace mvpc::planner;
+
+namespace {
+
+scenario::Robot lane(int id, double x0, double y, double x1) {
+  scenario::Robot r;
+  r.id = id;
+  r.limits.s_max = 0.3;
+  r.limits.a_min = -0.1;
+  r.limits.a_max = 0.1;
+  r.path = path::SplinePath({{x0, y}, {x1, y}}, false);
+  return r;
+}
+
+// Robot 1 on y = 1 from x = .5 (5 m), at rest at its start; H = 4, dt 1, eta_d 1.5,
+// n_conn 1, d_safe .3. Others, each at rest at its own start: 2 on y = 2 (1 m away), 4 on
+// y = .1 (.9 m), 3 on y = 3 (2 m), 5 on robot 1's line at x = 1 (.5 m ahead).
+// Robot 1 flat out from rest: u(k) - u(0) <= .05, .2, .45, .75 (the reach).
+struct Lanes {
+  scenario::PlannerSettings settings;
+  std::map<int, scenario::Robot> robots;
+  std::map<int, RobotPlan> plans;
+  PlanRequest rq;
+
+  explicit Lanes(const std::vector<int>& others) {
+    settings.dt = 1.0;
+    settings.horizon = 4;
+    settings.d_safe = 0.3;
+    settings.eta_d = 1.5;
+    settings.n_conn = 1;
+    robots.emplace(1, lane(1, 0.5, 1.0, 5.5));
+    robots.emplace(2, lane(2, 0.5, 2.0, 5.5));
+    robots.emplace(3, lane(3, 0.5, 3.0, 5.5));
+    robots.emplace(4, lane(4, 0.5, 0.1, 5.5));
+    robots.emplace(5, lane(5, 1.0, 1.0, 5.5));
+    for (const auto& [id, r] : robots)
+      plans.emplace(id, plan::restingPlan(r.path, id, 0, 1.0, 4, 0.0, 0.0, r.limits.a_min));
+    rq.robot = &robots.at(1);
+    rq.settings = &settings;
+    for (int id : others) {
+      Neighbour nb;
+      nb.robot = &robots.at(id);
+      nb.plan = &plans.at(id);
+      nb.counts_on_me.assign(4, 0);
+      rq.others.push_back(nb);
+    }
+  }
+};
+
+constexpr double kInf = kInfinity;
+
+}  // namespace
+
+// ---- right of way -------------------------------------------------------------------------
+
+// A on y = 1.5 from x = .5, B on x = 1.5 from y = .5, both 2 m: |p_A(u) - B's path| =
+// |u - 1|, so A's zone is u in (.7, 1.3), sampled every 2 cm and widened by a sample: from
+// in [.68, .70], to in [1.30, 1.32]. B is near A's path up to v = 1.28 (its last sample
+// within .3), so it has passed at 1.28 + .02 = 1.30.
+TEST(RightOfWay, ConflictZoneOfTwoCrossingLanes) {
+  const scenario::Robot a = lane(1, 0.5, 1.5, 2.5);
+  scenario::Robot b = lane(2, 0.0, 0.0, 1.0);
+  b.path = path::SplinePath({{1.5, 0.5}, {1.5, 2.5}}, false);
+  const std::vector<ConflictZone> zones = conflictZones(a, b, 0.3);
+  ASSERT_EQ(zones.size(), 1u);
+  EXPECT_EQ(zones[0].other, 2);
+  EXPECT_GE(zones[0].from, 0.68 - 1e-9);
+  EXPECT_LE(zones[0].from, 0.70 + 1e-9);
+  EXPECT_GE(zones[0].to, 1.30 - 1e-9);
+  EXPECT_LE(zones[0].to, 1.32 + 1e-9);
+  EXPECT_NEAR(zones[0].other_until, 1.30, 1e-9);
+  // Parallel lanes 1 m apart never come within .3.
+  EXPECT_TRUE(conflictZones(lane(1, 0.5, 1.0, 5.5), lane(2, 0.5, 2.0, 5.5), 0.3).empty());
+}
+
+// Robot 1 from u = .2, reach 2 (so u(H) <= 2.2). Zones [1, 1.5] of robot 2 (still before
+// its 2.0: blocks) and [2, 2.4] of robot 3 (past its 1.0: does not). Gaps best first:
+// (1.5, inf) then (-inf, 1); unrestricted last only when the previous plan does not rest
+// in a gap.
+TEST(RightOfWay, RestingGapsBetweenTheZonesStillToBePassed) {
+  Lanes l({2, 3});
+  l.rq.start = {0.2, 0.0};
+  RobotPlan ahead = l.plans.at(3);
+  ahead.start_u = 1.2;
+  l.rq.others[1].plan = &ahead;
+  l.plans.at(2).start_u = 0.5;
+  const std::vector<ConflictZone> zones = {{2, 1.0, 1.5, 2.0}, {3, 2.0, 2.4, 1.0}};
+  l.rq.zones = &zones;
+  using Gaps = std::vector<std::pair<double, double>>;
+  EXPECT_EQ(restingGaps(l.rq, 2.0), (Gaps{{1.5, kInf}, {-kInf, 1.0}, {-kInf, kInf}}));
+  // A previous plan resting at .8 (in a gap): failing both gaps keeps it.
+  RobotPlan previous = l.plans.at(1);
+  previous.arc_lengths.assign(4, 0.8);
+  l.rq.previous = &previous;
+  EXPECT_EQ(restingGaps(l.rq, 2.0), (Gaps{{1.5, kInf}, {-kInf, 1.0}}));
+  // ... resting at 1.2, inside the zone: unrestricted is the last resort again.
+  previous.arc_lengths.assign(4, 1.2);
+  EXPECT_EQ(restingGaps(l.rq, 2.0), (Gaps{{1.5, kInf}, {-kInf, 1.0}, {-kInf, kInf}}));
+  // Reach .5 (u(H) <= .7): the gap past the zone is out of reach.
+  EXPECT_EQ(restingGaps(l.rq, 0.5), (Gaps{{-kInf, 1.0}, {-kInf, kInf}}));
+  // Without zones the plan rests anywhere.
+  l.rq.zones = nullptr;
+  EXPECT_EQ(restingGaps(l.rq, 2.0), (Gaps{{-kInf, kInf}}));
+}
+
+// ---- link choice ----------------------------------------------------------------------------
+
+TEST(LinkChoice, MustLinksAreWhatEarlierPlansCountOn) {
+  Lanes l({2, 3});
+  l.rq.others[1].counts_on_me = {0, 1, 0, 1};
+  l.rq.others[0].counts_on_me = {0, 0, 0, 1};
+  EXPECT_EQ(mustLinks(l.rq), (Links{{}, {3}, {}, {2, 3}}));
+}
+
+// From rest, flat out and at rest at the end (s_max .3, a = +-.1, H = 4): speeds .1 .2 .1
+// 0 (braking from s(4) = 0 caps s(3) at .1), u = .05 .2 .35 .4; without the rest at the
+// end .1 .2 .3 .3. Near the goal (u = 4.9 of 5) the points stop at the goal.
+TEST(LinkChoice, FreeMotionIsFlatOutAndEndsAtRest) {
+  Lanes l({2});
+  const RobotPlan free = freeMotion(l.rq, true);
+  const std::vector<double> speeds = {0.1, 0.2, 0.1, 0.0}, u = {0.05, 0.2, 0.35, 0.4};
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_NEAR(free.speeds[k], speeds[k], 1e-12) << k;
+    EXPECT_NEAR(free.arc_lengths[k], u[k], 1e-12) << k;
+  }
+  const std::vector<double> open = {0.1, 0.2, 0.3, 0.3};
+  const RobotPlan flat_out = freeMotion(l.rq, false);
+  for (int k = 0; k < 4; ++k) EXPECT_NEAR(flat_out.speeds[k], open[k], 1e-12) << k;
+  l.rq.start = {4.9, 0.0};
+  const RobotPlan at_goal = freeMotion(l.rq, true);
+  EXPECT_NEAR(at_goal.arc_lengths[1], 5.1, 1e-12);  // unclipped progress ...
+  EXPECT_NEAR((at_goal.points[1] - Eigen::Vector2d(5.5, 1.0)).norm(), 0.0, 1e-6);  // ... the goal
+}
+
+// Robot 3 (2 m away) is out of range until the robot can have moved .5 m towards it:
+// step 4 only (reach .75). Step 2 is covered by the must link to 3. The nearest to the
+// free motion otherwise: robot 2.
+TEST(LinkChoice, ChoosesTheNearestReachableRobotBesideTheMustLinks) {
+  Lanes l({2, 3});
+  const RequestGeometry geo(l.rq, 1);
+  const RobotPlan guess = freeMotion(l.rq, true);
+  const Links must = {{}, {3}, {}, {}};
+  EXPECT_EQ(chooseLinks(l.rq, geo, must, nullptr, guess), (Links{{2}, {3}, {2}, {2}}));
+  // n_conn 2: only step 4 can have both (1.08 and 2.04 m from the guess's (.9, 1)).
+  l.settings.n_conn = 2;
+  EXPECT_EQ(chooseLinks(l.rq, geo, must, nullptr, guess), (Links{{2}, {3, 2}, {2}, {2, 3}}));
+}
+
+// Robot 4 (.9 m) is always nearer than robot 2 (1 m), but a previous choice of robot 2 is
+// kept where it is within eta_d of the guess; a previous choice of robot 3 (2 m) is not.
+TEST(LinkChoice, KeepsAPreviousChoiceWithinRange) {
+  Lanes l({2, 3, 4});
+  const RequestGeometry geo(l.rq, 1);
+  const RobotPlan guess = freeMotion(l.rq, true);
+  const Links none(4);
+  EXPECT_EQ(chooseLinks(l.rq, geo, none, nullptr, guess), (Links{{4}, {4}, {4}, {4}}));
+  const Links previous = {{2}, {3}, {2}, {}};
+  EXPECT_EQ(chooseLinks(l.rq, geo, none, &previous, guess), (Links{{2}, {4}, {2}, {4}}));
+}
+
+// Binaries only where the must links fall short, for robots that can really be in range:
+// robot 3 is within reach of step 4 (2 <= 1.5 + .75) but never within 1.5 m of robot 1's
+// reachable stretch (its lane is 2 m away), so it gets none.
+TEST(LinkChoice, RelaxedBinariesWhereTheMustLinksFallShort) {
+  Lanes l({2, 3});
+  const RequestGeometry geo(l.rq, 1);
+  std::vector<Binary> binaries;
+  std::vector<LinkCountRow> rows;
+  relaxedBinaries(l.rq, geo, {{}, {3}, {}, {}}, &binaries, &rows);
+  ASSERT_EQ(binaries.size(), 3u);
+  const int steps[] = {1, 3, 4};
+  for (int b = 0; b < 3; ++b) {
+    EXPECT_EQ(binaries[b].k, steps[b]);
+    EXPECT_EQ(binaries[b].id, 2);
+    EXPECT_EQ(binaries[b].n, 0u);
+  }
+  ASSERT_EQ(rows.size(), 3u);
+  for (int b = 0; b < 3; ++b) {
+    EXPECT_EQ(rows[b].binaries, std::vector<int>{b});
+    EXPECT_EQ(rows[b].rhs, 1.0);
+  }
+  // Two needed, one can be had: the rows ask for one.
+  l.settings.n_conn = 2;
+  binaries.clear();
+  rows.clear();
+  relaxedBinaries(l.rq, geo, Links(4), &binaries, &rows);
+  EXPECT_EQ(binaries.size(), 4u);
+  for (const LinkCountRow& row : rows) EXPECT_EQ(row.rhs, 1.0);
+}
+
+// ---- problem builder ------------------------------------------------------------------------
+
+// Robot 5 rests .5 m ahead on the same line. d_eff = sqrt(.3^2 + (.3 dt)^2) = sqrt(.18);
+// within reach from step 2 on (.5 <= .4243 + .2): three safety rows, d^2 >= .18. Robot 2
+// (1 m) only at step 4 (1 <= .4243 + .75): one more. Speeds .1 .2 .1 0 (u = .05 .2 .35 .4)
+// come within .3, .15, .1 of robot 5 at steps 2..4: the worst row is short by .18 - .01.
+TEST(ProblemBuilder, SafetyRowsFromTheStepsANeighbourCanBeReached) {
+  Lanes l({5, 2});
+  const PlannerOptions options;
+  const ProblemBuilder builder(l.rq, options);
+  EXPECT_EQ(builder.safetyRows().rows(), 3 + 1);
+  SpeedProblem p = builder.withLinks(Links(4));
+  ASSERT_NE(p.resting_gap, nullptr);
+  // acceleration 4, goal u(1..3) 3, resting u(4) 1, no cap on a straight lane, safety 4.
+  EXPECT_EQ(p.evaluator->rows(), 4 + 3 + 1 + 4);
+  EXPECT_NEAR(p.evaluator->maxViolation({0.1, 0.2, 0.1, 0.0}), 0.17, 1e-9);
+  EXPECT_NEAR(p.evaluator->maxViolation({0.0, 0.0, 0.0, 0.0}), 0.0, 1e-12);
+}
+
+// A link to robot 5 at step 3 is the upper bound of that instant's safety row (one
+// two-sided row); robot 2 at step 1 has no safety row (out of reach then), so its link is
+// a row of its own. Either way the bound is eta_d^2 = 2.25.
+TEST(ProblemBuilder, FixedLinksRideOnSafetyRowsOrGetTheirOwn) {
+  Lanes l({5, 2});
+  const ProblemBuilder builder(l.rq, PlannerOptions());
+  SpeedProblem p = builder.withLinks({{2}, {}, {5}, {}});
+  ProblemEvaluator& e = *p.evaluator;
+  ASSERT_EQ(e.rows(), 12 + 1);
+  std::vector<double> xl(4), xu(4), gl(13), gu(13);
+  e.bounds(xl.data(), xu.data(), gl.data(), gu.data());
+  // Rows 8..11: safety of robot 5 at steps 2, 3, 4 and of robot 2 at step 4; row 12: the
+  // link to robot 2.
+  for (int r = 8; r <= 11; ++r) EXPECT_NEAR(gl[r], 0.18, 1e-12) << r;
+  EXPECT_EQ(gu[8], kInf);
+  EXPECT_NEAR(gu[9], 2.25, 1e-12);
+  EXPECT_EQ(gu[10], kInf);
+  EXPECT_EQ(gu[11], kInf);
+  EXPECT_EQ(gl[12], -kInf);
+  EXPECT_NEAR(gu[12], 2.25, 1e-12);
+  // Variable bounds: 0 <= s <= .3, s(4) = 0.
+  EXPECT_EQ(xu, (std::vector<double>{0.3, 0.3, 0.3, 0.0}));
+}
+
+// A relaxation: binaries bounded by the node, big-M rows with M = |q - here| + reach (1 +
+// .05 at step 1 for robot 2), count rows; its start sets the free binaries the heuristic
+// picks to 1.
+TEST(ProblemBuilder, RelaxationAndItsStart) {
+  Lanes l({2});
+  const ProblemBuilder builder(l.rq, PlannerOptions());
+  const std::vector<Binary> binaries = {{1, 0, 2}, {3, 0, 2}};
+  const std::vector<LinkCountRow> rows = {{{0}, 1.0}, {{1}, 1.0}};
+  SpeedProblem p = builder.relaxation(Links(4), binaries, rows, {-1, 1});
+  ProblemEvaluator& e = *p.evaluator;
+  ASSERT_EQ(e.variables(), 6);
+  // 8 rows of motion, robot 2's safety row at step 4, 2 big-M rows (9, 10), 2 count rows.
+  ASSERT_EQ(e.rows(), 8 + 1 + 2 + 2);
+  std::vector<double> xl(6), xu(6), gl(13), gu(13);
+  e.bounds(xl.data(), xu.data(), gl.data(), gu.data());
+  EXPECT_EQ(xl[4], 0.0);
+  EXPECT_EQ(xu[4], 1.0);
+  EXPECT_EQ(xl[5], 1.0);
+  EXPECT_EQ(xu[5], 1.0);
+  // At rest with C = 0: |p - q|^2 - (M + eta)^2 = 1 - 2.55^2 at step 1.
+  const std::vector<double> x = {0.0, 0.0, 0.0, 0.0, 0.0, 1.0};
+  std::vector<double> g(13);
+  e.setPoint(x.data());
+  e.constraints(g.data());
+  EXPECT_NEAR(g[9], 1.0 - 2.55 * 2.55, 1e-9);
+  EXPECT_NEAR(g[10], 1.0 - 1.5 * 1.5, 1e-9);  // C = 1: within eta_d
+  EXPECT_EQ(g[11], 0.0);                      // sum of C at step 1 ...
+  EXPECT_EQ(g[12], 1.0);                      // ... and at step 3
+  EXPECT_EQ(builder.relaxationStart({0.1, 0.2, 0.1, 0.0}, binaries, {-1, -1}, {{2}, {}, {}, {}}),
+            (std::vector<double>{0.1, 0.2, 0.1, 0.0, 1.0, 0.0}));
+  EXPECT_EQ(builder.relaxationStart({0.1, 0.2, 0.1, 0.0}, binaries, {0, 1}, {{2}, {}, {}, {}}),
+            (std::vector<double>{0.1, 0.2, 0.1, 0.0, 0.0, 1.0}));
+}
+
+// The warm start is the previous plan's speeds within 0..s_max; none: at rest.
+TEST(ProblemBuilder, WarmStartFromThePreviousPlan) {
+  Lanes l({2});
+  EXPECT_EQ(ProblemBuilder(l.rq, PlannerOptions()).warmStart(), std::vector<double>(4, 0.0));
+  RobotPlan previous = l.plans.at(1);
+  previous.speeds = {0.1, 0.35, 0.2, -0.1};
+  l.rq.previous = &previous;
+  EXPECT_EQ(ProblemBuilder(l.rq, PlannerOptions()).warmStart(),
+            (std::vector<double>{0.1, 0.3, 0.2, 0.0}));
+}
+
+// ---- broken invariants stop with the check's message ------------------------------------------
+
+TEST(PlannerPartsDeathTest, ALinkToARobotThatIsNotANeighbourStops) {
+  Lanes l({2, 3});
+  const ProblemBuilder builder(l.rq, PlannerOptions());
+  EXPECT_DEATH(builder.withLinks({{2}, {9}, {}, {}}),
+               "check failed: n < request.others.size\\(\\): link to robot 9, which is not a "
+               "neighbour");
+}
+
+TEST(PlannerPartsDeathTest, ANodeOfTheWrongSizeStops) {
+  Lanes l({2});
+  const ProblemBuilder builder(l.rq, PlannerOptions());
+  EXPECT_DEATH(builder.relaxation(Links(4), {{1, 0, 2}}, {{{0}, 1.0}}, {-1, -1}),
+               "check failed: node.size\\(\\) == binaries.size\\(\\)");
+}
