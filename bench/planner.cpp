@@ -1,8 +1,9 @@
 // bench_planner [--robots 2,5,10,...] [--horizons 5,10,...] [--max-steps N] [--seed S]
-//               [--linear-solver dense|mumps]
+//               [--linear-solver dense|mumps] [--deterministic]
 // Benchmarks the receding-horizon planner on generated scenarios: for every (N, H) it
 // runs the whole scenario offline (runOffline, default PlannerOptions but for
-// --linear-solver, Ipopt's solver of its KKT systems) and prints one table row: per-robot
+// --linear-solver, Ipopt's solver of its KKT systems, and --deterministic, which replaces
+// the wall-clock budgets by iteration and node limits) and prints one table row: per-robot
 // solve time (median, p99; every solve of a robot not at its goal),
 // full-round time (median, p99), Ipopt iterations per solve (median), fallbacks,
 // completion time (audited from the executed motion) and steps run.
@@ -36,9 +37,10 @@ namespace {
 
 void usage(std::ostream& out) {
   out << "usage: bench_planner [--robots N,N,...] [--horizons H,H,...] [--max-steps N] [--seed S]\n"
-         "                     [--linear-solver dense|mumps]\n"
+         "                     [--linear-solver dense|mumps] [--deterministic]\n"
          "Times the receding-horizon planner on generated scenarios (defaults: robots\n"
-         "2,5,10,20,50; horizons 5,10,20; max-steps 400; seed 1; linear solver dense).\n";
+         "2,5,10,20,50; horizons 5,10,20; max-steps 400; seed 1; linear solver dense).\n"
+         "--deterministic: iteration and node limits only, no wall-clock budget.\n";
 }
 
 // "2,5,10" -> {2, 5, 10}; every item an integer in [lo, hi].
@@ -82,7 +84,7 @@ struct CaseResult {
 };
 
 CaseResult runCase(int robots, int horizon, unsigned seed, long max_steps,
-                   planner::LinearSolver linear_solver) {
+                   const planner::PlannerOptions& options) {
   CaseResult c;
   c.robots = robots;
   c.horizon = horizon;
@@ -98,8 +100,6 @@ CaseResult runCase(int robots, int horizon, unsigned seed, long max_steps,
     const scenario::Scenario sc =
         scenario::parseScenario(scenario::generateScenarioYaml(gen), label);
 
-    planner::PlannerOptions options;
-    options.linear_solver = linear_solver;
     const planner::OfflineRun run = planner::runOffline(sc, options, max_steps);
 
     std::vector<double> solve_ms, iterations, round_ms;
@@ -162,12 +162,16 @@ int main(int argc, char** argv) {
   std::vector<int> horizons = {5, 10, 20};
   long max_steps = 400;
   long seed = 1;
-  planner::LinearSolver linear_solver = planner::PlannerOptions().linear_solver;
+  planner::PlannerOptions options;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--help" || arg == "-h") {
       usage(std::cout);
       return 0;
+    }
+    if (arg == "--deterministic") {
+      options.deterministic = true;
+      continue;
     }
     if (arg != "--robots" && arg != "--horizons" && arg != "--max-steps" && arg != "--seed" &&
         arg != "--linear-solver") {
@@ -202,7 +206,7 @@ int main(int argc, char** argv) {
         std::cerr << "error: --linear-solver expects dense or mumps, got '" << value << "'\n";
         return 2;
       }
-      linear_solver =
+      options.linear_solver =
           value == "dense" ? planner::LinearSolver::kDense : planner::LinearSolver::kMumps;
     } else {  // --seed
       if (!parseLong(value, &seed) || seed < 0 ||
@@ -215,9 +219,10 @@ int main(int argc, char** argv) {
 
   std::printf(
       "machine: nproc %u; build: %s; planner single-threaded, default PlannerOptions, "
-      "linear solver %s\n",
+      "linear solver %s%s\n",
       std::thread::hardware_concurrency(), buildNote(),
-      linear_solver == planner::LinearSolver::kDense ? "dense" : "mumps");
+      options.linear_solver == planner::LinearSolver::kDense ? "dense" : "mumps",
+      options.deterministic ? ", deterministic (no wall-clock budget)" : "");
   std::printf(
       "generated scenarios, seed %ld, max-steps %ld; solve stats over robot solves not at goal\n\n",
       seed, max_steps);
@@ -228,7 +233,7 @@ int main(int argc, char** argv) {
   for (const int n : robots) {
     for (const int h : horizons) {
       std::cerr << "N=" << n << " H=" << h << " ..." << std::endl;
-      const CaseResult c = runCase(n, h, static_cast<unsigned>(seed), max_steps, linear_solver);
+      const CaseResult c = runCase(n, h, static_cast<unsigned>(seed), max_steps, options);
       std::fprintf(stderr, "N=%d H=%d done in %.1f s\n", n, h, c.case_s);
       printRow(c);
       std::fflush(stdout);

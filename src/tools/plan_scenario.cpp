@@ -1,8 +1,10 @@
 // plan_scenario SCENARIO.yaml [--n-conn K] [--order 3,1,2,...] [--csv FILE] [--json FILE]
-//               [--max-steps N] [--quiet]
+//               [--max-steps N] [--quiet] [--deterministic]
 // Runs the whole scenario offline (every robot executes its first planned step exactly)
 // until every robot is at its goal or the step limit; prints a line per RH step and a
-// summary audited from the executed motion (>= 10 sub-samples per step).
+// summary audited from the executed motion (>= 10 sub-samples per step). --deterministic:
+// no wall-clock budget, only iteration and node limits (PlannerOptions::deterministic), so
+// two runs give the same CSV but its solve_ms column.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -26,8 +28,9 @@ namespace {
 
 void usage(std::ostream& out) {
   out << "usage: plan_scenario SCENARIO.yaml [--n-conn K] [--order ID,ID,...] [--csv FILE]\n"
-         "                     [--json FILE] [--max-steps N] [--quiet]\n"
-         "Solves the scenario offline with the receding-horizon planner and audits the run.\n";
+         "                     [--json FILE] [--max-steps N] [--quiet] [--deterministic]\n"
+         "Solves the scenario offline with the receding-horizon planner and audits the run.\n"
+         "--deterministic: iteration and node limits only, no wall-clock budget (repeatable).\n";
 }
 
 }  // namespace
@@ -37,7 +40,7 @@ int main(int argc, char** argv) {
   std::string error;
   const bool parsed =
       tools::parseCommandLine(argc, argv, {"--n-conn", "--max-steps", "--order", "--csv", "--json"},
-                              {"--quiet"}, &args, &error);
+                              {"--quiet", "--deterministic"}, &args, &error);
   if (const int status = tools::commandLineExit(parsed, args, error, usage); status >= 0)
     return status;
   if (args.positional.size() != 1) {
@@ -100,6 +103,7 @@ int main(int argc, char** argv) {
   }
 
   planner::PlannerOptions options;
+  options.deterministic = args.flag("--deterministic");
   if (!quiet) {
     std::printf("%-5s %7s %9s %5s  %s\n", "step", "time_s", "round_ms", "fb",
                 "robots (id:u/s path)");
