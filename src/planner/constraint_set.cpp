@@ -56,4 +56,22 @@ double squaredDistanceCurvature(const path::PathSample& p, const Eigen::Vector2d
   return 2.0 * (p.first.squaredNorm() + (p.position - q).dot(p.second));
 }
 
+void addSquaredDistancePattern(const SpeedProfile& profile, int row, int sample,
+                               JacobianPattern& out) {
+  for (std::size_t m = 0; m < profile.sampleArc(sample).w.size(); ++m)
+    out.add(row, static_cast<int>(m));
+}
+
+void addSquaredDistanceJacobian(const ProfilePoint& at, int sample, const Eigen::Vector2d& q,
+                                JacobianValues& out) {
+  const double slope = squaredDistanceSlope(at.sample(sample), q);
+  for (double w : at.profile().sampleArc(sample).w) out.add(slope * w);
+}
+
+void addSquaredDistanceHessian(const ProfilePoint& at, int sample, const Eigen::Vector2d& q,
+                               double weight, HessianAccumulator& out) {
+  out.addOuter(at.profile().sampleArc(sample).w,
+               weight * squaredDistanceCurvature(at.sample(sample), q));
+}
+
 }  // namespace mvpc::planner

@@ -166,27 +166,19 @@ void DistanceRows::values(const ProfilePoint& at, double* g) const {
 }
 
 void DistanceRows::jacobianPattern(const SpeedProfile& profile, JacobianPattern& out) const {
-  for (std::size_t r = 0; r < rows_.size(); ++r) {
-    for (std::size_t m = 0; m < profile.sampleArc(rows_[r].sample).w.size(); ++m)
-      out.add(static_cast<int>(r), static_cast<int>(m));
-  }
+  for (std::size_t r = 0; r < rows_.size(); ++r)
+    addSquaredDistancePattern(profile, static_cast<int>(r), rows_[r].sample, out);
 }
 
 void DistanceRows::jacobianValues(const ProfilePoint& at, JacobianValues& out) const {
-  for (const Row& row : rows_) {
-    const double slope = squaredDistanceSlope(at.sample(row.sample), row.target);
-    for (double w : at.profile().sampleArc(row.sample).w) out.add(slope * w);
-  }
+  for (const Row& row : rows_) addSquaredDistanceJacobian(at, row.sample, row.target, out);
 }
 
 void DistanceRows::addHessian(const ProfilePoint& at, const double* lambda,
                               HessianAccumulator& out) const {
   for (std::size_t r = 0; r < rows_.size(); ++r) {
-    const double l = lambda[r];
-    if (l == 0.0) continue;
-    const Row& row = rows_[r];
-    out.addOuter(at.profile().sampleArc(row.sample).w,
-                 l * squaredDistanceCurvature(at.sample(row.sample), row.target));
+    if (lambda[r] == 0.0) continue;
+    addSquaredDistanceHessian(at, rows_[r].sample, rows_[r].target, lambda[r], out);
   }
 }
 
@@ -235,16 +227,14 @@ void BigMLinkSet::values(const ProfilePoint& at, double* g) const {
 
 void BigMLinkSet::jacobianPattern(const SpeedProfile& profile, JacobianPattern& out) const {
   for (std::size_t r = 0; r < rows_.size(); ++r) {
-    for (std::size_t m = 0; m < profile.sampleArc(rows_[r].sample).w.size(); ++m)
-      out.add(static_cast<int>(r), static_cast<int>(m));
+    addSquaredDistancePattern(profile, static_cast<int>(r), rows_[r].sample, out);
     out.add(static_cast<int>(r), binaryColumn(profile, rows_[r].binary));
   }
 }
 
 void BigMLinkSet::jacobianValues(const ProfilePoint& at, JacobianValues& out) const {
   for (const Row& row : rows_) {
-    const double slope = squaredDistanceSlope(at.sample(row.sample), row.target);
-    for (double w : at.profile().sampleArc(row.sample).w) out.add(slope * w);
+    addSquaredDistanceJacobian(at, row.sample, row.target, out);
     const double radius = row.big_m * (1.0 - at.binary(row.binary)) + row.eta;
     out.add(2.0 * row.big_m * radius);
   }
@@ -256,8 +246,7 @@ void BigMLinkSet::addHessian(const ProfilePoint& at, const double* lambda,
     const double l = lambda[r];
     if (l == 0.0) continue;
     const Row& row = rows_[r];
-    out.addOuter(at.profile().sampleArc(row.sample).w,
-                 l * squaredDistanceCurvature(at.sample(row.sample), row.target));
+    addSquaredDistanceHessian(at, row.sample, row.target, l, out);
     out.addBinaryDiagonal(row.binary, -l * 2.0 * row.big_m * row.big_m);
   }
 }

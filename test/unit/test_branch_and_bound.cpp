@@ -42,26 +42,23 @@ class ScriptedOracle : public RelaxationOracle {
   bool relax(const Node& node, const std::vector<double>& warm, NlpResult* out) override {
     relaxed_nodes.push_back(node);
     relax_warm.push_back(warm);
-    const auto it = relaxations.find(node);
-    if (it == relaxations.end()) {
-      ADD_FAILURE() << "unscripted node";
-      return false;
-    }
-    return answer(it->second, out);
+    return answer(relaxations, node, out);
   }
   bool fixLinks(const Links& links, const std::vector<double>& warm, NlpResult* out) override {
     fixed_links.push_back(links);
     fix_warm.push_back(warm);
-    const auto it = fixed.find(links);
-    if (it == fixed.end()) {
-      ADD_FAILURE() << "unscripted links";
-      return false;
-    }
-    return answer(it->second, out);
+    return answer(fixed, links, out);
   }
 
  private:
-  static bool answer(const Scripted& s, NlpResult* out) {
+  template <class Key>
+  static bool answer(const std::map<Key, Scripted>& script, const Key& key, NlpResult* out) {
+    const auto it = script.find(key);
+    if (it == script.end()) {
+      ADD_FAILURE() << "an NLP the test did not script";
+      return false;
+    }
+    const Scripted& s = it->second;
     if (!s.feasible) return false;
     out->objective = s.objective;
     out->x = s.speeds;

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "derivative_check.h"
 #include "mvpc_testbed/planner/constraint_sets.h"
 #include "mvpc_testbed/planner/ipopt_runner.h"
 #include "mvpc_testbed/planner/problem_evaluator.h"
@@ -19,28 +20,9 @@
 
 using namespace mvpc;
 using namespace mvpc::planner;
+using mvpc::test::expectCleanDerivatives;
 
 namespace {
-
-int countOf(const std::string& text, const std::string& what) {
-  int n = 0;
-  for (std::size_t pos = text.find(what); pos != std::string::npos; pos = text.find(what, pos + 1))
-    ++n;
-  return n;
-}
-
-// Ipopt 3.11 prints "Derivative checker detected N error(s)." when an entry is off, and
-// marks each suspicious entry with a leading '*'.
-void expectCleanDerivatives(const std::string& out) {
-  ASSERT_FALSE(out.empty());
-  EXPECT_NE(out.find("Starting derivative checker for first derivatives"), std::string::npos);
-  EXPECT_NE(out.find("Starting derivative checker for second derivatives"), std::string::npos);
-  EXPECT_NE(out.find("No errors detected by derivative checker"), std::string::npos)
-      << "Ipopt's derivative checker output:\n"
-      << out;
-  EXPECT_EQ(out.find("Derivative checker detected"), std::string::npos);
-  EXPECT_EQ(countOf(out, "\n* "), 0);
-}
 
 // A curved path, a turn-rate cap that binds on it, two sub-samples per step (so the
 // distance rows also read sub-instants) and a robot part-way along it, moving.
@@ -244,23 +226,17 @@ class KeepOutDisc : public ConstraintSet {
       g[k - 1] = squaredDistance(at.sample(at.profile().instantSample(k)), centre_);
   }
   void jacobianPattern(const SpeedProfile& profile, JacobianPattern& out) const override {
-    for (int k = 1; k <= horizon_; ++k) {
-      for (std::size_t m = 0; m < profile.stepArc(k).w.size(); ++m)
-        out.add(k - 1, static_cast<int>(m));
-    }
+    for (int k = 1; k <= horizon_; ++k)
+      addSquaredDistancePattern(profile, k - 1, profile.instantSample(k), out);
   }
   void jacobianValues(const ProfilePoint& at, JacobianValues& out) const override {
-    for (int k = 1; k <= horizon_; ++k) {
-      const double slope = squaredDistanceSlope(at.sample(at.profile().instantSample(k)), centre_);
-      for (double w : at.profile().stepArc(k).w) out.add(slope * w);
-    }
+    for (int k = 1; k <= horizon_; ++k)
+      addSquaredDistanceJacobian(at, at.profile().instantSample(k), centre_, out);
   }
   void addHessian(const ProfilePoint& at, const double* lambda,
                   HessianAccumulator& out) const override {
-    for (int k = 1; k <= horizon_; ++k) {
-      const path::PathSample& p = at.sample(at.profile().instantSample(k));
-      out.addOuter(at.profile().stepArc(k).w, lambda[k - 1] * squaredDistanceCurvature(p, centre_));
-    }
+    for (int k = 1; k <= horizon_; ++k)
+      addSquaredDistanceHessian(at, at.profile().instantSample(k), centre_, lambda[k - 1], out);
   }
 
  private:

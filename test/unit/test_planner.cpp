@@ -18,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include "derivative_check.h"
 #include "mvpc_testbed/eval/audit.h"
 #include "mvpc_testbed/plan/robot_plan.h"
 #include "mvpc_testbed/planner/offline_run.h"
@@ -476,13 +477,6 @@ robots:
     waypoints: [[0.4, 1.9], [2.1, 0.5]]
 )";
 
-int countOf(const std::string& text, const std::string& what) {
-  int n = 0;
-  for (std::size_t pos = text.find(what); pos != std::string::npos; pos = text.find(what, pos + 1))
-    ++n;
-  return n;
-}
-
 // Ipopt prints "Total number of inequality constraints...............:   N".
 int ipoptCount(const std::string& text, const std::string& label) {
   const std::size_t pos = text.find(label);
@@ -551,16 +545,7 @@ TEST(Derivatives, IpoptCheckerFindsNoErrors) {
 
   planner::RobotSolver solver{planner::PlannerOptions()};
   const std::string out = solver.checkDerivatives(rq);
-  ASSERT_FALSE(out.empty());
-  EXPECT_NE(out.find("Starting derivative checker for first derivatives"), std::string::npos);
-  EXPECT_NE(out.find("Starting derivative checker for second derivatives"), std::string::npos);
-  EXPECT_NE(out.find("No errors detected by derivative checker"), std::string::npos)
-      << "Ipopt's derivative checker output:\n"
-      << out;
-  // Ipopt 3.11 prints "Derivative checker detected N error(s)." otherwise, and marks each
-  // suspicious entry with a leading '*'.
-  EXPECT_EQ(out.find("Derivative checker detected"), std::string::npos);
-  EXPECT_EQ(countOf(out, "\n* "), 0);
+  test::expectCleanDerivatives(out);
 
   // The branch-and-bound root of the same request: relaxed C_j(k) in (0, 1) at the steps
   // the must-links do not cover, with big-M link rows and cardinality rows.

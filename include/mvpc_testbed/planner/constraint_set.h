@@ -89,13 +89,6 @@ class ProfilePoint {
 inline int speedColumn(int k) { return k - 1; }
 inline int binaryColumn(const SpeedProfile& p, int b) { return p.horizon() + b; }
 
-// |ps(u) - q|^2 at a path sample, and its first and second derivative in u (ps' is the
-// unit tangent): the distance rows' value, slope and curvature. Chain rule through
-// u = c0 + w . s: d/ds_m = slope w_m, d2/ds_m ds_n = curvature w_m w_n.
-double squaredDistance(const path::PathSample& p, const Eigen::Vector2d& q);
-double squaredDistanceSlope(const path::PathSample& p, const Eigen::Vector2d& q);
-double squaredDistanceCurvature(const path::PathSample& p, const Eigen::Vector2d& q);
-
 // A set's Jacobian entries, rows counted within the set. jacobianPattern lists (row,
 // column) once per solve; jacobianValues then gives the values in the same order.
 class JacobianPattern {
@@ -161,6 +154,25 @@ class HessianAccumulator {
   int horizon_;
   double* values_;
 };
+
+// |ps(u) - q|^2 at a path sample, and its first and second derivative in u (ps' is the
+// unit tangent): the distance rows' value, slope and curvature. Chain rule through
+// u = c0 + w . s: d/ds_m = slope w_m, d2/ds_m ds_n = curvature w_m w_n.
+double squaredDistance(const path::PathSample& p, const Eigen::Vector2d& q);
+double squaredDistanceSlope(const path::PathSample& p, const Eigen::Vector2d& q);
+double squaredDistanceCurvature(const path::PathSample& p, const Eigen::Vector2d& q);
+
+// A row over |ps(u(sample)) - q|^2 (u = c0 + w . s): its Jacobian entries (pattern, then
+// values, in the same order) and `weight` times its curvature.
+class JacobianPattern;
+class JacobianValues;
+class HessianAccumulator;
+void addSquaredDistancePattern(const SpeedProfile& profile, int row, int sample,
+                               JacobianPattern& out);
+void addSquaredDistanceJacobian(const ProfilePoint& at, int sample, const Eigen::Vector2d& q,
+                                JacobianValues& out);
+void addSquaredDistanceHessian(const ProfilePoint& at, int sample, const Eigen::Vector2d& q,
+                               double weight, HessianAccumulator& out);
 
 class ConstraintSet {
  public:
