@@ -48,6 +48,8 @@ double squaredDistance(const path::PathSample& p, const Eigen::Vector2d& q) {
   return (p.position - q).squaredNorm();
 }
 
+namespace {
+
 double squaredDistanceSlope(const path::PathSample& p, const Eigen::Vector2d& q) {
   return 2.0 * (p.position - q).dot(p.first);
 }
@@ -55,6 +57,8 @@ double squaredDistanceSlope(const path::PathSample& p, const Eigen::Vector2d& q)
 double squaredDistanceCurvature(const path::PathSample& p, const Eigen::Vector2d& q) {
   return 2.0 * (p.first.squaredNorm() + (p.position - q).dot(p.second));
 }
+
+}  // namespace
 
 void addSquaredDistancePattern(const SpeedProfile& profile, int row, int sample,
                                JacobianPattern& out) {

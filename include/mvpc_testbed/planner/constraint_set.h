@@ -74,7 +74,6 @@ class ProfilePoint {
   const double* x() const { return x_; }
   double speed(int k) const { return x_[k - 1]; }  // s(k), k = 1..H
   double binary(int b) const { return x_[profile_->horizon() + b]; }
-  double sampleU(int i) const { return sample_u_[i]; }
   double stepU(int k) const { return sample_u_[profile_->instantSample(k)]; }  // u(k)
   const path::PathSample& sample(int i) const { return sample_path_[i]; }
 
@@ -155,18 +154,11 @@ class HessianAccumulator {
   double* values_;
 };
 
-// |ps(u) - q|^2 at a path sample, and its first and second derivative in u (ps' is the
-// unit tangent): the distance rows' value, slope and curvature. Chain rule through
-// u = c0 + w . s: d/ds_m = slope w_m, d2/ds_m ds_n = curvature w_m w_n.
+// A row over |ps(u(sample)) - q|^2, u = c0 + w . s: its value, its Jacobian entries
+// (pattern, then values, in the same order) and `weight` times its curvature. By the chain
+// rule, with ps' the unit tangent: d/ds_m = 2 (ps - q) . ps' w_m and d2/ds_m ds_n =
+// 2 (|ps'|^2 + (ps - q) . ps'') w_m w_n.
 double squaredDistance(const path::PathSample& p, const Eigen::Vector2d& q);
-double squaredDistanceSlope(const path::PathSample& p, const Eigen::Vector2d& q);
-double squaredDistanceCurvature(const path::PathSample& p, const Eigen::Vector2d& q);
-
-// A row over |ps(u(sample)) - q|^2 (u = c0 + w . s): its Jacobian entries (pattern, then
-// values, in the same order) and `weight` times its curvature.
-class JacobianPattern;
-class JacobianValues;
-class HessianAccumulator;
 void addSquaredDistancePattern(const SpeedProfile& profile, int row, int sample,
                                JacobianPattern& out);
 void addSquaredDistanceJacobian(const ProfilePoint& at, int sample, const Eigen::Vector2d& q,
@@ -174,6 +166,9 @@ void addSquaredDistanceJacobian(const ProfilePoint& at, int sample, const Eigen:
 void addSquaredDistanceHessian(const ProfilePoint& at, int sample, const Eigen::Vector2d& q,
                                double weight, HessianAccumulator& out);
 
+// One constraint family: rows lo <= g(x) <= hi. Rows are numbered within the set; the
+// evaluator places them. Ipopt asks for the pattern once per solve (jacobianPattern, with
+// no point) and for everything else at its iterates.
 class ConstraintSet {
  public:
   explicit ConstraintSet(std::string name) : name_(std::move(name)) {}
