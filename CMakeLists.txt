@@ -98,7 +98,11 @@ mvpc_strict(mvpc_plan)
 # (test_ipopt_isolation checks what every executable loads). It also holds the
 # replacement of Ipopt's clock (ipopt_clock.cpp): it must be loaded ahead of libipopt.
 add_library(mvpc_planner src/planner/turn_rate_cap.cpp
-  src/planner/speed_profile_nlp.cpp src/planner/planner.cpp src/planner/offline_run.cpp
+  src/planner/constraint_set.cpp src/planner/constraint_sets.cpp
+  src/planner/problem_evaluator.cpp src/planner/ipopt_adapter.cpp src/planner/ipopt_runner.cpp
+  src/planner/planner_options.cpp src/planner/request_geometry.cpp src/planner/link_choice.cpp
+  src/planner/right_of_way.cpp src/planner/problem_builder.cpp src/planner/branch_and_bound.cpp
+  src/planner/robot_solver.cpp src/planner/planner.cpp src/planner/offline_run.cpp
   src/planner/ipopt_clock.cpp)
 target_include_directories(mvpc_planner PUBLIC include)
 target_link_libraries(mvpc_planner PUBLIC mvpc_plan mvpc_scenario PRIVATE PkgConfig::IPOPT)
@@ -295,6 +299,10 @@ if(CATKIN_ENABLE_TESTING)
   mvpc_unit_test(test_generate_scenario mvpc_scenario)
   mvpc_unit_test(test_planner mvpc_planner mvpc_eval)
   target_link_libraries(test_planner PkgConfig::IPOPT)
+  mvpc_unit_test(test_planner_constraint_sets mvpc_planner)
+  mvpc_unit_test(test_planner_branch_and_bound mvpc_planner)
+  mvpc_unit_test(test_planner_parts mvpc_planner)
+  mvpc_unit_test(test_planner_deterministic mvpc_planner)
   mvpc_unit_test(test_dense_kkt mvpc_dense_kkt)
   mvpc_unit_test(test_path_progress mvpc_plan)
   mvpc_unit_test(test_plan mvpc_plan)
