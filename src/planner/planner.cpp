@@ -14,38 +14,86 @@ namespace mvpc::planner {
 
 SequentialPlanner::SequentialPlanner(const scenario::Scenario& scenario,
                                      const PlannerOptions& options)
-    : scenario_(scenario), options_(options), solver_(options) {
+    : settings_(scenario.planner), options_(options), solver_(options) {
   // Right of way at crossings: a robot never rests in a zone of a robot ahead of it in
   // this fixed priority (the given decision order; robot ids when the order is random).
   // The first robot is then never blocked by a resting one, so it progresses; once it is
   // done the next one is first, and so on: no cycle of robots waiting for each other.
-  const std::vector<int> priority =
-      scenario_.planner.order.random ? scenario_.robotIds() : scenario_.planner.order.ids;
-  const auto rank = [&priority](int id) {
-    return std::find(priority.begin(), priority.end(), id) - priority.begin();
+  priority_ = settings_.order.random ? scenario.robotIds() : settings_.order.ids;
+  const auto rank = [this](int id) {
+    return std::find(priority_.begin(), priority_.end(), id) - priority_.begin();
   };
-  for (const scenario::Robot& r : scenario_.robots) {
-    caps_.emplace(r.id, TurnRateCap(r.path, r.limits, scenario_.planner.dt));
-    std::vector<ConflictZone>& zones = zones_[r.id];
-    for (const scenario::Robot& other : scenario_.robots) {
+  for (const scenario::Robot& r : scenario.robots) {
+    members_.emplace(std::piecewise_construct, std::forward_as_tuple(r.id),
+                     std::forward_as_tuple(r, settings_.dt));
+    joined_.push_back(r.id);
+  }
+  for (const scenario::Robot& r : scenario.robots) {
+    std::vector<ConflictZone>& zones = members_.at(r.id).zones;
+    for (const scenario::Robot& other : scenario.robots) {
       if (rank(other.id) >= rank(r.id)) continue;
-      const double d =
-          effectiveSafeDistance(scenario_.planner.d_safe, r.limits.s_max, other.limits.s_max,
-                                scenario_.planner.dt, options_.safety_subsamples);
-      for (const ConflictZone& z : conflictZones(r, other, d + 0.02)) zones.push_back(z);
+      for (const ConflictZone& z : zonesAgainst(r, other)) zones.push_back(z);
     }
   }
 }
 
+std::vector<ConflictZone> SequentialPlanner::zonesAgainst(const scenario::Robot& later,
+                                                          const scenario::Robot& earlier) const {
+  const double d = effectiveSafeDistance(settings_.d_safe, later.limits.s_max, earlier.limits.s_max,
+                                         settings_.dt, options_.safety_subsamples);
+  return conflictZones(later, earlier, d + 0.02);
+}
+
+void SequentialPlanner::addRobot(const scenario::Robot& robot) {
+  MVPC_CHECK_MSG(!hasRobot(robot.id), "robot " + std::to_string(robot.id) + " already plans");
+  Member& joining = members_
+                        .emplace(std::piecewise_construct, std::forward_as_tuple(robot.id),
+                                 std::forward_as_tuple(robot, settings_.dt))
+                        .first->second;
+  // Last in right of way: it rests clear of every robot already here, and they of none
+  // of its zones.
+  for (int id : joined_) {
+    for (const ConflictZone& z : zonesAgainst(joining.robot, members_.at(id).robot))
+      joining.zones.push_back(z);
+  }
+  joined_.push_back(robot.id);
+  priority_.push_back(robot.id);
+}
+
+void SequentialPlanner::removeRobot(int robot_id) {
+  MVPC_CHECK_MSG(hasRobot(robot_id), "no robot " + std::to_string(robot_id));
+  members_.erase(robot_id);
+  const auto drop = [robot_id](std::vector<int>* ids) {
+    ids->erase(std::remove(ids->begin(), ids->end(), robot_id), ids->end());
+  };
+  drop(&joined_);
+  drop(&priority_);
+  for (auto& [id, member] : members_) {
+    std::vector<ConflictZone>& zones = member.zones;
+    zones.erase(std::remove_if(zones.begin(), zones.end(),
+                               [robot_id](const ConflictZone& z) { return z.other == robot_id; }),
+                zones.end());
+  }
+  plans_.erase(robot_id);
+  stats_.erase(robot_id);
+  frozen_.erase(robot_id);
+}
+
+const SequentialPlanner::Member& SequentialPlanner::member(int robot_id) const {
+  const auto found = members_.find(robot_id);
+  MVPC_CHECK_MSG(found != members_.end(), "no robot " + std::to_string(robot_id));
+  return found->second;
+}
+
 bool SequentialPlanner::atGoal(int robot_id, const RobotState& state) const {
-  const scenario::Robot& r = scenario_.robot(robot_id);
+  const scenario::Robot& r = member(robot_id).robot;
   return !r.loop && state.u >= r.path.length() - options_.arrival_tolerance &&
          state.s <= options_.arrival_tolerance;
 }
 
 RobotPlan SequentialPlanner::holdAtGoal(const scenario::Robot& robot, long step,
                                         const std::vector<Neighbour>& others) const {
-  const scenario::PlannerSettings& settings = scenario_.planner;
+  const scenario::PlannerSettings& settings = settings_;
   const int h = settings.horizon;
   RobotPlan hold = plan::restingPlan(robot.path, robot.id, step, settings.dt, h,
                                      robot.path.length(), 0.0, robot.limits.a_min);
@@ -73,9 +121,9 @@ RobotPlan SequentialPlanner::holdAtGoal(const scenario::Robot& robot, long step,
 }
 
 std::vector<int> SequentialPlanner::decisionOrder(long step) const {
-  const scenario::DecisionOrder& order = scenario_.planner.order;
-  if (!order.random) return order.ids;
-  std::vector<int> ids = scenario_.robotIds();
+  const scenario::DecisionOrder& order = settings_.order;
+  if (!order.random) return priority_;
+  std::vector<int> ids = joined_;
   std::mt19937 rng(order.seed * 1000003u + static_cast<unsigned>(step));
   std::shuffle(ids.begin(), ids.end(), rng);
   return ids;
@@ -83,9 +131,10 @@ std::vector<int> SequentialPlanner::decisionOrder(long step) const {
 
 std::map<int, RobotPlan> SequentialPlanner::shiftedPlans(
     long step, const std::map<int, RobotState>& start) const {
-  const scenario::PlannerSettings& settings = scenario_.planner;
+  const scenario::PlannerSettings& settings = settings_;
   std::map<int, RobotPlan> previous;
-  for (const scenario::Robot& r : scenario_.robots) {
+  for (int id : joined_) {
+    const scenario::Robot& r = members_.at(id).robot;
     const auto it = plans_.find(r.id);
     if (it != plans_.end() && it->second.step == step - 1) {
       previous.emplace(r.id, shifted(r.path, it->second));
@@ -102,15 +151,17 @@ PlanOutcome SequentialPlanner::planRobot(int id, long step, const RobotState& st
                                          const std::map<int, RobotPlan>& fresh,
                                          const std::map<int, RobotPlan>& previous,
                                          double time_budget) {
-  const scenario::PlannerSettings& settings = scenario_.planner;
+  const scenario::PlannerSettings& settings = settings_;
   const int h = settings.horizon;
-  const scenario::Robot& r = scenario_.robot(id);
+  const Member& me = member(id);
+  const scenario::Robot& r = me.robot;
   // Others as this robot sees them: new plans of robots before it, shifted previous
   // plans of robots after it. The links the new plans count on must be kept (DESIGN.md);
   // those of shifted plans are not binding — their robots choose again after this one.
   std::vector<Neighbour> others;
-  for (const scenario::Robot& other : scenario_.robots) {
-    if (other.id == id) continue;
+  for (int other_id : joined_) {
+    if (other_id == id) continue;
+    const scenario::Robot& other = members_.at(other_id).robot;
     Neighbour nb;
     nb.robot = &other;
     const auto done = fresh.find(other.id);
@@ -133,11 +184,11 @@ PlanOutcome SequentialPlanner::planRobot(int id, long step, const RobotState& st
   if (atGoal(id, start)) return {holdAtGoal(r, step, others), SolveStats()};
   PlanRequest rq;
   rq.robot = &r;
-  rq.cap = &caps_.at(id);
+  rq.cap = &me.cap;
   rq.settings = &settings;
   rq.step = step;
   rq.start = start;
-  rq.zones = &zones_.at(id);
+  rq.zones = &me.zones;
   rq.others = std::move(others);
   rq.time_budget = time_budget;
   const auto prev = plans_.find(id);
@@ -148,7 +199,7 @@ PlanOutcome SequentialPlanner::planRobot(int id, long step, const RobotState& st
 }
 
 void SequentialPlanner::setFrozen(int robot_id, bool frozen) {
-  MVPC_CHECK_MSG(scenario_.hasRobot(robot_id), "no robot " + std::to_string(robot_id));
+  MVPC_CHECK_MSG(hasRobot(robot_id), "no robot " + std::to_string(robot_id));
   if (frozen)
     frozen_.insert(robot_id);
   else
@@ -156,8 +207,8 @@ void SequentialPlanner::setFrozen(int robot_id, bool frozen) {
 }
 
 void SequentialPlanner::recordPlan(const RobotPlan& plan, const SolveStats& stats) {
-  MVPC_CHECK_MSG(scenario_.hasRobot(plan.robot_id),
-                 "plan of robot " + std::to_string(plan.robot_id) + ", not in the scenario");
+  MVPC_CHECK_MSG(hasRobot(plan.robot_id),
+                 "plan of robot " + std::to_string(plan.robot_id) + ", not planned for");
   plans_[plan.robot_id] = plan;
   stats_[plan.robot_id] = stats;
 }
@@ -194,10 +245,9 @@ RoundReport SequentialPlanner::plan(long step, const std::map<int, RobotState>& 
   report.step = step;
   report.order = decisionOrder(step);
   int fallbacks = 0;
-  const Deadline deadline =
-      options_.deterministic
-          ? Deadline::none()
-          : Deadline::after(t0, options_.round_time_budget * scenario_.planner.dt);
+  const Deadline deadline = options_.deterministic
+                                ? Deadline::none()
+                                : Deadline::after(t0, options_.round_time_budget * settings_.dt);
   std::map<int, PlanOutcome> round = solveRound(step, start, report.order, deadline, &fallbacks);
   // The decision order can make a later robot's problem infeasible (seed): retry once
   // with the robots that fell back moved to the front.

@@ -58,7 +58,19 @@ struct RoundReport {
 
 class SequentialPlanner {
  public:
+  // The scenario's robots take part from the start; its planner settings hold throughout.
   SequentialPlanner(const scenario::Scenario& scenario, const PlannerOptions& options);
+
+  // The robot set may change between rounds (robots joining or leaving a run). A robot
+  // added takes part from the next round, last in right of way and in a given decision
+  // order; one removed is forgotten with its plan, and the others' conflict zones against
+  // it go. Whether a robot may join or leave (the coordination-diagram checks, links that
+  // counted on it) is the caller's to decide before. Ids must be new, resp. present.
+  void addRobot(const scenario::Robot& robot);
+  void removeRobot(int robot_id);
+  bool hasRobot(int robot_id) const { return members_.count(robot_id) > 0; }
+  // In the order they joined (the scenario's robots first, in its order).
+  const std::vector<int>& robotIds() const { return joined_; }
 
   // One RH step: plans for every robot taking effect at `step`, from their start states
   // (predicted for that instant). Plans from the previous round are shifted internally.
@@ -96,16 +108,33 @@ class SequentialPlanner {
   std::vector<int> decisionOrder(long step) const;
 
  private:
+  // One robot taking part: its path's turn-rate cap (which points into `robot`, so a
+  // member never moves: they live in a map) and its conflict zones against robots before
+  // it in right of way.
+  struct Member {
+    Member(const scenario::Robot& r, double dt) : robot(r), cap(robot.path, robot.limits, dt) {}
+    Member(const Member&) = delete;
+    Member& operator=(const Member&) = delete;
+    scenario::Robot robot;
+    TurnRateCap cap;
+    std::vector<ConflictZone> zones;
+  };
+  const Member& member(int robot_id) const;
+  // Zones of `later`'s path against `earlier`'s (earlier has the right of way).
+  std::vector<ConflictZone> zonesAgainst(const scenario::Robot& later,
+                                         const scenario::Robot& earlier) const;
   RobotPlan holdAtGoal(const scenario::Robot& robot, long step,
                        const std::vector<Neighbour>& others) const;
   std::map<int, PlanOutcome> solveRound(long step, const std::map<int, RobotState>& start,
                                         const std::vector<int>& order, const Deadline& deadline,
                                         int* fallbacks);
 
-  const scenario::Scenario& scenario_;
+  scenario::PlannerSettings settings_;
   PlannerOptions options_;
-  std::map<int, TurnRateCap> caps_;
-  std::map<int, std::vector<ConflictZone>> zones_;
+  std::map<int, Member> members_;
+  std::vector<int> joined_;    // member ids in the order they joined
+  std::vector<int> priority_;  // right of way, first = highest: the given decision order
+                               // (ids when it is random), robots that joined later after
   std::map<int, RobotPlan> plans_;
   std::map<int, SolveStats> stats_;  // of plans_, by robot
   std::set<int> frozen_;
