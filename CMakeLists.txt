@@ -28,12 +28,14 @@ find_package(catkin REQUIRED COMPONENTS
   dynamic_reconfigure message_generation)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
+# JSON, read and written (report_json.h): Debian's nlohmann-json3-dev, header-only.
+find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 # Ipopt's flags (they carry -DHAVE_CSTDDEF, without which its headers do not compile).
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
-add_message_files(FILES LinkSet.msg RobotPlan.msg)
-generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+add_message_files(FILES LinkSet.msg RobotPlan.msg ScenarioInfo.msg)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs diagnostic_msgs)
 # Live tuning (src/ros/live_settings.h): mvpc_testbed/<Name>Config.h into the devel space.
 generate_dynamic_reconfigure_options(cfg/Follower.cfg cfg/Planner.cfg cfg/Localiser.cfg)
 
@@ -96,7 +98,11 @@ mvpc_strict(mvpc_plan)
 # (test_ipopt_isolation checks what every executable loads). It also holds the
 # replacement of Ipopt's clock (ipopt_clock.cpp): it must be loaded ahead of libipopt.
 add_library(mvpc_planner src/planner/turn_rate_cap.cpp
-  src/planner/speed_profile_nlp.cpp src/planner/planner.cpp src/planner/offline_run.cpp
+  src/planner/constraint_set.cpp src/planner/constraint_sets.cpp
+  src/planner/problem_evaluator.cpp src/planner/ipopt_adapter.cpp src/planner/ipopt_runner.cpp
+  src/planner/planner_options.cpp src/planner/request_geometry.cpp src/planner/link_choice.cpp
+  src/planner/right_of_way.cpp src/planner/problem_builder.cpp src/planner/branch_and_bound.cpp
+  src/planner/robot_solver.cpp src/planner/planner.cpp src/planner/offline_run.cpp
   src/planner/ipopt_clock.cpp)
 target_include_directories(mvpc_planner PUBLIC include)
 target_link_libraries(mvpc_planner PUBLIC mvpc_plan mvpc_scenario PRIVATE PkgConfig::IPOPT)
@@ -113,9 +119,10 @@ mvpc_strict(mvpc_dense_kkt)
 add_dependencies(mvpc_planner mvpc_dense_kkt)
 install(TARGETS mvpc_dense_kkt LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 
-add_library(mvpc_eval src/eval/audit.cpp src/eval/measured_run.cpp src/eval/safety.cpp src/eval/run_report.cpp)
+add_library(mvpc_eval src/eval/audit.cpp src/eval/measured_run.cpp src/eval/safety.cpp
+  src/eval/run_report.cpp src/eval/report_json.cpp)
 target_include_directories(mvpc_eval PUBLIC include)
-target_link_libraries(mvpc_eval PUBLIC mvpc_scenario mvpc_plan)
+target_link_libraries(mvpc_eval PUBLIC mvpc_scenario mvpc_plan nlohmann_json::nlohmann_json)
 mvpc_strict(mvpc_eval)
 
 # --- health module: stamp checks and diagnostic levels of the live system ---
@@ -177,7 +184,8 @@ mvpc_strict(mvpc_viz)
 # the planner node (which links mvpc_planner itself) loads Ipopt.
 include_directories(${catkin_INCLUDE_DIRS})
 add_library(mvpc_ros src/ros/plan_conversions.cpp src/ros/pose_conversions.cpp
-  src/ros/node_params.cpp src/ros/run_monitor.cpp src/ros/node_diagnostics.cpp)
+  src/ros/scenario_conversions.cpp src/ros/node_params.cpp src/ros/run_monitor.cpp
+  src/ros/node_diagnostics.cpp)
 target_include_directories(mvpc_ros PUBLIC include src/ros)
 target_link_libraries(mvpc_ros PUBLIC mvpc_plan mvpc_eval mvpc_health ${catkin_LIBRARIES})
 add_dependencies(mvpc_ros ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
@@ -301,6 +309,11 @@ if(CATKIN_ENABLE_TESTING)
   mvpc_unit_test(test_generate_scenario mvpc_scenario)
   mvpc_unit_test(test_planner mvpc_planner mvpc_eval)
   target_link_libraries(test_planner PkgConfig::IPOPT)
+  mvpc_unit_test(test_planner_constraint_sets mvpc_planner)
+  mvpc_unit_test(test_planner_branch_and_bound mvpc_planner)
+  mvpc_unit_test(test_planner_parts mvpc_planner)
+  mvpc_unit_test(test_planner_deterministic mvpc_planner)
+  mvpc_unit_test(test_planner_fleet mvpc_planner)
   mvpc_unit_test(test_dense_kkt mvpc_dense_kkt)
   mvpc_unit_test(test_path_progress mvpc_plan)
   mvpc_unit_test(test_plan mvpc_plan)
@@ -339,6 +352,10 @@ if(CATKIN_ENABLE_TESTING)
   mvpc_unit_test(test_run_report mvpc_eval)
   mvpc_unit_test(test_rmse_report_tool mvpc_ros mvpc_eval)
   add_dependencies(test_rmse_report_tool rmse_report)  # runs the tool itself
+  mvpc_unit_test(test_report_json mvpc_eval)
+  add_dependencies(test_report_json plan_scenario)  # runs the tool itself
+  mvpc_unit_test(test_scenario_conversions mvpc_ros)
+  mvpc_unit_test(test_node_params mvpc_ros)
   # --- bad input ---
   mvpc_unit_test(test_localiser_config mvpc_localisation)
   set(MVPC_TOOLS describe_scenario generate_scenario plan_scenario render_footage

@@ -13,16 +13,14 @@
 // (the centralised node, or the first robot's in the priority order) on /run_epoch and
 // the parameter server: run_start.h. What the node takes in: measured_fleet.h; what it
 // publishes (plans expire ~plan_lifetime x dt after they take effect): plan_output.h.
-// The leader also latches the scenario on /scenario.
+// The leader also latches the scenario on /scenario (ScenarioInfo).
 //
 // The time budgets (~max_cpu_time, ~robot_time_budget, ~round_time_budget) can be tuned
 // live (live_settings.h, cfg/Planner.cfg); a change applies from the next round.
 #include <ros/ros.h>
-#include <std_msgs/String.h>
 
 #include <algorithm>
 #include <map>
-#include <sstream>
 #include <vector>
 
 #include "live_settings.h"
@@ -35,6 +33,7 @@
 #include "plan_output.h"
 #include "planner_node_settings.h"
 #include "run_start.h"
+#include "scenario_conversions.h"
 
 namespace mvpc::ros_adapters {
 namespace {
@@ -68,7 +67,7 @@ class PlannerNode {
         subs_.push_back(nh.subscribe<mvpc_testbed::RobotPlan>(
             "/robot_" + std::to_string(r.id) + "/plan", 10,
             [this, id = r.id](const mvpc_testbed::RobotPlanConstPtr& m) { onPlan(id, *m); }));
-    if (leader_) publishScenario(nh);
+    if (leader_) publishScenario(nh, pnh);
     ROS_INFO(
         "planner_node: %s%s, scenario %s: %zu robots, dt %.3f s, H %d, n_conn %d, "
         "eta_d %.3f m; %s",
@@ -84,14 +83,11 @@ class PlannerNode {
   double dt() const { return scenario_.planner.dt; }
   ros::Time stepStamp(long step) const { return epoch_ + ros::Duration(step * dt()); }
 
-  // The scenario as run, latched on /scenario for every bag to describe its own run.
-  void publishScenario(ros::NodeHandle& nh) {
-    scenario_pub_ = nh.advertise<std_msgs::String>("/scenario", 1, true);
-    std_msgs::String text;
-    std::ostringstream head;
-    head << "# scenario " << scenario_.source << "; eta_d: " << scenario_.planner.eta_d << " m\n";
-    text.data = head.str() + scenario_.text;
-    scenario_pub_.publish(text);
+  // The scenario as run and the settings in force, latched on /scenario for every bag to
+  // describe its own run.
+  void publishScenario(ros::NodeHandle& nh, const ros::NodeHandle& pnh) {
+    scenario_pub_ = nh.advertise<mvpc_testbed::ScenarioInfo>("/scenario", 1, true);
+    scenario_pub_.publish(toScenarioInfo(scenario_, privateParamTexts(pnh)));
   }
 
   void onPlan(int id, const mvpc_testbed::RobotPlan& msg) {

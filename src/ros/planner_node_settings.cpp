@@ -1,6 +1,9 @@
 #include "planner_node_settings.h"
 
 #include <string>
+#include <vector>
+
+#include "mvpc_testbed/PlannerConfig.h"
 
 #include "node_diagnostics.h"
 #include "node_params.h"
@@ -12,7 +15,18 @@ std::function<std::optional<scenario::SettingProblem>(const planner::PlannerOpti
   return [dt](const planner::PlannerOptions& o) { return planner::checkTimeBudgets(o, dt); };
 }
 
+// Every private parameter loadPlannerSettings reads (an unknown one is refused).
+const std::vector<std::string> kPlannerParams = {
+    "scenario_file",     "mode",           "robot_id",
+    "auto_start",        "pose_timeout",   "start_tolerance",
+    "projection_window", "goal_tolerance", "wait_budget",
+    "plan_lifetime",     "round_warn",     "fallback_warn_rounds"};
+
 PlannerNodeSettings loadPlannerSettings(const ros::NodeHandle& pnh, const scenario::Scenario& sc) {
+  refuseUnknownParams(pnh,
+                      namesOf({kPlannerParams, settingNames(planner::timeBudgetFields()),
+                               kStampCheckParams, kDiagnosticsParams}),
+                      reconfigureParamNames<mvpc_testbed::PlannerConfig>());
   PlannerNodeSettings s;
   const std::string mode = pnh.param<std::string>("mode", "centralised");
   if (mode != "centralised" && mode != "distributed")

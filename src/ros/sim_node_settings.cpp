@@ -5,7 +5,9 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
+#include "node_diagnostics.h"
 #include "node_params.h"
 #include "sim_camera.h"
 
@@ -78,9 +80,31 @@ std::map<int, double> loadSpeedBiasParam(const ros::NodeHandle& nh,
   return biases;
 }
 
+// Every private parameter loadSimSettings reads besides loadRenderSettings' (an unknown
+// one is refused); speed_bias is a map.
+const std::vector<std::string> kSimParams = {"scenario_file",
+                                             "rate",
+                                             "integration_rate",
+                                             "clock_rate",
+                                             "pose_rate",
+                                             "publish_pose",
+                                             "cmd_timeout",
+                                             "start_time",
+                                             "seed",
+                                             "wheel_base",
+                                             "wheel_radius",
+                                             "max_wheel_speed",
+                                             "max_wheel_acceleration",
+                                             "actuator_time_constant",
+                                             "position_noise",
+                                             "heading_noise",
+                                             "speed_bias",
+                                             "cameras_file"};
+
 }  // namespace
 
 SimNodeSettings loadSimSettings(const ros::NodeHandle& nh, const scenario::Scenario& scenario) {
+  refuseUnknownParams(nh, namesOf({kSimParams, kRenderParams, kDiagnosticsParams}));
   SimNodeSettings s;
   s.rate = loadPositiveParam(nh, "rate", s.rate, 20.0);
   s.integration_rate = loadBoundedParam(nh, "integration_rate", s.integration_rate,

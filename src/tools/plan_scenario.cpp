@@ -1,19 +1,23 @@
 // plan_scenario SCENARIO.yaml [--n-conn K] [--order 3,1,2,...] [--csv FILE] [--json FILE]
-//               [--max-steps N] [--quiet]
+//               [--max-steps N] [--quiet] [--deterministic]
 // Runs the whole scenario offline (every robot executes its first planned step exactly)
 // until every robot is at its goal or the step limit; prints a line per RH step and a
-// summary audited from the executed motion (>= 10 sub-samples per step).
+// summary audited from the executed motion (>= 10 sub-samples per step). --deterministic:
+// no wall-clock budget, only iteration and node limits (PlannerOptions::deterministic), so
+// two runs give the same CSV but its solve_ms column.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
 
 #include "cli.h"
 #include "mvpc_testbed/eval/audit.h"
+#include "mvpc_testbed/eval/report_json.h"
 #include "mvpc_testbed/eval/statistics.h"
 #include "mvpc_testbed/planner/offline_run.h"
 #include "mvpc_testbed/scenario/scenario_loader.h"
@@ -26,8 +30,9 @@ namespace {
 
 void usage(std::ostream& out) {
   out << "usage: plan_scenario SCENARIO.yaml [--n-conn K] [--order ID,ID,...] [--csv FILE]\n"
-         "                     [--json FILE] [--max-steps N] [--quiet]\n"
-         "Solves the scenario offline with the receding-horizon planner and audits the run.\n";
+         "                     [--json FILE] [--max-steps N] [--quiet] [--deterministic]\n"
+         "Solves the scenario offline with the receding-horizon planner and audits the run.\n"
+         "--deterministic: iteration and node limits only, no wall-clock budget (repeatable).\n";
 }
 
 }  // namespace
@@ -37,7 +42,7 @@ int main(int argc, char** argv) {
   std::string error;
   const bool parsed =
       tools::parseCommandLine(argc, argv, {"--n-conn", "--max-steps", "--order", "--csv", "--json"},
-                              {"--quiet"}, &args, &error);
+                              {"--quiet", "--deterministic"}, &args, &error);
   if (const int status = tools::commandLineExit(parsed, args, error, usage); status >= 0)
     return status;
   if (args.positional.size() != 1) {
@@ -100,6 +105,7 @@ int main(int argc, char** argv) {
   }
 
   planner::PlannerOptions options;
+  options.deterministic = args.flag("--deterministic");
   if (!quiet) {
     std::printf("%-5s %7s %9s %5s  %s\n", "step", "time_s", "round_ms", "fb",
                 "robots (id:u/s path)");
@@ -188,28 +194,27 @@ int main(int argc, char** argv) {
     }
   }
   if (!json_path.empty()) {
-    std::ofstream js(json_path);
-    js << "{\n  \"scenario\": \"" << sc.name << "\",\n  \"n_conn\": " << sc.planner.n_conn
-       << ",\n  \"completion_time\": ";
-    if (a.completion_time >= 0.0)
-      js << a.completion_time;
-    else
-      js << "null";
-    js << ",\n  \"arrival_times\": {";
-    bool first = true;
-    for (const auto& [id, t] : a.arrival_time) {
-      js << (first ? "" : ", ") << '"' << id << "\": " << t;
-      first = false;
-    }
-    js << "},\n  \"min_pair_distance\": " << a.min_pair_distance
-       << ",\n  \"connectivity_violations\": " << a.connectivity_violations
-       << ",\n  \"safety_violations\": " << a.safety_violations
-       << ",\n  \"fallbacks\": " << fallbacks
-       << ",\n  \"solve_ms\": {\"median\": " << percentile(solve_ms, 0.5)
-       << ", \"p99\": " << percentile(solve_ms, 0.99) << ", \"max\": "
-       << (solve_ms.empty() ? 0.0 : *std::max_element(solve_ms.begin(), solve_ms.end()))
-       << "}\n}\n";
-    if (!js) {
+    eval::Json js;
+    js["scenario"] = sc.name;
+    js["n_conn"] = sc.planner.n_conn;
+    eval::putNumber(
+        &js, "completion_time",
+        a.completion_time >= 0.0 ? std::optional<double>(a.completion_time) : std::nullopt,
+        "not every robot reached its goal within --max-steps");
+    eval::Json arrivals = eval::Json::object();
+    for (const auto& [id, t] : a.arrival_time) arrivals[std::to_string(id)] = t;
+    js["arrival_times"] = arrivals;
+    eval::putNumber(&js, "min_pair_distance", a.min_pair_distance, "fewer than two robots");
+    js["connectivity_violations"] = a.connectivity_violations;
+    js["safety_violations"] = a.safety_violations;
+    js["fallbacks"] = fallbacks;
+    js["solve_ms"] = {
+        {"median", percentile(solve_ms, 0.5)},
+        {"p99", percentile(solve_ms, 0.99)},
+        {"max", solve_ms.empty() ? 0.0 : *std::max_element(solve_ms.begin(), solve_ms.end())}};
+    std::ofstream out(json_path);
+    out << js.dump(2) << "\n";
+    if (!out) {
       std::cerr << "error: cannot write " << json_path << "\n";
       return 1;
     }
