@@ -26,13 +26,13 @@ namespace mvpc::check {
 
 }  // namespace mvpc::check
 
-#define MVPC_CHECK(condition)                                                \
-  do {                                                                       \
+#define MVPC_CHECK(condition)                                                  \
+  do {                                                                         \
     if (!(condition)) ::mvpc::check::fail(__FILE__, __LINE__, #condition, ""); \
   } while (false)
 
 // The message is only built when the check fails.
-#define MVPC_CHECK_MSG(condition, message)                                        \
-  do {                                                                            \
+#define MVPC_CHECK_MSG(condition, message)                                            \
+  do {                                                                                \
     if (!(condition)) ::mvpc::check::fail(__FILE__, __LINE__, #condition, (message)); \
   } while (false)
