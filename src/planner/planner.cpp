@@ -198,6 +198,17 @@ PlanOutcome SequentialPlanner::planRobot(int id, long step, const RobotState& st
   return outcome;
 }
 
+void SequentialPlanner::forgetPlansBefore(long step) {
+  for (auto it = plans_.begin(); it != plans_.end();) {
+    if (it->second.step < step) {
+      stats_.erase(it->first);
+      it = plans_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+}
+
 void SequentialPlanner::setFrozen(int robot_id, bool frozen) {
   MVPC_CHECK_MSG(hasRobot(robot_id), "no robot " + std::to_string(robot_id));
   if (frozen)

@@ -42,6 +42,8 @@ class MeasuredFleet {
   std::map<int, plan::RobotState> startStates(
       planner::SequentialPlanner& planner, const ros::Time& at,
       const std::function<ros::Time(long step)>& step_stamp) const;
+  // Whether the emergency stop holds the robots.
+  bool estop() const { return estop_; }
 
  private:
   struct Robot {

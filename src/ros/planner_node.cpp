@@ -119,6 +119,9 @@ class PlannerNode {
   }
 
   std::map<int, plan::RobotState> startStates(long step) {
+    // Robots held by the emergency stop follow no plan: everyone plans, and falls back,
+    // from rest where they stand (the plans before this step no longer describe them).
+    if (fleet_.estop()) planner_.forgetPlansBefore(step);
     return fleet_.startStates(planner_, stepStamp(step), [this](long k) { return stepStamp(k); });
   }
 

@@ -100,6 +100,34 @@ TEST(PlannerFleet, OnceARobotLeavesTheOthersPlanAsIfItHadNeverBeenThere) {
     expectSamePlans(actual[k].at(1), expected[k].at(1), "round " + std::to_string(3 + k));
 }
 
+// Robots held by the emergency stop have not followed their plans: once those are
+// forgotten, each robot is seen — by the others and as its own fallback — at rest where it
+// stands, not where its shifted plan would have it.
+TEST(PlannerFleet, ForgottenPlansLeaveEveryRobotAtRestWhereItStands) {
+  const scenario::Scenario sc =
+      scenario::loadScenario(kSource + "/config/scenarios/two_robots_crossing.yaml");
+  planner::SequentialPlanner planner(sc, deterministic());
+  std::map<int, plan::RobotState> state;
+  run(&planner, {1, 2}, 0, 4, &state);
+  ASSERT_GT(planner.plan(1).speeds.front(), 0.0);  // moving: its shifted plan goes on
+  // Held since: at rest where they were measured (not where the plans would have them).
+  std::map<int, plan::RobotState> held = {{1, {state.at(1).u, 0.0}}, {2, {state.at(2).u, 0.0}}};
+  plan::RobotPlan for_step_4 = planner.plan(2);
+  for_step_4.step = 4;  // another node's plan for step 4, arrived first
+  planner.recordPlan(for_step_4);
+  planner.forgetPlansBefore(4);
+  EXPECT_EQ(planner.plans().count(1), 0u);
+  ASSERT_EQ(planner.plans().count(2), 1u);  // the step-4 plan stays
+  const std::map<int, plan::RobotPlan> seen = planner.shiftedPlans(4, held);
+  const plan::RobotPlan& one = seen.at(1);
+  EXPECT_EQ(one.start_u, held.at(1).u);
+  EXPECT_EQ(one.start_s, 0.0);
+  for (int k = 0; k < one.horizon(); ++k) {
+    EXPECT_EQ(one.speeds[k], 0.0) << "step " << k + 1;
+    EXPECT_EQ(one.arc_lengths[k], held.at(1).u) << "step " << k + 1;
+  }
+}
+
 TEST(PlannerFleetDeathTest, AnIdTwiceOrOneThatIsNotThereStops) {
   const scenario::Scenario sc =
       scenario::loadScenario(kSource + "/config/scenarios/two_robots_crossing.yaml");

@@ -90,6 +90,14 @@ class SequentialPlanner {
   // `stats`: how it was made, when this planner made it.
   void recordPlan(const RobotPlan& plan, const SolveStats& stats = SolveStats());
 
+  // Forgets the plans made for steps before `step` (and how they were made). For robots
+  // that have not followed them — held by the emergency stop — they no longer say where
+  // the robots are: shifted, they would have them moving where they are not, to the others
+  // and as their own fallback (4.18). Without them every robot is taken at rest at its
+  // start state (shiftedPlans) and falls back to rest there. Plans for `step` already
+  // received (distributed mode) stay.
+  void forgetPlansBefore(long step);
+
   // A robot whose pose is stale is frozen: it is not solved for but held at rest at its
   // start state's u (where it was last seen), so the others plan around it.
   void setFrozen(int robot_id, bool frozen);
