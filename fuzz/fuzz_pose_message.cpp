@@ -58,7 +58,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const double stamp = msg.header.stamp.toSec(), span = plan.horizon() * plan.dt;
   // The plan took effect up to a horizon before the pose (a pose before it now and then).
   const double effective = stamp - in.ConsumeFloatingPointInRange(-0.5, span);
-  if (!follower.addPlan(plan, effective, &error)) return 0;
+  if (!follower.addPlan({plan, effective}, &error)) return 0;
   follower.setPose(pose, stamp);
   mvpc::fuzz::tickAndCheck(in, follower, stamp, -0.5, 0.5);
   return 0;
