@@ -81,7 +81,8 @@ target_include_directories(mvpc_comm PUBLIC include)
 mvpc_strict(mvpc_comm)
 
 add_library(mvpc_scenario src/scenario/scenario.cpp src/scenario/scenario_loader.cpp
-  src/scenario/scenario_generator.cpp src/scenario/yaml_reader.cpp)
+  src/scenario/scenario_generator.cpp src/scenario/yaml_reader.cpp
+  src/scenario/safety_distance.cpp)
 target_include_directories(mvpc_scenario PUBLIC include)
 target_link_libraries(mvpc_scenario PUBLIC mvpc_path mvpc_comm PRIVATE yaml-cpp)
 mvpc_strict(mvpc_scenario)

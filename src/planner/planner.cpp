@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "mvpc_testbed/check/check.h"
+#include "mvpc_testbed/scenario/safety_distance.h"
 
 namespace mvpc::planner {
 
@@ -39,8 +40,7 @@ SequentialPlanner::SequentialPlanner(const scenario::Scenario& scenario,
 
 std::vector<ConflictZone> SequentialPlanner::zonesAgainst(const scenario::Robot& later,
                                                           const scenario::Robot& earlier) const {
-  const double d = effectiveSafeDistance(settings_.d_safe, later.limits.s_max, earlier.limits.s_max,
-                                         settings_.dt, options_.safety_subsamples);
+  const double d = scenario::enforcedSafeDistance(settings_, later.limits, earlier.limits);
   return conflictZones(later, earlier, d + 0.02);
 }
 

@@ -2,24 +2,26 @@
 
 #include <algorithm>
 
+#include "mvpc_testbed/scenario/safety_distance.h"
+
 namespace mvpc::planner {
 
 ProblemBuilder::ProblemBuilder(const PlanRequest& rq, const PlannerOptions& options)
     : request_(&rq),
-      geometry_(rq, options.safety_subsamples),
+      geometry_(rq, rq.settings->safety_subsamples),
       profile_(rq.robot->path, rq.settings->horizon, rq.settings->dt, rq.start.u, rq.start.s,
-               options.safety_subsamples),
+               rq.settings->safety_subsamples),
       goal_u_(rq.robot->loop ? kInfinity : rq.robot->path.length()) {
   const scenario::Robot& r = *rq.robot;
-  const int h = rq.settings->horizon, m = options.safety_subsamples;
+  const int h = rq.settings->horizon, m = rq.settings->safety_subsamples;
   bounds_.s_max = r.limits.s_max;
   bounds_.turn_cap = rq.cap != nullptr && rq.cap->binds() ? rq.cap : nullptr;
   bounds_.end_at_rest = options.end_at_rest;
   // Safety against every neighbour that can come close.
   safety_row_.assign(rq.others.size() * h, -1);
   for (std::size_t n = 0; n < rq.others.size(); ++n) {
-    const double d_eff = effectiveSafeDistance(
-        rq.settings->d_safe, r.limits.s_max, rq.others[n].robot->limits.s_max, rq.settings->dt, m);
+    const double d_eff =
+        scenario::enforcedSafeDistance(*rq.settings, r.limits, rq.others[n].robot->limits);
     for (int k = 1; k <= h; ++k) {
       if (!geometry_.withinReach(n, k, d_eff)) continue;
       for (int j = 1; j <= m; ++j) {

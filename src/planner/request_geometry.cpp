@@ -16,12 +16,6 @@ std::size_t neighbourIndex(const PlanRequest& request, int id) {
   return n;
 }
 
-double effectiveSafeDistance(double d_safe, double s_max_a, double s_max_b, double dt,
-                             int subsamples) {
-  const double half_chord = 0.5 * (s_max_a + s_max_b) * dt / subsamples;
-  return std::sqrt(d_safe * d_safe + half_chord * half_chord);
-}
-
 RequestGeometry::RequestGeometry(const PlanRequest& rq, int samples_per_step)
     : request_(&rq), samples_per_step_(samples_per_step) {
   const int h = rq.settings->horizon, m = samples_per_step;

@@ -290,13 +290,20 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source) 
   const YAML::Node planner = in.map(root, "planner", "", true);
   const std::string pp = "planner";
   in.onlyKeys(planner, pp,
-              {"dt", "horizon", "d_safe", "eta_d", "radio", "n_conn", "order", "order_seed"});
+              {"dt", "horizon", "d_safe", "eta_d", "radio", "n_conn", "order", "order_seed",
+               "safety_subsamples"});
   const PlannerSettings d;
   PlannerSettings& ps = s.planner;
   ps.dt = in.number(planner, "dt", pp, d.dt);
   ps.horizon = static_cast<int>(in.integer(planner, "horizon", pp, d.horizon));
   ps.d_safe = in.number(planner, "d_safe", pp, std::nullopt);
   ps.n_conn = static_cast<int>(in.integer(planner, "n_conn", pp, d.n_conn));
+  ps.safety_subsamples =
+      static_cast<int>(in.integer(planner, "safety_subsamples", pp, d.safety_subsamples));
+  if (ps.safety_subsamples < 1 || ps.safety_subsamples > 100) {
+    in.fail("planner.safety_subsamples",
+            "must be in [1, 100], got " + std::to_string(ps.safety_subsamples));
+  }
   if (!(ps.dt > 0.0)) in.fail("planner.dt", "must be > 0, got " + formatNumber(ps.dt));
   if (ps.horizon < 1) in.fail("planner.horizon", "must be >= 1, got " + std::to_string(ps.horizon));
   if (!(ps.d_safe > 0.0)) in.fail("planner.d_safe", "must be > 0, got " + formatNumber(ps.d_safe));

@@ -66,10 +66,5 @@ struct PlanRequest {
 // Index in request.others of robot `id`, which must be one of them.
 std::size_t neighbourIndex(const PlanRequest& request, int id);
 
-// d_safe enforced at `subsamples` instants per step so that it also holds between them
-// (DESIGN.md 4.13*): two robots moving (s_i + s_j) dt / subsamples relative to each other
-// between checked instants pass no closer than sqrt(D^2 - (that / 2)^2).
-double effectiveSafeDistance(double d_safe, double s_max_a, double s_max_b, double dt,
-                             int subsamples);
 
 }  // namespace mvpc::planner

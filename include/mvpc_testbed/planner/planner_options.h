@@ -32,7 +32,6 @@ struct PlannerOptions {
   int exploratory_iterations = 40;      // ... per NLP that tries a farther resting gap first
   double tolerance = 1e-6;              // Ipopt tol
   double feasibility_tolerance = 1e-7;  // own check of the returned plan
-  int safety_subsamples = 1;            // d_safe enforced at this many instants per step
   int max_bb_nodes = 40;                // branch-and-bound nodes per robot solve
   double bb_gap = 1e-3;                 // m of summed distance-to-goal: closer is optimal enough
   bool fast_path = true;                // fixed-link NLPs before branch-and-bound (off: B&B
