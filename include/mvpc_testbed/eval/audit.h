@@ -30,6 +30,12 @@ struct AuditResult {
   double closest_time = 0.0;           // s
   int safety_violations = 0;           // (pair, step) with any sub-sample closer than d_safe
   int connectivity_violations = 0;     // (robot, instant) with fewer than n_conn within eta_d
+  // Each robot's own limits, checked at the sub-samples of every step (robot, step) counts.
+  // (Being filled in by the audit work of issue 15; zero until then.)
+  int speed_violations = 0;         // s < 0 or s > s_max
+  int acceleration_violations = 0;  // (s(k+1) - s(k)) / dt outside [a_min, a_max]
+  int turn_rate_violations = 0;     // |s kappa(u)| > omega_max
+  int goal_overrun_violations = 0;  // u > U on an open path
   std::map<int, double> arrival_time;  // s; robots that arrived
   double completion_time = -1.0;       // s, last arrival; -1 if some robot never arrived
 };

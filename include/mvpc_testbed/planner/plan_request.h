@@ -24,6 +24,7 @@ struct SolveStats {
   int ipopt_iterations = 0;  // summed over every call
   double wall_ms = 0.0;      // whole robot solve
   std::string failure;       // why the last NLP failed, when it did
+  bool out_of_time = false;  // a fallback for lack of time (not for infeasibility)
 };
 
 // A robot's new plan and how it was made.

@@ -53,6 +53,8 @@ struct RoundReport {
   int fallbacks = 0;
   bool retried = false;       // the round was re-ordered and solved again
   bool retry_helped = false;  // ... and the retry had fewer fallbacks (and was kept)
+  int deadlocks_detected = 0;  // waits found this round (robots stuck, or a cycle of waits)
+  int deadlocks_resolved = 0;  // ... of which resolved
   double wall_ms = 0.0;
 };
 
