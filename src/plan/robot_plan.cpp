@@ -21,13 +21,16 @@ const char* toString(SolvePath path) {
       return "fallback";
     case SolvePath::kFrozen:
       return "frozen";
+    case SolvePath::kWaiting:
+      return "waiting";
   }
   return "?";
 }
 
 bool solvePathFromString(const std::string& name, SolvePath* path) {
   for (SolvePath p : {SolvePath::kAtGoal, SolvePath::kFixedLinks, SolvePath::kNearestLinks,
-                      SolvePath::kBranchAndBound, SolvePath::kFallback, SolvePath::kFrozen}) {
+                      SolvePath::kBranchAndBound, SolvePath::kFallback, SolvePath::kFrozen,
+                      SolvePath::kWaiting}) {
     if (name == toString(p)) {
       *path = p;
       return true;

@@ -59,6 +59,7 @@ BranchAndBoundResult branchAndBound(int horizon, const Links& must,
     ++result.nodes;
     NlpResult relaxed;
     if (!oracle.relax(node, warm, &relaxed)) continue;  // infeasible: prune
+    if (result.nodes == 1) result.relaxation_bound = relaxed.objective;
     if (result.found && relaxed.objective >= result.best.objective - 1e-9) continue;  // bound
     const int branch = mostFractional(horizon, binaries.size(), relaxed);
     // Round and polish with those choices fixed, so every incumbent is exactly feasible.
@@ -81,6 +82,7 @@ BranchAndBoundResult branchAndBound(int horizon, const Links& must,
     stack.push_back(zero);
     stack.push_back(one);  // explored first
   }
+  result.exhausted = stack.empty();
   return result;
 }
 

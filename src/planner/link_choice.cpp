@@ -1,9 +1,17 @@
 #include "mvpc_testbed/planner/link_choice.h"
 
 #include <algorithm>
+#include <tuple>
 #include <utility>
 
 namespace mvpc::planner {
+namespace {
+
+// m beyond the planned range at which a link still counts as kept (well inside the
+// planning margin, scenario/safety_distance.h).
+constexpr double kLinkSlack = 1e-6;
+
+}  // namespace
 
 Links mustLinks(const PlanRequest& rq) {
   const int h = rq.settings->horizon;
@@ -14,6 +22,59 @@ Links mustLinks(const PlanRequest& rq) {
     }
   }
   return must;
+}
+
+Links declaredLinks(const PlanRequest& rq, const Links& kept, const RobotPlan& plan) {
+  const int h = rq.settings->horizon, need = rq.settings->n_conn;
+  Links declared(h);
+  for (int k = 0; k < h && k < static_cast<int>(kept.size()); ++k) {
+    std::vector<std::tuple<int, double, int>> ranked;  // (preference, distance, id)
+    for (int id : kept[k]) {
+      const Neighbour& nb = rq.others[neighbourIndex(rq, id)];
+      const bool holds_still = holdsStill(*nb.plan);
+      const bool counts_on_me = k < static_cast<int>(nb.counts_on_me.size()) && nb.counts_on_me[k];
+      ranked.emplace_back(holds_still    ? 0
+                          : counts_on_me ? 2
+                                         : 1,
+                          (nb.plan->points[k] - plan.points[k]).norm(), id);
+    }
+    std::sort(ranked.begin(), ranked.end());
+    for (int r = 0; r < need && r < static_cast<int>(ranked.size()); ++r)
+      declared[k].push_back(std::get<2>(ranked[r]));
+    std::sort(declared[k].begin(), declared[k].end());
+  }
+  return declared;
+}
+
+bool holdsStill(const RobotPlan& plan) {
+  return plan.solve_path == SolvePath::kAtGoal || plan.solve_path == SolvePath::kFrozen ||
+         plan.solve_path == SolvePath::kWaiting;
+}
+
+Links holdingLinks(const std::vector<Neighbour>& others, const RobotPlan& hold,
+                   const RobotPlan* previous, int n_conn, double eta_d) {
+  const int h = hold.horizon();
+  Links links(h);
+  for (int k = 0; k < h; ++k) {
+    std::vector<std::tuple<int, double, int>> ranked;  // (preference, distance, id)
+    const std::vector<int>* before =
+        previous != nullptr && k < previous->horizon() ? &previous->links[k] : nullptr;
+    for (const Neighbour& nb : others) {
+      if (k >= nb.plan->horizon()) continue;
+      // A link planned to the range is met to within the solver's tolerance.
+      const double d = (nb.plan->points[k] - hold.points[k]).norm();
+      if (d > eta_d + kLinkSlack) continue;
+      const int id = nb.robot->id;
+      const bool relied_on =
+          before != nullptr && std::find(before->begin(), before->end(), id) != before->end();
+      ranked.emplace_back(holdsStill(*nb.plan) ? 0 : relied_on ? 1 : 2, d, id);
+    }
+    std::sort(ranked.begin(), ranked.end());
+    for (int r = 0; r < n_conn && r < static_cast<int>(ranked.size()); ++r)
+      links[k].push_back(std::get<2>(ranked[r]));
+    std::sort(links[k].begin(), links[k].end());
+  }
+  return links;
 }
 
 Links chooseLinks(const PlanRequest& rq, const RequestGeometry& geo, const Links& must,

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "mvpc_testbed/check/check.h"
+#include "mvpc_testbed/planner/link_choice.h"
 #include "mvpc_testbed/scenario/safety_distance.h"
 
 namespace mvpc::planner {
@@ -16,6 +17,8 @@ namespace mvpc::planner {
 SequentialPlanner::SequentialPlanner(const scenario::Scenario& scenario,
                                      const PlannerOptions& options)
     : settings_(scenario.planner), options_(options), solver_(options) {
+  // Every link is planned within the planned range, inside eta_d by the planning margin.
+  settings_.eta_d = scenario::plannedRange(scenario.planner);
   // Right of way at crossings: a robot never rests in a zone of a robot ahead of it in
   // this fixed priority (the given decision order; robot ids when the order is random).
   // The first robot is then never blocked by a resting one, so it progresses; once it is
@@ -92,32 +95,36 @@ bool SequentialPlanner::atGoal(int robot_id, const RobotState& state) const {
 }
 
 RobotPlan SequentialPlanner::holdAtGoal(const scenario::Robot& robot, long step,
-                                        const std::vector<Neighbour>& others) const {
-  const scenario::PlannerSettings& settings = settings_;
-  const int h = settings.horizon;
-  RobotPlan hold = plan::restingPlan(robot.path, robot.id, step, settings.dt, h,
+                                        const std::vector<Neighbour>& others,
+                                        const RobotPlan* previous) const {
+  RobotPlan hold = plan::restingPlan(robot.path, robot.id, step, settings_.dt, settings_.horizon,
                                      robot.path.length(), 0.0, robot.limits.a_min);
   hold.fallback = false;
-  // An arrived robot still needs n_conn neighbours. It counts on those that already count
-  // on it, then on robots at rest at their goals, then on the nearest others whose plans
-  // stay in range; the robots it counts on must then keep those links.
-  const Eigen::Vector2d here = robot.path.position(robot.path.length());
-  for (int k = 0; k < h; ++k) {
-    std::vector<std::tuple<int, double, int>> ranked;  // (preference, distance, id)
-    for (const Neighbour& nb : others) {
-      const double d = (nb.plan->points[k] - here).norm();
-      if (d > settings.eta_d) continue;
-      const bool resting = nb.plan->solve_path == SolvePath::kAtGoal;
-      ranked.emplace_back(nb.counts_on_me[k] ? 0 : resting ? 1 : 2, d, nb.robot->id);
-    }
-    std::sort(ranked.begin(), ranked.end());
-    for (const auto& [preference, d, id] : ranked) {
-      if (static_cast<int>(hold.links[k].size()) >= settings.n_conn && preference > 0) break;
-      hold.links[k].push_back(id);
-    }
-    std::sort(hold.links[k].begin(), hold.links[k].end());
-  }
+  hold.links = holdingLinks(others, hold, previous, settings_.n_conn, settings_.eta_d);
   return hold;
+}
+
+std::vector<Neighbour> SequentialPlanner::neighboursOf(
+    int id, const std::map<int, RobotPlan>& fresh, const std::map<int, RobotPlan>& previous) const {
+  // Others as robot `id` sees them: new plans of robots before it, the plans in force
+  // (shifted) of the rest. Every link in force binds both of its ends, whichever planned
+  // last (DESIGN.md): the links any of those plans count on `id` with must be kept.
+  const int h = settings_.horizon;
+  std::vector<Neighbour> others;
+  for (int other_id : joined_) {
+    if (other_id == id) continue;
+    Neighbour nb;
+    nb.robot = &members_.at(other_id).robot;
+    const auto done = fresh.find(other_id);
+    nb.plan = done != fresh.end() ? &done->second : &previous.at(other_id);
+    nb.counts_on_me.assign(h, 0);
+    for (int k = 0; options_.keep_relied_links && k < h && k < nb.plan->horizon(); ++k) {
+      const auto& l = nb.plan->links[k];
+      nb.counts_on_me[k] = std::find(l.begin(), l.end(), id) != l.end();
+    }
+    others.push_back(std::move(nb));
+  }
+  return others;
 }
 
 std::vector<int> SequentialPlanner::decisionOrder(long step) const {
@@ -133,16 +140,36 @@ std::map<int, RobotPlan> SequentialPlanner::shiftedPlans(
     long step, const std::map<int, RobotState>& start) const {
   const scenario::PlannerSettings& settings = settings_;
   std::map<int, RobotPlan> previous;
+  std::vector<int> holding;  // robots without a plan of their own to shift, or frozen
   for (int id : joined_) {
     const scenario::Robot& r = members_.at(id).robot;
     const auto it = plans_.find(r.id);
-    if (it != plans_.end() && it->second.step == step - 1) {
+    if (it != plans_.end() && it->second.step == step - 1 && !frozen(id)) {
       previous.emplace(r.id, shifted(r.path, it->second));
-    } else {
-      const RobotState& s = start.at(r.id);
-      previous.emplace(r.id, plan::restingPlan(r.path, r.id, step, settings.dt, settings.horizon,
-                                               s.u, s.s, r.limits.a_min));
+      continue;
     }
+    // A frozen robot is held at rest where it was last seen (its pose is stale: it is
+    // not solved for); one without a plan brakes to rest from its start state.
+    const RobotState& s = start.at(r.id);
+    RobotPlan rest = plan::restingPlan(r.path, r.id, step, settings.dt, settings.horizon, s.u,
+                                       frozen(id) ? 0.0 : s.s, r.limits.a_min);
+    if (frozen(id)) {
+      rest.fallback = false;
+      rest.solve_path = SolvePath::kFrozen;
+    }
+    previous.emplace(r.id, std::move(rest));
+    holding.push_back(id);
+  }
+  // Their links are chosen before the round, against the others' plans in force, so
+  // that every robot solving this round keeps them (a link binds both ends) and such a
+  // robot's plan is a feasible one for it to keep.
+  for (int id : holding) {
+    const auto own = plans_.find(id);
+    RobotPlan& hold = previous.at(id);
+    hold.links =
+        holdingLinks(neighboursOf(id, {}, previous), hold,
+                     own != plans_.end() && own->second.step == step - 1 ? &own->second : nullptr,
+                     settings.n_conn, settings.eta_d);
   }
   return previous;
 }
@@ -152,36 +179,15 @@ PlanOutcome SequentialPlanner::planRobot(int id, long step, const RobotState& st
                                          const std::map<int, RobotPlan>& previous,
                                          double time_budget) {
   const scenario::PlannerSettings& settings = settings_;
-  const int h = settings.horizon;
   const Member& me = member(id);
   const scenario::Robot& r = me.robot;
-  // Others as this robot sees them: new plans of robots before it, shifted previous
-  // plans of robots after it. The links the new plans count on must be kept (DESIGN.md);
-  // those of shifted plans are not binding — their robots choose again after this one.
-  std::vector<Neighbour> others;
-  for (int other_id : joined_) {
-    if (other_id == id) continue;
-    const scenario::Robot& other = members_.at(other_id).robot;
-    Neighbour nb;
-    nb.robot = &other;
-    const auto done = fresh.find(other.id);
-    nb.plan = done != fresh.end() ? &done->second : &previous.at(other.id);
-    nb.counts_on_me.assign(h, 0);
-    const bool binding = done != fresh.end() && options_.keep_relied_links;
-    for (int k = 0; binding && k < h && k < nb.plan->horizon(); ++k) {
-      const auto& l = nb.plan->links[k];
-      nb.counts_on_me[k] = std::find(l.begin(), l.end(), id) != l.end();
-    }
-    others.push_back(std::move(nb));
-  }
-  if (frozen(id)) {
-    RobotPlan held =
-        plan::restingPlan(r.path, id, step, settings.dt, h, start.u, 0.0, r.limits.a_min);
-    held.fallback = false;
-    held.solve_path = SolvePath::kFrozen;
-    return {held, SolveStats()};
-  }
-  if (atGoal(id, start)) return {holdAtGoal(r, step, others), SolveStats()};
+  // The robot's plan in force: its previous plan shifted, or (none, or frozen) a resting
+  // plan with links chosen before the round. Every other robot has kept the links it
+  // counts on, so it is a feasible plan to keep (the fallback, 4.18).
+  const RobotPlan& in_force = previous.at(id);
+  if (frozen(id)) return {in_force, SolveStats()};
+  std::vector<Neighbour> others = neighboursOf(id, fresh, previous);
+  if (atGoal(id, start)) return {holdAtGoal(r, step, others, &in_force), SolveStats()};
   PlanRequest rq;
   rq.robot = &r;
   rq.cap = &me.cap;
@@ -191,8 +197,7 @@ PlanOutcome SequentialPlanner::planRobot(int id, long step, const RobotState& st
   rq.zones = &me.zones;
   rq.others = std::move(others);
   rq.time_budget = time_budget;
-  const auto prev = plans_.find(id);
-  rq.previous = prev != plans_.end() && prev->second.step == step - 1 ? &previous.at(id) : nullptr;
+  rq.previous = &in_force;
   PlanOutcome outcome = solver_.solve(rq);
   outcome.plan.step = step;
   return outcome;
@@ -232,12 +237,16 @@ std::map<int, PlanOutcome> SequentialPlanner::solveRound(long step,
   std::map<int, RobotPlan> fresh;
   std::map<int, PlanOutcome> outcomes;
   *fallbacks = 0;
-  for (int id : order) {
-    // What is left of the round's budget bounds this robot's solve; once it is spent the
-    // robot keeps its shifted plan (the solver gives up at once). No round budget: the
-    // robot's own bounds (none in deterministic mode).
-    const double left = deadline.limited() ? std::max(0.0, deadline.secondsLeft()) : -1.0;
-    PlanOutcome outcome = planRobot(id, step, start.at(id), fresh, previous, left);
+  for (std::size_t turn = 0; turn < order.size(); ++turn) {
+    const int id = order[turn];
+    // Each robot gets its share of what is left of the round's budget — what is left over
+    // the robots still to solve — so what an early robot leaves unused passes on, and the
+    // last in the order is not the one that always runs out. No round budget: the robot's
+    // own bounds (none in deterministic mode).
+    const double share = deadline.limited() ? std::max(0.0, deadline.secondsLeft()) /
+                                                  static_cast<double>(order.size() - turn)
+                                            : -1.0;
+    PlanOutcome outcome = planRobot(id, step, start.at(id), fresh, previous, share);
     if (outcome.plan.fallback) ++*fallbacks;
     fresh.emplace(id, outcome.plan);
     outcomes.emplace(id, std::move(outcome));

@@ -3,6 +3,7 @@
 // (4.18) when nothing solves in time.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <sstream>
 #include <utility>
 
@@ -18,6 +19,15 @@ namespace mvpc::planner {
 using Gaps = std::vector<std::pair<double, double>>;
 
 namespace {
+
+// m: a plan within this of a point stays there (Ipopt meets bounds to about 1e-8).
+constexpr double kStaySlack = 1e-6;
+
+bool staysAt(const RobotPlan& plan, double u) {
+  return plan.start_s <= kStaySlack &&
+         std::all_of(plan.arc_lengths.begin(), plan.arc_lengths.end(),
+                     [u](double a) { return std::abs(a - u) <= kStaySlack; });
+}
 
 // The NLPs of one robot's solve, within its budget and counted in its stats.
 class NlpAttempts {
@@ -132,11 +142,10 @@ struct RobotSolver::Impl {
     plan.speeds.assign(result.x.begin(), result.x.begin() + rq.settings->horizon);
     for (double& s : plan.speeds) s = std::clamp(s, 0.0, rq.robot->limits.s_max);
     if (options.end_at_rest) plan.speeds.back() = 0.0;
-    plan.links = links;
-    for (auto& l : plan.links) std::sort(l.begin(), l.end());
     plan.fallback = false;
     plan.solve_path = solve_path;
     plan::integrate(rq.robot->path, &plan);
+    plan.links = declaredLinks(rq, links, plan);
     if (!rq.robot->loop) {
       // Ipopt stops within its tolerance of u <= U; never report a point past the goal.
       for (double& u : plan.arc_lengths) u = std::min(u, rq.robot->path.length());
@@ -160,6 +169,22 @@ PlanOutcome RobotSolver::Impl::solve(const PlanRequest& rq) {
   SolvePath path = SolvePath::kFixedLinks;
   const ProblemBuilder builder(rq, options);
   const Gaps gaps = restingGaps(rq, builder.geometry().reach(rq.settings->horizon));
+  // A robot at rest whose plan in force keeps it there, with nowhere farther to rest
+  // (every resting gap ends where it stands), waits: its only plan is to stay, a point
+  // an interior-point solve does not reach. Its links are chosen afresh, so that it does
+  // not hold on to robots that want to move on.
+  const bool in_force_still = rq.previous != nullptr && staysAt(*rq.previous, rq.start.u);
+  if (in_force_still && std::all_of(gaps.begin(), gaps.end(), [&rq](const auto& gap) {
+        return gap.second <= rq.start.u + kStaySlack;
+      })) {
+    RobotPlan wait = *rq.previous;
+    wait.fallback = false;
+    wait.solve_path = SolvePath::kWaiting;
+    wait.links =
+        holdingLinks(rq.others, wait, rq.previous, rq.settings->n_conn, rq.settings->eta_d);
+    stats.wall_ms = millisecondsSince(t0);
+    return {wait, stats};
+  }
   const std::vector<double>& warm = builder.warmStart();
   const Links must = mustLinks(rq);
   NlpResult result;
@@ -193,6 +218,8 @@ PlanOutcome RobotSolver::Impl::solve(const PlanRequest& rq) {
     BranchAndBoundResult bb = branchAndBound(rq.settings->horizon, must, binaries, rows, warm,
                                              options.max_bb_nodes, options.bb_gap, oracle);
     stats.bb_nodes += bb.nodes;
+    stats.bb_relaxation = bb.relaxation_bound;
+    if (bb.found) stats.bb_incumbent = bb.best.objective;
     ok = bb.found;
     links = std::move(bb.links);
     result = std::move(bb.best);
@@ -209,6 +236,11 @@ PlanOutcome RobotSolver::Impl::solve(const PlanRequest& rq) {
                               rq.settings->horizon, rq.start.u, rq.start.s, rq.robot->limits.a_min);
   fallback.fallback = true;
   fallback.solve_path = SolvePath::kFallback;
+  // A fallback that stays where the robot is may count on whoever is in range now.
+  if (in_force_still) {
+    fallback.links =
+        holdingLinks(rq.others, fallback, rq.previous, rq.settings->n_conn, rq.settings->eta_d);
+  }
   stats.wall_ms = millisecondsSince(t0);
   return {fallback, stats};
 }

@@ -12,6 +12,7 @@
 #include "mvpc_testbed/planner/link_choice.h"
 #include "mvpc_testbed/planner/problem_builder.h"
 #include "mvpc_testbed/planner/right_of_way.h"
+#include "mvpc_testbed/scenario/safety_distance.h"
 
 using namespace mvpc;
 using namespace mvpc::planner;
@@ -206,7 +207,11 @@ TEST(LinkChoice, RelaxedBinariesWhereTheMustLinksFallShort) {
 
 // ---- problem builder ------------------------------------------------------------------------
 
-// Robot 5 rests .5 m ahead on the same line. d_eff = sqrt(.3^2 + (.3 dt)^2) = sqrt(.18);
+// The squared safety distance of the lanes below: (sqrt(.18) + the planning margin)^2.
+const double kDEff2 = std::pow(std::sqrt(0.18) + scenario::kPlanningMargin, 2);
+
+// Robot 5 rests .5 m ahead on the same line. d_eff = sqrt(.3^2 + (.3 dt)^2) = sqrt(.18)
+// (plus the planning margin, which the squared bounds below carry as kDEff2);
 // within reach from step 2 on (.5 <= .4243 + .2): three safety rows, d^2 >= .18. Robot 2
 // (1 m) only at step 4 (1 <= .4243 + .75): one more. Speeds .1 .2 .1 0 (u = .05 .2 .35 .4)
 // come within .3, .15, .1 of robot 5 at steps 2..4: the worst row is short by .18 - .01.
@@ -219,7 +224,7 @@ TEST(ProblemBuilder, SafetyRowsFromTheStepsANeighbourCanBeReached) {
   ASSERT_NE(p.resting_gap, nullptr);
   // acceleration 4, goal u(1..3) 3, resting u(4) 1, no cap on a straight lane, safety 4.
   EXPECT_EQ(p.evaluator->rows(), 4 + 3 + 1 + 4);
-  EXPECT_NEAR(p.evaluator->maxViolation({0.1, 0.2, 0.1, 0.0}), 0.17, 1e-9);
+  EXPECT_NEAR(p.evaluator->maxViolation({0.1, 0.2, 0.1, 0.0}), kDEff2 - 0.01, 1e-9);
   EXPECT_NEAR(p.evaluator->maxViolation({0.0, 0.0, 0.0, 0.0}), 0.0, 1e-12);
 }
 
@@ -236,7 +241,7 @@ TEST(ProblemBuilder, FixedLinksRideOnSafetyRowsOrGetTheirOwn) {
   e.bounds(xl.data(), xu.data(), gl.data(), gu.data());
   // Rows 8..11: safety of robot 5 at steps 2, 3, 4 and of robot 2 at step 4; row 12: the
   // link to robot 2.
-  for (int r = 8; r <= 11; ++r) EXPECT_NEAR(gl[r], 0.18, 1e-12) << r;
+  for (int r = 8; r <= 11; ++r) EXPECT_NEAR(gl[r], kDEff2, 1e-12) << r;
   EXPECT_EQ(gu[8], kInf);
   EXPECT_NEAR(gu[9], 2.25, 1e-12);
   EXPECT_EQ(gu[10], kInf);

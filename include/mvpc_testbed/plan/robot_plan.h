@@ -21,6 +21,7 @@ enum class SolvePath {
   kBranchAndBound,  // NLP-based branch-and-bound over the choices
   kFallback,        // previous plan shifted by one step, at rest at its end (4.18)
   kFrozen,          // its pose is stale: held where last seen, an obstacle to the others
+  kWaiting,         // at rest where it stands, giving way: it may rest nowhere farther
 };
 const char* toString(SolvePath path);
 // The SolvePath named `name` (toString's inverse); false for a name it does not know.

@@ -4,6 +4,8 @@
 // scripted fake in the tests — so the search itself is solver-free.
 #pragma once
 
+#include <limits>
+
 #include <vector>
 
 #include "mvpc_testbed/planner/ipopt_runner.h"
@@ -28,6 +30,11 @@ struct BranchAndBoundResult {
   Links links;         // the best one
   NlpResult best;      // its NLP solution
   int nodes = 0;       // nodes explored
+  // The root relaxation's objective: a bound on every integral choice's objective, but not
+  // a certified one — Ipopt finds local optima and the problem is nonconvex. NaN when the
+  // root did not solve.
+  double relaxation_bound = std::numeric_limits<double>::quiet_NaN();
+  bool exhausted = false;  // the search ended with no node left (not on a limit)
 };
 
 // `must`: the links fixed in every node; `rows` count over `binaries`; `warm`: the speeds

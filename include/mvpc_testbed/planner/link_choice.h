@@ -11,8 +11,27 @@
 
 namespace mvpc::planner {
 
-// Links the earlier robots' new plans rely on (they must be kept, and they count).
+// Links the others' plans in force count on this robot with (they must be kept, whoever
+// planned last, and they count towards its n_conn).
 Links mustLinks(const PlanRequest& request);
+
+// Of the links a plan keeps (`kept`: the must-links and those chosen, all in range in
+// `plan`), the ones it declares — counts on — at each step: n_conn of them (all when fewer).
+// Every declared link binds its partner in turn (DESIGN.md), so the fewest are declared,
+// robots that hold still (at their goals, frozen) first, then robots that do not count on
+// this one already, nearest first: two robots that each count only on the other would
+// hold each other back for good, each unable to leave the other's range.
+Links declaredLinks(const PlanRequest& request, const Links& kept, const RobotPlan& plan);
+
+// The links of a plan that holds its robot still (at its goal, frozen, waiting, or a
+// fallback at rest): n_conn a step among the robots in range of it in their plans in
+// force, which must then keep them — robots that hold still themselves first, then those
+// its `previous` plan counted on (bound to it already), then the nearest.
+Links holdingLinks(const std::vector<Neighbour>& others, const RobotPlan& hold,
+                   const RobotPlan* previous, int n_conn, double eta_d);
+
+// A plan whose robot stays where it is for the whole horizon: at its goal, frozen, waiting.
+bool holdsStill(const RobotPlan& plan);
 
 // Tops each step's `must` links up to n_conn: first with `preferred` (previous choices)
 // whose robot is within eta_d of `guess` then, then with the nearest robots to `guess`

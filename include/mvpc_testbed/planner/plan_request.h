@@ -2,6 +2,7 @@
 // gives (PlanOutcome: a plan and how it was made).
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -19,8 +20,13 @@ using plan::SolvePath;
 // How one robot's plan was solved for: solver telemetry, beside the plan (it is not part
 // of what a plan promises). The plan message carries it for the logs.
 struct SolveStats {
-  int nlp_solves = 0;        // Ipopt calls (B&B nodes count one each)
-  int bb_nodes = 0;          // branch-and-bound nodes explored
+  int nlp_solves = 0;  // Ipopt calls (B&B nodes count one each)
+  int bb_nodes = 0;    // branch-and-bound nodes explored
+  // Branch-and-bound's incumbent objective (summed distance to goal, m) and the best
+  // relaxation value it saw — not certified: the problem is nonconvex, Ipopt's optima
+  // local. NaN where branch-and-bound did not run or found nothing.
+  double bb_incumbent = std::numeric_limits<double>::quiet_NaN();
+  double bb_relaxation = std::numeric_limits<double>::quiet_NaN();
   int ipopt_iterations = 0;  // summed over every call
   double wall_ms = 0.0;      // whole robot solve
   std::string failure;       // why the last NLP failed, when it did
@@ -57,7 +63,7 @@ struct PlanRequest {
   const scenario::PlannerSettings* settings = nullptr;
   long step = 0;
   RobotState start;
-  const RobotPlan* previous = nullptr;  // own previous plan shifted to this step, if any
+  const RobotPlan* previous = nullptr;  // own plan in force (shifted, or resting): the fallback
   std::vector<Neighbour> others;
   const std::vector<ConflictZone>* zones = nullptr;  // of this robot's path; may be null
   double time_budget = -1.0;  // s for this solve (< 0: PlannerOptions::robot_time_budget);
@@ -66,6 +72,5 @@ struct PlanRequest {
 
 // Index in request.others of robot `id`, which must be one of them.
 std::size_t neighbourIndex(const PlanRequest& request, int id);
-
 
 }  // namespace mvpc::planner

@@ -51,8 +51,8 @@ struct RoundReport {
   long step = 0;
   std::vector<int> order;  // decision order used (robot ids)
   int fallbacks = 0;
-  bool retried = false;       // the round was re-ordered and solved again
-  bool retry_helped = false;  // ... and the retry had fewer fallbacks (and was kept)
+  bool retried = false;        // the round was re-ordered and solved again
+  bool retry_helped = false;   // ... and the retry had fewer fallbacks (and was kept)
   int deadlocks_detected = 0;  // waits found this round (robots stuck, or a cycle of waits)
   int deadlocks_resolved = 0;  // ... of which resolved
   double wall_ms = 0.0;
@@ -133,8 +133,11 @@ class SequentialPlanner {
   // Zones of `later`'s path against `earlier`'s (earlier has the right of way).
   std::vector<ConflictZone> zonesAgainst(const scenario::Robot& later,
                                          const scenario::Robot& earlier) const;
+  // Others as robot `id` sees them, with the links their plans count on it with.
+  std::vector<Neighbour> neighboursOf(int id, const std::map<int, RobotPlan>& fresh,
+                                      const std::map<int, RobotPlan>& previous) const;
   RobotPlan holdAtGoal(const scenario::Robot& robot, long step,
-                       const std::vector<Neighbour>& others) const;
+                       const std::vector<Neighbour>& others, const RobotPlan* previous) const;
   std::map<int, PlanOutcome> solveRound(long step, const std::map<int, RobotState>& start,
                                         const std::vector<int>& order, const Deadline& deadline,
                                         int* fallbacks);
