@@ -82,7 +82,7 @@ mvpc_strict(mvpc_comm)
 
 add_library(mvpc_scenario src/scenario/scenario.cpp src/scenario/scenario_loader.cpp
   src/scenario/scenario_generator.cpp src/scenario/yaml_reader.cpp
-  src/scenario/safety_distance.cpp)
+  src/scenario/safety_distance.cpp src/scenario/coordination_diagram.cpp)
 target_include_directories(mvpc_scenario PUBLIC include)
 target_link_libraries(mvpc_scenario PUBLIC mvpc_path mvpc_comm PRIVATE yaml-cpp)
 mvpc_strict(mvpc_scenario)
@@ -255,10 +255,13 @@ mvpc_strict(bench_planner)
 add_executable(bench_follower bench/follower.cpp)
 target_link_libraries(bench_follower PRIVATE mvpc_control mvpc_sim mvpc_planner)
 mvpc_strict(bench_follower)
+add_executable(bench_coordination bench/coordination.cpp)
+target_link_libraries(bench_coordination PRIVATE mvpc_scenario)
+mvpc_strict(bench_coordination)
 add_executable(bench_localiser bench/localiser.cpp)
 target_link_libraries(bench_localiser PRIVATE mvpc_sim_camera mvpc_eval)
 mvpc_strict(bench_localiser)
-install(TARGETS bench_planner bench_follower bench_localiser
+install(TARGETS bench_planner bench_follower bench_localiser bench_coordination
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(TARGETS mvpc_path mvpc_comm mvpc_scenario mvpc_plan mvpc_planner mvpc_eval mvpc_control mvpc_sim
@@ -307,6 +310,7 @@ if(CATKIN_ENABLE_TESTING)
   mvpc_unit_test(test_spline_path mvpc_path)
   mvpc_unit_test(test_radio_model mvpc_comm)
   mvpc_unit_test(test_scenario mvpc_scenario)
+  mvpc_unit_test(test_coordination_diagram mvpc_scenario)
   mvpc_unit_test(test_generate_scenario mvpc_scenario)
   mvpc_unit_test(test_planner mvpc_planner mvpc_eval)
   target_link_libraries(test_planner PkgConfig::IPOPT)

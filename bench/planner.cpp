@@ -26,6 +26,7 @@
 #include "mvpc_testbed/eval/audit.h"
 #include "mvpc_testbed/eval/statistics.h"
 #include "mvpc_testbed/planner/offline_run.h"
+#include "mvpc_testbed/scenario/coordination_diagram.h"
 #include "mvpc_testbed/scenario/scenario_generator.h"
 #include "mvpc_testbed/scenario/scenario_loader.h"
 
@@ -99,6 +100,7 @@ CaseResult runCase(int robots, int horizon, unsigned seed, long max_steps,
                               ")";
     const scenario::Scenario sc =
         scenario::parseScenario(scenario::generateScenarioYaml(gen), label);
+    scenario::requireCoordination(sc);
 
     const planner::OfflineRun run = planner::runOffline(sc, options, max_steps);
 

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "mvpc_testbed/PlannerConfig.h"
+#include "mvpc_testbed/scenario/coordination_diagram.h"
 
 #include "node_diagnostics.h"
 #include "node_params.h"
@@ -23,6 +24,7 @@ const std::vector<std::string> kPlannerParams = {
     "plan_lifetime",     "round_warn",     "fallback_warn_rounds"};
 
 PlannerNodeSettings loadPlannerSettings(const ros::NodeHandle& pnh, const scenario::Scenario& sc) {
+  scenario::requireCoordination(sc);  // a pair that can never pass each other: refuse to start
   refuseUnknownParams(pnh,
                       namesOf({kPlannerParams, settingNames(planner::timeBudgetFields()),
                                kStampCheckParams, kDiagnosticsParams}),

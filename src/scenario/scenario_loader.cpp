@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 
+#include "mvpc_testbed/scenario/safety_distance.h"
 #include "mvpc_testbed/scenario/yaml_reader.h"
 
 namespace mvpc::scenario {
@@ -192,8 +193,10 @@ DecisionOrder readOrder(const YamlReader& in, const YAML::Node& planner, const s
   return order;
 }
 
-// Pairwise distance and connectivity rules for the robots' start or goal points. At the
-// goals only robots that end and stay there count: a loop robot never rests.
+// Pairwise distance and connectivity rules for the robots' start or goal points. The
+// distance is the one the planner enforces at rest (safety_distance.h): a pair closer than
+// that could never satisfy it. At the goals only robots that end and stay there count: a
+// loop robot never rests.
 void checkFormation(const YamlReader& in, const Scenario& s, bool goals) {
   const char* what = goals ? "goal" : "start";
   const auto point = [goals](const Robot& r) { return goals ? r.goal() : r.start(); };
@@ -208,11 +211,16 @@ void checkFormation(const YamlReader& in, const Scenario& s, bool goals) {
     for (std::size_t j = 0; j < s.robots.size(); ++j) {
       if (i == j || !counts(s.robots[j])) continue;
       const double d = (point(s.robots[i]) - point(s.robots[j])).norm();
-      if (j > i && d < s.planner.d_safe) {
+      const double enforced =
+          enforcedSafeDistance(s.planner, s.robots[i].limits, s.robots[j].limits);
+      if (j > i && d < enforced) {
         in.fail(field(s.robots[j]),
                 std::string(what) + " point is " + formatNumber(d) + " m from robot " +
                     std::to_string(s.robots[i].id) +
-                    "'s, closer than d_safe = " + formatNumber(s.planner.d_safe) + " m");
+                    "'s, closer than the enforced safety distance " + formatNumber(enforced) +
+                    " m (d_safe = " + formatNumber(s.planner.d_safe) +
+                    " m widened for the pair's top speeds between checked instants, which the "
+                    "planner keeps at rest too)");
       }
       if (d <= s.planner.eta_d) ++neighbours;
     }

@@ -1,10 +1,12 @@
 // describe_scenario SCENARIO.yaml: loads and validates a scenario and prints its summary
-// (robots, path lengths, curvature extremes, turn-limited stretches, comm range).
+// (robots, path lengths, curvature extremes, turn-limited stretches, comm range) and each
+// pair's coordination verdict (coordination_diagram.h); exit status 1 if a pair is refused.
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 
 #include "cli.h"
+#include "mvpc_testbed/scenario/coordination_diagram.h"
 #include "mvpc_testbed/scenario/scenario_loader.h"
 
 using namespace mvpc::scenario;
@@ -14,7 +16,53 @@ namespace {
 void usage(std::ostream& out) {
   out << "usage: describe_scenario SCENARIO.yaml\n"
          "Validates the scenario and prints robots, path lengths, curvature extremes\n"
-         "and the communication range.\n";
+         "and the communication range, and whether each pair of robots can pass each other\n"
+         "(exit status 1 if a pair cannot).\n";
+}
+
+// Which robot passes an obstacle first, in words.
+std::string order(const PairDiagram& d, Precedence p) {
+  switch (p) {
+    case Precedence::i_first:
+      return "robot " + std::to_string(d.robot_i) + " first";
+    case Precedence::j_first:
+      return "robot " + std::to_string(d.robot_j) + " first";
+    case Precedence::neither:
+      return "cuts every order";
+    case Precedence::either:
+      break;
+  }
+  return "either order";
+}
+
+// Each pair's verdict; the pairs that never come within their distance in one line.
+// Returns the number of refused pairs.
+int printCoordination(const Scenario& s) {
+  std::printf("\ncoordination (each pair against its enforced safety distance):\n");
+  int apart = 0, refused = 0;
+  for (const PairDiagram& d : coordinationDiagrams(s)) {
+    if (d.obstacles.empty()) {
+      ++apart;
+      continue;
+    }
+    std::printf("  robots %d-%d (D %.3f m): ", d.robot_i, d.robot_j, d.safe_distance);
+    if (!d.passable) {
+      ++refused;
+      std::printf("REFUSED: %s\n", d.reason.c_str());
+      continue;
+    }
+    std::printf("passable;");
+    for (const Obstacle& o : d.obstacles) {
+      std::printf(" u_%d [%.2f, %.2f] x u_%d [%.2f, %.2f] m (%s);", d.robot_i, o.i_from, o.i_to,
+                  d.robot_j, o.j_from, o.j_to, order(d, o.forced).c_str());
+    }
+    std::printf("\n");
+  }
+  std::printf("  other pairs (%d): never within their enforced safety distance\n", apart);
+  for (const Robot& r : s.robots) {
+    if (r.loop) std::printf("  robot %d drives a loop: in no diagram (it has no goal)\n", r.id);
+  }
+  return refused;
 }
 
 }  // namespace
@@ -66,6 +114,11 @@ int main(int argc, char** argv) {
         "%5d %5d %7.3fm %6.3f/s %8.3f/m %8.3f/m %5.2f/s %7s  (%.2f, %.2f) -> (%.2f, %.2f)\n", r.id,
         r.tag.id, r.path.length(), r.limits.s_max, kmin, kmax, r.start_speed, r.loop ? "yes" : "no",
         r.start().x(), r.start().y(), r.goal().x(), r.goal().y());
+  }
+  if (const int refused = printCoordination(s); refused > 0) {
+    std::cerr << "error: " << s.source << ": " << refused
+              << " pair(s) of robots cannot pass each other (see above)\n";
+    return 1;
   }
   return 0;
 }

@@ -20,6 +20,7 @@
 #include "mvpc_testbed/eval/report_json.h"
 #include "mvpc_testbed/eval/statistics.h"
 #include "mvpc_testbed/planner/offline_run.h"
+#include "mvpc_testbed/scenario/coordination_diagram.h"
 #include "mvpc_testbed/scenario/scenario_loader.h"
 
 using namespace mvpc;
@@ -68,6 +69,7 @@ int main(int argc, char** argv) {
   scenario::Scenario sc;
   try {
     sc = scenario::loadScenario(scenario_path);
+    scenario::requireCoordination(sc);  // refuses a pair that can never pass each other
   } catch (const scenario::ScenarioError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 1;
