@@ -3,8 +3,9 @@
 // on two layouts where every path meets many others: "circle" (N starts on a circle, each
 // driving across it to a point near the opposite side: every pair crosses near the
 // centre) and "lattice" (starts on a square lattice, 1 m apart, goals on the lattice
-// shifted by half a cell and shuffled). Prints, per layout, the pairs, the pairs with
-// obstacles, the refused pairs and the best of R wall times of coordinationDiagrams.
+// shifted by half a cell and shuffled), and generate_scenario's layout. Prints, per layout, the
+// pairs, the pairs with obstacles, the refused pairs (and why) and the best of R wall times of
+// coordinationDiagrams.
 // Built with the project, never run as a test.
 #include <algorithm>
 #include <chrono>
@@ -19,6 +20,7 @@
 
 #include "../src/tools/cli.h"
 #include "mvpc_testbed/scenario/coordination_diagram.h"
+#include "mvpc_testbed/scenario/scenario_generator.h"
 #include "mvpc_testbed/scenario/scenario_loader.h"
 
 using namespace mvpc;
@@ -90,11 +92,15 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  std::printf("%-8s %6s %6s %10s %8s %10s\n", "layout", "robots", "pairs", "obstacled", "refused",
+  std::printf("%-9s %6s %6s %10s %8s %10s\n", "layout", "robots", "pairs", "obstacled", "refused",
               "best_ms");
+  scenario::GeneratorSettings generated;
+  generated.robots = static_cast<int>(robots);
+  generated.seed = static_cast<unsigned>(seed);
   for (const auto& [name, text] :
        {std::pair{"circle", circle(static_cast<int>(robots))},
-        std::pair{"lattice", lattice(static_cast<int>(robots), static_cast<unsigned>(seed))}}) {
+        std::pair{"lattice", lattice(static_cast<int>(robots), static_cast<unsigned>(seed))},
+        std::pair{"generated", scenario::generateScenarioYaml(generated)}}) {
     const scenario::Scenario sc = scenario::parseScenario(text, name);
     double best_ms = INFINITY;
     std::vector<scenario::PairDiagram> pairs;
@@ -106,9 +112,12 @@ int main(int argc, char** argv) {
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     }
     const auto count = [&](auto pred) { return std::count_if(pairs.begin(), pairs.end(), pred); };
-    std::printf("%-8s %6ld %6zu %10ld %8ld %10.1f\n", name, robots, pairs.size(),
+    std::printf("%-9s %6ld %6zu %10ld %8ld %10.1f\n", name, robots, pairs.size(),
                 count([](const auto& d) { return !d.obstacles.empty(); }),
                 count([](const auto& d) { return !d.passable; }), best_ms);
+    for (const scenario::PairDiagram& d : pairs) {
+      if (!d.passable) std::printf("  refused: %s\n", d.reason.c_str());
+    }
   }
   return 0;
 }

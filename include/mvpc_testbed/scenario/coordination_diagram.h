@@ -80,7 +80,7 @@ struct PathCells {
   // it stays well below the safety distance (late_braking's sliver is 2.7 cm wide).
   static constexpr double kCellTarget = 0.01;
   // At most this many cells per path: longer paths get longer cells (still sound).
-  static constexpr int kMaxCells = 4000;
+  static constexpr int kMaxCells = 1000;
 
   double cell = 0.0;                     // m of arc length per cell
   std::vector<Eigen::Vector2d> centres;  // position at u = (k + 1/2) cell
