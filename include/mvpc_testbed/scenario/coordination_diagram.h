@@ -9,16 +9,19 @@
 // from (0, 0) to (U_i, U_j); when every such curve meets the blocked set, the pair cannot
 // both arrive, whatever the planner does.
 //
-// The diagram is a grid of cells of a few cm of arc length per side (h_i, h_j). Within a
-// cell each robot moves at most h / 2 from the cell's centre (u is arc length), so a cell
-// is marked blocked only when its centres are closer than D - (h_i + h_j) / 2: every point
-// of a blocked cell is truly blocked. A monotone curve through free points touches only
+// The diagram is a grid of cells of about 1 cm of arc length per side (h_i, h_j; stored as
+// runs of blocked cells per row, found with jumps: pairs whose paths' bounding boxes are D
+// apart cost nothing, 50 crossing robots well under a second). Within a cell each robot
+// moves at most h / 2 from the cell's centre (u is arc length), so a cell is marked blocked
+// only when its centres are closer than D - (h_i + h_j) / 2: every point of a blocked cell
+// is truly blocked. A monotone curve through free points touches only
 // free cells, and those form a chain of right / up steps; so when dynamic programming finds
 // no such chain from the first cell to the last, no monotone curve exists. The refusal is
 // SOUND: a refused pair is certainly unable to reach both goals keeping D at every instant.
 // (The planner checks D only at its safety_subsamples instants per step and d_safe in
 // between, so it could in principle cross a sliver of the blocked set thinner than one
-// step's motion; a refusal is exact for the one safety distance, not for that sampling.)
+// step's motion; a refusal is exact for the one safety distance, not for that sampling. A
+// head-on band is 2 D wide in u_i + u_j, more than the (s_i + s_j) dt / m of a step.)
 // The converse does not hold: "passable" means no cut was found at the grid's resolution
 // (it can miss blocked regions thinner than about a cell), not that the planner will succeed.
 //
