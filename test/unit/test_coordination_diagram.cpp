@@ -4,6 +4,7 @@
 // blocked cells on curved random paths, and every shipped scenario accepted.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <random>
@@ -264,6 +265,54 @@ TEST(CoordinationDiagram, BlockedCellsAreBlockedEverywhereOnCurvedPaths) {
     }
   }
   EXPECT_GT(checked, 1000);  // the random paths do cross
+}
+
+// Seeded random pairs of straight paths. |p_i(u_i) - p_j(u_j)|^2 is then a convex quadratic
+// in (u_i, u_j), so the blocked set is convex, and a convex set cuts every monotone path
+// exactly when it meets {u_i = 0 or u_j = U_j} and {u_i = U_i or u_j = 0} (otherwise the
+// path along the two untouched edges is free). Meeting an edge is a point-to-segment
+// distance: u_i = 0 is robot i's start against robot j's segment, and so on. The grid
+// must never refuse a passable pair, and must refuse every pair whose deciding distances
+// are below D by a margin of a few cells.
+TEST(CoordinationDiagram, StraightPairsAgreeWithTheClosedForm) {
+  const auto toSegment = [](Vector2d p, Vector2d a, Vector2d b) {
+    const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+    return (p - (a + t * (b - a))).norm();
+  };
+  std::mt19937 rng(15001);
+  std::uniform_real_distribution<double> coord(0.5, 2.5);
+  const double d = 0.4, margin = 0.03;
+  int refused = 0, passable = 0, surely_refused = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const Vector2d si(coord(rng), coord(rng)), gi(coord(rng), coord(rng));
+    const Vector2d sj(coord(rng), coord(rng)), gj(coord(rng), coord(rng));
+    if ((gi - si).norm() < 0.3 || (gj - sj).norm() < 0.3) continue;
+    const double left = toSegment(si, sj, gj), top = toSegment(gj, si, gi);
+    const double bottom = toSegment(sj, si, gi), right = toSegment(gi, sj, gj);
+    const bool cut = std::min(left, top) < d && std::min(bottom, right) < d;
+    const bool surely_cut =
+        std::min(left, top) < d - margin && std::min(bottom, right) < d - margin;
+    const PairDiagram diagram =
+        analyseDiagram(diagramGrid(pathCells(mvpc::path::SplinePath({si, gi}, false)),
+                                   pathCells(mvpc::path::SplinePath({sj, gj}, false)), d),
+                       1, 2, d);
+    SCOPED_TRACE(::testing::Message() << "trial " << trial << ": left " << left << " top " << top
+                                      << " bottom " << bottom << " right " << right);
+    if (!diagram.passable) {
+      ++refused;
+      EXPECT_TRUE(cut);  // sound
+      EXPECT_FALSE(diagram.reason.empty());
+    } else {
+      ++passable;
+    }
+    if (surely_cut) {
+      ++surely_refused;
+      EXPECT_FALSE(diagram.passable);
+    }
+  }
+  EXPECT_GT(refused, 40);  // both verdicts are well represented
+  EXPECT_GT(passable, 40);
+  EXPECT_GT(surely_refused, 40);
 }
 
 // Every shipped scenario (config/scenarios, the suite under it included, and the good
