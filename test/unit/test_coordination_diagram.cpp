@@ -1,7 +1,8 @@
 // Path-coordination diagrams: diagrams worked out by hand (straight paths, whose distance
 // is a closed-form function of the two arc lengths), the refusals they imply, the forced
-// precedence of obstacles, hand-made grids for the dynamic programming, soundness of the
-// blocked cells on curved random paths, and every shipped scenario accepted.
+// precedence of obstacles, hand-made grids for the dynamic programming, seeded random
+// straight pairs against the closed-form verdict, soundness of the blocked cells on curved
+// random paths, every shipped scenario accepted, and the loader's enforced distance.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -316,7 +317,7 @@ TEST(CoordinationDiagram, StraightPairsAgreeWithTheClosedForm) {
 }
 
 // Every shipped scenario (config/scenarios, the suite under it included, and the good
-// test file) passes; late_braking parks robot 2's lane next to robot 1's start.
+// test file) passes; late_braking's robot 2 drives past robot 1's start.
 TEST(CoordinationDiagram, EveryShippedScenarioIsAccepted) {
   const std::filesystem::path source = MVPC_SOURCE_DIR;
   std::vector<std::filesystem::path> files = {source / "test/data/good_three_robots.yaml"};
