@@ -121,10 +121,15 @@ add_dependencies(mvpc_planner mvpc_dense_kkt)
 install(TARGETS mvpc_dense_kkt LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 
 add_library(mvpc_eval src/eval/audit.cpp src/eval/measured_run.cpp src/eval/safety.cpp
-  src/eval/run_report.cpp src/eval/report_json.cpp)
+  src/eval/run_report.cpp src/eval/report_json.cpp src/eval/run_summary.cpp)
 target_include_directories(mvpc_eval PUBLIC include)
 target_link_libraries(mvpc_eval PUBLIC mvpc_scenario mvpc_plan nlohmann_json::nlohmann_json)
 mvpc_strict(mvpc_eval)
+# An offline run's summary (eval/offline_summary.h) reads the planner's types: only the
+# planning tools link it.
+add_library(mvpc_offline_summary src/eval/offline_summary.cpp)
+target_link_libraries(mvpc_offline_summary PUBLIC mvpc_planner mvpc_eval)
+mvpc_strict(mvpc_offline_summary)
 
 # --- health module: stamp checks and diagnostic levels of the live system ---
 add_library(mvpc_health src/health/level.cpp src/health/stamp_check.cpp)
@@ -239,7 +244,7 @@ endfunction()
 
 mvpc_tool(describe_scenario mvpc_scenario)
 mvpc_tool(generate_scenario mvpc_scenario)
-mvpc_tool(plan_scenario mvpc_planner mvpc_eval)
+mvpc_tool(plan_scenario mvpc_offline_summary)
 # Tools on recorded frames and bags (the rosbag API; still no roscore).
 mvpc_tool(render_footage mvpc_sim_camera mvpc_ros_camera mvpc_planner mvpc_eval)
 mvpc_tool(localise_frames mvpc_ros_camera)
@@ -250,7 +255,7 @@ target_compile_definitions(rmse_report PRIVATE
 
 # Benchmarks: built with the project, never run as tests.
 add_executable(bench_planner bench/planner.cpp)
-target_link_libraries(bench_planner PRIVATE mvpc_planner mvpc_eval)
+target_link_libraries(bench_planner PRIVATE mvpc_offline_summary)
 mvpc_strict(bench_planner)
 add_executable(bench_follower bench/follower.cpp)
 target_link_libraries(bench_follower PRIVATE mvpc_control mvpc_sim mvpc_planner)
@@ -261,7 +266,8 @@ mvpc_strict(bench_localiser)
 install(TARGETS bench_planner bench_follower bench_localiser
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
-install(TARGETS mvpc_path mvpc_comm mvpc_scenario mvpc_plan mvpc_planner mvpc_eval mvpc_control mvpc_sim
+install(TARGETS mvpc_path mvpc_comm mvpc_scenario mvpc_plan mvpc_planner mvpc_eval mvpc_offline_summary
+  mvpc_control mvpc_sim
   mvpc_health mvpc_run mvpc_localisation mvpc_sim_camera mvpc_viz mvpc_ros mvpc_ros_camera mvpc_ros_viz
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
@@ -354,6 +360,8 @@ if(CATKIN_ENABLE_TESTING)
   mvpc_unit_test(test_rmse_report_tool mvpc_ros mvpc_eval)
   add_dependencies(test_rmse_report_tool rmse_report)  # runs the tool itself
   mvpc_unit_test(test_report_json mvpc_eval)
+  mvpc_unit_test(test_audit mvpc_eval)
+  mvpc_unit_test(test_planner_offline_summary mvpc_offline_summary)
   add_dependencies(test_report_json plan_scenario)  # runs the tool itself
   mvpc_unit_test(test_scenario_conversions mvpc_ros)
   mvpc_unit_test(test_node_params mvpc_ros)

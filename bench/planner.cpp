@@ -3,10 +3,12 @@
 // Benchmarks the receding-horizon planner on generated scenarios: for every (N, H) it
 // runs the whole scenario offline (runOffline, default PlannerOptions but for
 // --linear-solver, Ipopt's solver of its KKT systems, and --deterministic, which replaces
-// the wall-clock budgets by iteration and node limits) and prints one table row: per-robot
-// solve time (median, p99; every solve of a robot not at its goal),
-// full-round time (median, p99), Ipopt iterations per solve (median), fallbacks,
-// completion time (audited from the executed motion) and steps run.
+// the wall-clock budgets by iteration and node limits) and prints one table row: solves
+// (of robots not at their goal), steps run, round time (median), Ipopt iterations per
+// solve (median), then the run's summary row (eval/run_summary.h): outcome, completion
+// time and violations of each kind (audited from the executed motion), fallbacks for
+// time and for infeasibility, deadlocks, solve time (median, p99), round time (p99). Last
+// a line with the violations summed over every case.
 // Built with the project, never run as a test.
 #include <algorithm>
 #include <cerrno>
@@ -23,9 +25,8 @@
 #include <vector>
 
 #include "../src/tools/cli.h"
-#include "mvpc_testbed/eval/audit.h"
+#include "mvpc_testbed/eval/offline_summary.h"
 #include "mvpc_testbed/eval/statistics.h"
-#include "mvpc_testbed/planner/offline_run.h"
 #include "mvpc_testbed/scenario/scenario_generator.h"
 #include "mvpc_testbed/scenario/scenario_loader.h"
 
@@ -72,13 +73,9 @@ const char* buildNote() {
 
 struct CaseResult {
   int robots = 0, horizon = 0;
-  std::size_t solves = 0;
-  double solve_med = 0.0, solve_p99 = 0.0;
-  double round_med = 0.0, round_p99 = 0.0;
+  eval::RunSummary summary;  // audited from the executed motion
+  double round_med = 0.0;
   double iter_med = 0.0;
-  int fallbacks = 0;
-  double completion = -1.0;  // s, -1: not complete
-  long steps = 0;
   double case_s = 0.0;  // wall time of the whole case (generation, run, audit)
   std::string error;    // set when the case could not run
 };
@@ -101,30 +98,14 @@ CaseResult runCase(int robots, int horizon, unsigned seed, long max_steps,
         scenario::parseScenario(scenario::generateScenarioYaml(gen), label);
 
     const planner::OfflineRun run = planner::runOffline(sc, options, max_steps);
-
-    std::vector<double> solve_ms, iterations, round_ms;
+    c.summary = eval::summarizeOfflineRun(sc, run);
+    std::vector<double> iterations;
     for (const planner::OfflineStep& row : run.rows) {
-      if (row.solve_path == plan::SolvePath::kAtGoal) continue;
-      solve_ms.push_back(row.stats.wall_ms);
-      iterations.push_back(static_cast<double>(row.stats.ipopt_iterations));
-      c.fallbacks += row.fallback ? 1 : 0;
+      if (row.solve_path != plan::SolvePath::kAtGoal)
+        iterations.push_back(static_cast<double>(row.stats.ipopt_iterations));
     }
-    for (const planner::RoundReport& r : run.rounds) round_ms.push_back(r.wall_ms);
-
-    std::vector<eval::ExecutedTrajectory> executed;
-    for (std::size_t i = 0; i < run.robot_ids.size(); ++i) {
-      executed.push_back({run.robot_ids[i], run.u[i], run.s[i]});
-    }
-    const eval::AuditResult a = eval::audit(sc, executed);
-
-    c.solves = solve_ms.size();
-    c.solve_med = percentile(solve_ms, 0.5);
-    c.solve_p99 = percentile(solve_ms, 0.99);
-    c.round_med = percentile(round_ms, 0.5);
-    c.round_p99 = percentile(round_ms, 0.99);
+    c.round_med = percentile(c.summary.planner.round_ms, 0.5);
     c.iter_med = percentile(iterations, 0.5);
-    c.completion = a.completion_time;
-    c.steps = run.steps;
   } catch (const std::exception& e) {
     c.error = e.what();
   }
@@ -132,11 +113,13 @@ CaseResult runCase(int robots, int horizon, unsigned seed, long max_steps,
   return c;
 }
 
+constexpr const char* kLeadFormat = "%4s %3s %7s %6s %9s %9s ";
+
 void printHeader() {
-  std::printf("%4s %3s %7s %11s %11s %11s %11s %9s %9s %10s %6s\n", "N", "H", "solves", "solve_med",
-              "solve_p99", "round_med", "round_p99", "ipopt_it", "fallbacks", "complete", "steps");
-  std::printf("%4s %3s %7s %11s %11s %11s %11s %9s %9s %10s %6s\n", "", "", "", "ms", "ms", "ms",
-              "ms", "median", "", "s", "");
+  std::printf(kLeadFormat, "N", "H", "solves", "steps", "round_med", "ipopt_it");
+  std::printf("%s\n", eval::summaryRowHeader(0).c_str());
+  std::printf(kLeadFormat, "", "", "", "", "ms", "median");
+  std::printf("%s\n", eval::summaryRowHeader(1).c_str());
 }
 
 void printRow(const CaseResult& c) {
@@ -144,15 +127,9 @@ void printRow(const CaseResult& c) {
     std::printf("%4d %3d  error: %s\n", c.robots, c.horizon, c.error.c_str());
     return;
   }
-  char completion[32];
-  if (c.completion >= 0.0) {
-    std::snprintf(completion, sizeof completion, "%.1f", c.completion);
-  } else {
-    std::snprintf(completion, sizeof completion, "-");
-  }
-  std::printf("%4d %3d %7zu %11.2f %11.2f %11.2f %11.2f %9.1f %9d %10s %6ld\n", c.robots, c.horizon,
-              c.solves, c.solve_med, c.solve_p99, c.round_med, c.round_p99, c.iter_med, c.fallbacks,
-              completion, c.steps);
+  std::printf("%4d %3d %7d %6ld %9.2f %9.1f %s\n", c.robots, c.horizon,
+              c.summary.planner.robot_solves, c.summary.planner.steps, c.round_med, c.iter_med,
+              eval::summaryRow(c.summary).c_str());
 }
 
 }  // namespace
@@ -229,7 +206,8 @@ int main(int argc, char** argv) {
   printHeader();
   std::fflush(stdout);
 
-  int failed = 0;
+  int failed = 0, cases = 0, violated = 0;
+  eval::AuditResult total;  // violation counts summed over the cases
   for (const int n : robots) {
     for (const int h : horizons) {
       std::cerr << "N=" << n << " H=" << h << " ..." << std::endl;
@@ -238,7 +216,23 @@ int main(int argc, char** argv) {
       printRow(c);
       std::fflush(stdout);
       failed += c.error.empty() ? 0 : 1;
+      if (!c.error.empty()) continue;
+      const eval::AuditResult& a = c.summary.audit;
+      ++cases;
+      violated += eval::totalViolations(a) > 0;
+      total.safety_violations += a.safety_violations;
+      total.connectivity_violations += a.connectivity_violations;
+      total.speed_violations += a.speed_violations;
+      total.acceleration_violations += a.acceleration_violations;
+      total.turn_rate_violations += a.turn_rate_violations;
+      total.goal_overrun_violations += a.goal_overrun_violations;
     }
   }
+  std::printf(
+      "\nviolations: %d over %d cases (%d with any): safety %d, connectivity %d, speed %d, "
+      "acceleration %d, turn rate %d, u > U %d\n",
+      eval::totalViolations(total), cases, violated, total.safety_violations,
+      total.connectivity_violations, total.speed_violations, total.acceleration_violations,
+      total.turn_rate_violations, total.goal_overrun_violations);
   return failed == 0 ? 0 : 1;
 }

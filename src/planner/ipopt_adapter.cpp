@@ -97,6 +97,7 @@ void IpoptAdapter::finalize_solution(Ipopt::SolverReturn status, Index n, const 
       break;
     case Ipopt::CPUTIME_EXCEEDED:
       result_.status = "time budget exceeded";
+      result_.out_of_time = true;
       break;
     case Ipopt::RESTORATION_FAILURE:
       result_.status = "restoration failed";

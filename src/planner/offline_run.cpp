@@ -46,10 +46,9 @@ OfflineRun runOffline(
       row.solve_path = plan.solve_path;
       row.stats = planner.solveStats(r.id);
       run.rows.push_back(row);
-      // Execute the first planned step exactly.
-      RobotState next{plan.arc_lengths.front(), plan.speeds.front()};
-      if (planner.atGoal(r.id, next)) next = {r.path.length(), 0.0};
-      state[r.id] = next;
+      // Execute the first planned step exactly, also into the goal: snapping (u, s) to
+      // (U, 0) there would brake harder than a_min, and then run on past U.
+      state[r.id] = {plan.arc_lengths.front(), plan.speeds.front()};
     }
     record();
     run.steps = step + 1;

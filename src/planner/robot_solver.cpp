@@ -37,6 +37,7 @@ class NlpAttempts {
       const double left = deadline_.secondsLeft();
       if (left <= 1e-3) {
         stats_->failure = "robot time budget used up";
+        stats_->out_of_time = true;
         return false;
       }
       max_seconds = std::min(options_.max_cpu_time, left);
@@ -47,6 +48,7 @@ class NlpAttempts {
     stats_->ipopt_iterations += out->iterations;
     if (!out->solved) {
       stats_->failure = out->status;
+      stats_->out_of_time |= out->out_of_time;
       return false;
     }
     const double violation = problem.maxViolation(out->x);

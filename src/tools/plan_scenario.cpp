@@ -16,14 +16,10 @@
 #include <string>
 
 #include "cli.h"
-#include "mvpc_testbed/eval/audit.h"
-#include "mvpc_testbed/eval/report_json.h"
-#include "mvpc_testbed/eval/statistics.h"
-#include "mvpc_testbed/planner/offline_run.h"
+#include "mvpc_testbed/eval/offline_summary.h"
 #include "mvpc_testbed/scenario/scenario_loader.h"
 
 using namespace mvpc;
-using mvpc::eval::percentile;
 using mvpc::tools::parseLong;
 
 namespace {
@@ -107,15 +103,20 @@ int main(int argc, char** argv) {
   planner::PlannerOptions options;
   options.deterministic = args.flag("--deterministic");
   if (!quiet) {
-    std::printf("%-5s %7s %9s %5s  %s\n", "step", "time_s", "round_ms", "fb",
+    std::printf("%-5s %7s %9s %5s %5s %5s  %s\n", "step", "time_s", "round_ms", "fb", "fb_t", "dl",
                 "robots (id:u/s path)");
   }
   const planner::OfflineRun run = planner::runOffline(
       sc, options, max_steps,
       [&](const planner::RoundReport& r, const planner::SequentialPlanner& p) {
         if (quiet) return;
-        std::printf("%-5ld %7.1f %9.2f %5d ", r.step, r.step * sc.planner.dt, r.wall_ms,
-                    r.fallbacks);
+        int out_of_time = 0;
+        for (const auto& robot : sc.robots)
+          out_of_time += p.plan(robot.id).fallback && p.solveStats(robot.id).out_of_time;
+        const std::string deadlocks =
+            std::to_string(r.deadlocks_detected) + "/" + std::to_string(r.deadlocks_resolved);
+        std::printf("%-5ld %7.1f %9.2f %5d %5d %5s ", r.step, r.step * sc.planner.dt, r.wall_ms,
+                    r.fallbacks, out_of_time, deadlocks.c_str());
         for (const auto& robot : sc.robots) {
           const plan::RobotPlan& plan = p.plan(robot.id);
           std::printf(" %d:%.2f/%.2f%s", robot.id, plan.start_u, plan.start_s,
@@ -128,53 +129,9 @@ int main(int argc, char** argv) {
                                       : "");
       });
 
-  std::vector<eval::ExecutedTrajectory> executed;
-  for (std::size_t i = 0; i < run.robot_ids.size(); ++i) {
-    executed.push_back({run.robot_ids[i], run.u[i], run.s[i]});
-  }
-  const eval::AuditResult a = eval::audit(sc, executed);
-  std::vector<double> solve_ms;
-  int fallbacks = 0, bb = 0;
-  for (const planner::OfflineStep& row : run.rows) {
-    if (row.solve_path == plan::SolvePath::kAtGoal) continue;
-    solve_ms.push_back(row.stats.wall_ms);
-    fallbacks += row.fallback ? 1 : 0;
-    bb += row.solve_path == plan::SolvePath::kBranchAndBound ? 1 : 0;
-  }
-  int retries = 0, helped = 0;
-  for (const auto& r : run.rounds) {
-    retries += r.retried;
-    helped += r.retry_helped;
-  }
-
-  std::printf(
-      "\nscenario %s: %zu robots, n_conn %d, d_safe %.3g m, eta_d %.3f m, dt %.3g s, H %d\n",
-      sc.name.c_str(), sc.robots.size(), sc.planner.n_conn, sc.planner.d_safe, sc.planner.eta_d,
-      sc.planner.dt, sc.planner.horizon);
-  if (a.completion_time >= 0.0) {
-    std::printf("completion time %.1f s (%ld steps)\n", a.completion_time, run.steps);
-  } else {
-    std::printf("NOT COMPLETE after %ld steps\n", run.steps);
-  }
-  std::printf("arrival:");
-  for (const auto& r : sc.robots) {
-    const auto it = a.arrival_time.find(r.id);
-    if (it != a.arrival_time.end()) {
-      std::printf(" %d:%.0fs", r.id, it->second);
-    } else {
-      std::printf(" %d:-", r.id);
-    }
-  }
-  std::printf("\nmin pair distance %.4f m (robots %d-%d at %.1f s; d_safe %.3g)\n",
-              a.min_pair_distance, a.closest_a, a.closest_b, a.closest_time, sc.planner.d_safe);
-  std::printf("safety violations %d, connectivity violations %d (robot-steps)\n",
-              a.safety_violations, a.connectivity_violations);
-  std::printf("fallbacks %d, branch-and-bound solves %d, re-ordered rounds %d (helped %d)\n",
-              fallbacks, bb, retries, helped);
-  std::printf("solve ms: median %.2f  p99 %.2f  max %.2f  (%zu robot solves)\n",
-              percentile(solve_ms, 0.5), percentile(solve_ms, 0.99),
-              solve_ms.empty() ? 0.0 : *std::max_element(solve_ms.begin(), solve_ms.end()),
-              solve_ms.size());
+  const eval::RunSummary summary = eval::summarizeOfflineRun(sc, run);
+  std::cout << "\n";
+  eval::printSummary(std::cout, sc, summary);
 
   if (!csv_path.empty()) {
     std::ofstream csv(csv_path);
@@ -194,30 +151,12 @@ int main(int argc, char** argv) {
     }
   }
   if (!json_path.empty()) {
-    eval::Json js;
-    js["scenario"] = sc.name;
-    js["n_conn"] = sc.planner.n_conn;
-    eval::putNumber(
-        &js, "completion_time",
-        a.completion_time >= 0.0 ? std::optional<double>(a.completion_time) : std::nullopt,
-        "not every robot reached its goal within --max-steps");
-    eval::Json arrivals = eval::Json::object();
-    for (const auto& [id, t] : a.arrival_time) arrivals[std::to_string(id)] = t;
-    js["arrival_times"] = arrivals;
-    eval::putNumber(&js, "min_pair_distance", a.min_pair_distance, "fewer than two robots");
-    js["connectivity_violations"] = a.connectivity_violations;
-    js["safety_violations"] = a.safety_violations;
-    js["fallbacks"] = fallbacks;
-    js["solve_ms"] = {
-        {"median", percentile(solve_ms, 0.5)},
-        {"p99", percentile(solve_ms, 0.99)},
-        {"max", solve_ms.empty() ? 0.0 : *std::max_element(solve_ms.begin(), solve_ms.end())}};
     std::ofstream out(json_path);
-    out << js.dump(2) << "\n";
+    out << eval::runSummaryJson(sc, summary).dump(2) << "\n";
     if (!out) {
       std::cerr << "error: cannot write " << json_path << "\n";
       return 1;
     }
   }
-  return a.completion_time >= 0.0 ? 0 : 3;
+  return summary.outcome == eval::Outcome::kComplete ? 0 : 3;
 }

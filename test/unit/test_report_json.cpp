@@ -1,6 +1,6 @@
 // The reports' JSON (eval/report_json.h): a missing or non-finite figure is null with a
 // reason beside it, never inf or nan; summary.json's figures and units; plan_scenario
-// --json on a one-robot run (no pair: no distance).
+// --json on a one-robot run (no pair: no distance, no inf), with every count of the audit.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -9,7 +9,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
+#include <string>
 
 #include "mvpc_testbed/eval/report_json.h"
 #include "mvpc_testbed/scenario/scenario_loader.h"
@@ -94,13 +96,24 @@ robots:
   ASSERT_TRUE(WIFEXITED(status));
   ASSERT_EQ(WEXITSTATUS(status), 0);
   std::ifstream in(dir / "solo.json");
-  const Json j = Json::parse(in);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const char* bad : {": inf", ": -inf", ": nan", "Infinity", "NaN"})
+    EXPECT_EQ(text.find(bad), std::string::npos) << bad << " in\n" << text;
+  const Json j = Json::parse(text);
   EXPECT_EQ(j.at("scenario"), "solo");
+  EXPECT_EQ(j.at("outcome"), "complete");
   EXPECT_EQ(j.at("completion_time"), 12.0);
   EXPECT_EQ(j.at("arrival_times"), Json::parse(R"({"1": 12.0})"));
   EXPECT_TRUE(j.at("min_pair_distance").is_null());
   EXPECT_EQ(j.at("min_pair_distance_reason"), "fewer than two robots");
-  EXPECT_EQ(j.at("safety_violations"), 0);
+  // A straight path driven within its limits, nothing to fall back from or wait for.
+  for (const char* key :
+       {"safety_violations", "connectivity_violations", "speed_violations",
+        "acceleration_violations", "turn_rate_violations", "goal_overrun_violations", "fallbacks",
+        "fallbacks_out_of_time", "fallbacks_infeasible", "deadlocks_detected"})
+    EXPECT_EQ(j.at(key), 0) << key;
+  EXPECT_NEAR(j.at("worst").at("speed").at("ratio").get<double>(), 1.0, 1e-6);  // cruising
+  EXPECT_LT(j.at("worst").at("turn_rate").at("ratio").get<double>(), 1e-9);     // straight
   fs::remove_all(dir);
 }
 

@@ -17,7 +17,8 @@ struct NlpResult {
   int iterations = 0;
   double objective = 0.0;
   std::vector<double> x;
-  std::string status;  // Ipopt's verdict in words
+  std::string status;        // Ipopt's verdict in words
+  bool out_of_time = false;  // Ipopt stopped on its time limit
 };
 
 // Ipopt's max_cpu_time when no wall-clock budget applies (its own default).
