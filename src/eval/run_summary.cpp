@@ -85,10 +85,10 @@ Json timesJson(const std::vector<double>& ms) {
   return j;
 }
 
-// "3.0 s_max (robot 2 at 4.5 s)", or "-" when nothing was sampled.
+// "1.250 x s_max (robot 2 at 4.5 s)", or "-" when nothing was sampled.
 std::string peakText(const LimitPeak& p, const char* unit) {
   if (p.robot < 0) return "-";
-  return format("%.3f ", p.ratio()) + unit + " (robot " + std::to_string(p.robot) +
+  return format("%.3f x ", p.ratio()) + unit + " (robot " + std::to_string(p.robot) +
          format(" at %.1f s)", p.time);
 }
 
@@ -196,7 +196,7 @@ void printSummary(std::ostream& out, const scenario::Scenario& sc, const RunSumm
       << a.acceleration_violations << ", turn rate " << a.turn_rate_violations << ", u > U "
       << a.goal_overrun_violations << "\n"
       << "worst: speed " << peakText(a.peak_speed, "s_max") << ", acceleration "
-      << peakText(a.peak_acceleration, "a_max (or -a_min)") << ", turn rate "
+      << peakText(a.peak_acceleration, "its bound") << ", turn rate "
       << peakText(a.peak_turn_rate, "omega_max") << ", u " << peakText(a.peak_progress, "U") << "\n"
       << "fallbacks " << p.fallbacks.size() << " (for lack of time " << p.fallbacksOutOfTime()
       << ", infeasible " << p.fallbacksInfeasible() << "), branch-and-bound solves "
