@@ -24,14 +24,6 @@ planner::OfflineStep row(long step, int robot, plan::SolvePath path, bool fallba
   return r;
 }
 
-const char* const kSolo = R"(name: solo
-arena: {width: 3.0, height: 3.0}
-limits: {s_min: 0.0, s_max: 0.2, a_min: -0.1, a_max: 0.1, omega_max: 1.0}
-planner: {dt: 1.0, horizon: 10, d_safe: 0.5, eta_d: 3.0, n_conn: 0, order: [1]}
-robots:
-  - {id: 1, tag: {id: 10}, waypoints: [[0.5, 1.5], [1.5, 1.5], [2.5, 1.5]]}
-)";
-
 }  // namespace
 
 // Step 0: robot 1 falls back for time, robot 2 is at its goal; step 1: robot 1 falls back
@@ -72,7 +64,8 @@ TEST(PlannerCounts, FallbacksByCauseAndDeadlocksOverTheRounds) {
 // No time at all: every solve gives up at once and falls back to rest at the start, for
 // lack of time (3 steps -> 3 fallbacks, all for time; it never moves, so it never arrives).
 TEST(PlannerCounts, ZeroTimeBudgetFallsBackForLackOfTime) {
-  const scenario::Scenario sc = scenario::parseScenario(kSolo, "solo");
+  const scenario::Scenario sc =
+      scenario::loadScenario(MVPC_SOURCE_DIR "/test/data/solo_straight.yaml");
   planner::PlannerOptions options;
   options.robot_time_budget = 0.0;
   const eval::RunSummary s = eval::summarizeOfflineRun(sc, planner::runOffline(sc, options, 3));

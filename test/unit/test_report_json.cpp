@@ -82,15 +82,8 @@ TEST(ReportJson, RunReportFiguresUnitsAndReasons) {
 TEST(ReportJson, PlanScenarioSoloRunHasNoPairDistance) {
   const fs::path dir = fs::temp_directory_path() / ("test_report_json_" + std::to_string(getpid()));
   fs::create_directories(dir);
-  std::ofstream(dir / "solo.yaml") << R"(name: solo
-arena: {width: 3.0, height: 3.0}
-limits: {s_min: 0.0, s_max: 0.2, a_min: -0.1, a_max: 0.1, omega_max: 1.0}
-planner: {dt: 1.0, horizon: 10, d_safe: 0.5, eta_d: 3.0, n_conn: 0, order: [1]}
-robots:
-  - {id: 1, tag: {id: 10}, waypoints: [[0.5, 1.5], [1.5, 1.5], [2.5, 1.5]]}
-)";
   const fs::path tool = fs::canonical("/proc/self/exe").parent_path() / "plan_scenario";
-  const std::string command = tool.string() + " " + (dir / "solo.yaml").string() +
+  const std::string command = tool.string() + " " MVPC_SOURCE_DIR "/test/data/solo_straight.yaml" +
                               " --quiet --json " + (dir / "solo.json").string() + " > /dev/null";
   const int status = std::system(command.c_str());
   ASSERT_TRUE(WIFEXITED(status));
