@@ -144,6 +144,41 @@ TEST(AuditLimits, TurnRateOnACircleInExactlyTheFastSteps) {
       0);
 }
 
+// An ellipse (semi-axes 1 and .5 m) from its top: the curvature peaks at 4 /m at the end of
+// the major axis and falls off on either side. At .2 m/s the robot passes that vertex in
+// the middle of step 3 (instants .1 m before and after it); omega_max between the turn
+// rate at those instants and at the vertex is broken in step 3 only, and only the
+// sub-samples see it.
+TEST(AuditLimits, TurnRateBetweenTheInstantsNeedsTheSubSamples) {
+  std::vector<Eigen::Vector2d> points;
+  for (int i = 0; i <= 72; ++i) {
+    const double phi = M_PI / 2 + 2.0 * M_PI * (i % 72) / 72.0;
+    points.emplace_back(2.0 + std::cos(phi), 2.0 + 0.5 * std::sin(phi));
+  }
+  const path::SplinePath ellipse(points, true);
+  // The vertex: the largest |curvature| over the first half of the loop, on a 1 mm grid.
+  double u_vertex = 0.0;
+  for (double u = 0.0; u < ellipse.length() / 2; u += 1e-3)
+    if (std::abs(ellipse.curvature(u)) > std::abs(ellipse.curvature(u_vertex))) u_vertex = u;
+  const double kappa_vertex = std::abs(ellipse.curvature(u_vertex));
+  const double kappa_near = std::max(std::abs(ellipse.curvature(u_vertex - 0.1)),
+                                     std::abs(ellipse.curvature(u_vertex + 0.1)));
+  ASSERT_NEAR(kappa_vertex, 4.0, 0.05);
+  ASSERT_LT(kappa_near, 0.9 * kappa_vertex);
+  const double omega_max = 0.2 * (kappa_vertex + kappa_near) / 2;
+  const scenario::Scenario sc = oneRobot(ellipse, 1.0, limits(0.3, -0.1, 0.1, omega_max));
+  eval::ExecutedTrajectory t = fromSpeeds(std::vector<double>(7, 0.2), 1.0);
+  for (double& u : t.u) u += u_vertex - 0.7;  // instant 3 at u_vertex - .1
+  eval::AuditSettings settings;
+  eval::AuditResult a = eval::audit(sc, {t}, settings);
+  EXPECT_EQ(a.turn_rate_violations, 1);
+  EXPECT_NEAR(a.peak_turn_rate.value, 0.2 * kappa_vertex, 1e-3);
+  EXPECT_NEAR(a.peak_turn_rate.time, 3.5, 0.1 + 1e-9);  // the sub-sample nearest the vertex
+  settings.subsamples = 1;
+  a = eval::audit(sc, {t}, settings);
+  EXPECT_EQ(a.turn_rate_violations, 0);
+}
+
 // A 1 m path at .2 m/s throughout (dt 1 s): u = .2 k, at the goal at instant 5 but never
 // at rest there; steps 5 and 6 run past it (u up to 1.2, 1.4) -> 2, worst u = 1.4 U at 7
 // s. It never arrives: the run is not complete.
