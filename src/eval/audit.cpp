@@ -15,7 +15,7 @@ double arcLengthWithinStep(double u0, double s0, double s1, double dt, double ta
 namespace {
 
 // Keeps the sample of largest ratio.
-void raise(LimitPeak* peak, double value, double limit, int robot, double time) {
+void keepWorst(LimitPeak* peak, double value, double limit, int robot, double time) {
   const LimitPeak candidate{value, limit, robot, time};
   if (peak->robot < 0 || candidate.ratio() > peak->ratio()) *peak = candidate;
 }
@@ -32,8 +32,8 @@ void auditLimits(const scenario::Robot& robot, const std::vector<double>& u,
   for (std::size_t q = 0; q < u.size(); ++q) result->min_speed = std::min(result->min_speed, s[q]);
   for (std::size_t k = 0; k < steps; ++k) {
     const double a = (s[(k + 1) * m] - s[k * m]) / dt;
-    raise(&result->peak_acceleration, std::abs(a), a >= 0.0 ? limits.a_max : -limits.a_min,
-          robot.id, k * dt);
+    keepWorst(&result->peak_acceleration, std::abs(a), a >= 0.0 ? limits.a_max : -limits.a_min,
+              robot.id, k * dt);
     if (a > limits.a_max + settings.acceleration_tolerance ||
         a < limits.a_min - settings.acceleration_tolerance) {
       ++result->acceleration_violations;
@@ -41,13 +41,13 @@ void auditLimits(const scenario::Robot& robot, const std::vector<double>& u,
     bool speed = false, turn = false, overrun = false;
     for (std::size_t q = k * m; q <= (k + 1) * m; ++q) {
       const double t = dt * static_cast<double>(q) / m;
-      raise(&result->peak_speed, s[q], limits.s_max, robot.id, t);
+      keepWorst(&result->peak_speed, s[q], limits.s_max, robot.id, t);
       speed |= s[q] < -settings.speed_tolerance || s[q] > limits.s_max + settings.speed_tolerance;
       const double omega = std::abs(s[q] * robot.path.curvature(u[q]));
-      raise(&result->peak_turn_rate, omega, limits.omega_max, robot.id, t);
+      keepWorst(&result->peak_turn_rate, omega, limits.omega_max, robot.id, t);
       turn |= omega > limits.omega_max + settings.turn_rate_tolerance;
       if (open) {
-        raise(&result->peak_progress, u[q], goal, robot.id, t);
+        keepWorst(&result->peak_progress, u[q], goal, robot.id, t);
         overrun |= u[q] > goal + settings.overrun_tolerance;
       }
     }

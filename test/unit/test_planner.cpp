@@ -106,7 +106,8 @@ void expectWithinLimits(const scenario::Robot& r, double dt, const std::vector<d
     EXPECT_LE(u[k], U + 1e-9) << "robot " << r.id << " instant " << k;
   }
   for (std::size_t k = 0; k + 1 < s.size(); ++k) {
-    // At the goal the run snaps (u, s) to (U, 0) within its 1e-3 arrival tolerance.
+    // An arrived robot is held at (U, 0), within the 1e-3 arrival tolerance of where its
+    // last step took it.
     const bool snapped = u[k + 1] >= U - 1e-3;
     const double tol = snapped ? 1e-3 + 1e-6 : 1e-6;
     EXPECT_GE(s[k + 1] - s[k], r.limits.a_min * dt - tol) << "robot " << r.id << " step " << k;
