@@ -10,10 +10,8 @@
 // time and for infeasibility, deadlocks, solve time (median, p99), round time (p99). Last
 // a line with the violations summed over every case.
 // Built with the project, never run as a test.
-#include <algorithm>
 #include <cerrno>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>

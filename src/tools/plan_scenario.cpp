@@ -5,12 +5,9 @@
 // summary audited from the executed motion (>= 10 sub-samples per step). --deterministic:
 // no wall-clock budget, only iteration and node limits (PlannerOptions::deterministic), so
 // two runs give the same CSV but its solve_ms column.
-#include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
