@@ -38,10 +38,15 @@ namespace {
 constexpr const char* kNoGoals = "every robot is on a loop: none has a goal";
 constexpr const char* kNoPair = "fewer than two robots";
 
-std::string format(const char* pattern, double a, double b = 0.0) {
+// One number in a printf pattern.
+std::string format(const char* pattern, double value) {
   char text[64];
-  std::snprintf(text, sizeof text, pattern, a, b);
+  std::snprintf(text, sizeof text, pattern, value);
   return text;
+}
+
+double largest(const std::vector<double>& v) {
+  return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
 }
 
 bool anyGoal(const scenario::Scenario& sc) {
@@ -81,7 +86,7 @@ Json timesJson(const std::vector<double>& ms) {
   Json j;
   putNumber(&j, "median", percentile(ms, 0.5));
   putNumber(&j, "p99", percentile(ms, 0.99));
-  putNumber(&j, "max", ms.empty() ? 0.0 : *std::max_element(ms.begin(), ms.end()));
+  putNumber(&j, "max", largest(ms));
   return j;
 }
 
@@ -171,7 +176,7 @@ void printSummary(std::ostream& out, const scenario::Scenario& sc, const RunSumm
   } else if (a.all_arrived) {
     out << kNoGoals << ", no completion time";
   } else {
-    out << "not at the goal:";
+    out << "the steps ran out; not at the goal:";
     for (int id : notArrived(sc, a)) out << ' ' << id;
   }
   out << " (" << p.steps << " steps)\narrival:";
@@ -216,8 +221,7 @@ void printSummary(std::ostream& out, const scenario::Scenario& sc, const RunSumm
   std::snprintf(line, sizeof line,
                 "solve ms: median %.2f  p99 %.2f  max %.2f  (%d robot solves); round ms: median "
                 "%.2f  p99 %.2f\n",
-                percentile(p.solve_ms, 0.5), percentile(p.solve_ms, 0.99),
-                p.solve_ms.empty() ? 0.0 : *std::max_element(p.solve_ms.begin(), p.solve_ms.end()),
+                percentile(p.solve_ms, 0.5), percentile(p.solve_ms, 0.99), largest(p.solve_ms),
                 p.robot_solves, percentile(p.round_ms, 0.5), percentile(p.round_ms, 0.99));
   out << line;
 }

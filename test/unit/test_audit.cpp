@@ -290,7 +290,8 @@ TEST(RunSummary, IncompleteRunNamesWhoDidNotArriveAndWhy) {
   EXPECT_EQ(j.at("not_arrived"), eval::Json::parse("[7]"));
   std::ostringstream out;
   eval::printSummary(out, sc, summary);
-  EXPECT_NE(out.str().find("outcome incomplete: not at the goal: 7 (2 steps)"), std::string::npos)
+  EXPECT_NE(out.str().find("outcome incomplete: the steps ran out; not at the goal: 7 (2 steps)"),
+            std::string::npos)
       << out.str();
 }
 
