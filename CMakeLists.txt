@@ -429,6 +429,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/integration/fault_planner_killed.test DEPENDENCIES fault_check)
   add_rostest(test/integration/fault_planner_killed_distributed.test DEPENDENCIES fault_check)
   add_rostest(test/integration/fault_links_degraded.test DEPENDENCIES fault_check link_relay_node)
+  add_rostest(test/integration/distributed_late_plan.test DEPENDENCIES fault_check link_relay_node)
 
   # rostest: the rviz markers against the simulator's truth and the plans.
   mvpc_rostest_checker(visualiser_check mvpc_ros mvpc_localisation)

@@ -9,8 +9,14 @@
 //                   plans for; 0, the default: every robot, centralised);
 //   blocked         robot ~robot commanded but not moving (wheels slip);
 //   links_degraded  latency and loss on every plan and cmd_vel link (the link relays);
-//                   for these two nothing stops, and only the safety and the completion
-//                   are asserted.
+//   plans_late      distributed: the links that carry one robot's plans to the other
+//                   planners delayed past their wait (the link relays' ~degrade), so the
+//                   robots after it in the order publish their shifted plans (4.18);
+//                   for these three nothing stops, and only the safety and the completion
+//                   are asserted, and for plans_late also that shifted plans were published
+//                   while the fault held and that over the whole run every robot had
+//                   n_conn others within eta_d + ~connectivity_tolerance at every step
+//                   instant (ground truth): the links in force bind both their ends.
 // From ground truth and the followers' commands, for every affected robot:
 //   - cmd_vel exactly zero within one control period of /estop, within the pose timeout
 //     plus one control period of the robot's last pose, or within one control period of
@@ -68,8 +74,9 @@ TEST(Fault, AffectedRobotsStopAndTheRunCompletesOnceItClears) {
   ros::NodeHandle nh, pnh("~");
   const scenario::Scenario sc = ros_adapters::loadScenarioParam(pnh);
   const std::string fault = pnh.param<std::string>("fault", "estop");
-  const std::set<std::string> kFaults = {"estop",   "tag_hidden",     "camera_dropped",
-                                         "blocked", "planner_killed", "links_degraded"};
+  const std::set<std::string> kFaults = {"estop",     "tag_hidden",     "camera_dropped",
+                                         "blocked",   "planner_killed", "links_degraded",
+                                         "plans_late"};
   ASSERT_TRUE(kFaults.count(fault)) << fault;
   const int faulty = pnh.param("robot", sc.robots.front().id);
   const double fault_at = pnh.param("fault_at", 8.0);
@@ -84,7 +91,10 @@ TEST(Fault, AffectedRobotsStopAndTheRunCompletesOnceItClears) {
   const auto plannedByKilled = [planner_robot](int id) {
     return planner_robot == 0 || id == planner_robot;
   };
-  ros_adapters::RunMonitor monitor(nh, sc, ros_adapters::RunMonitorSettings());
+  ros_adapters::RunMonitorSettings monitor_settings;
+  monitor_settings.connectivity_tolerance =
+      pnh.param("connectivity_tolerance", monitor_settings.connectivity_tolerance);
+  ros_adapters::RunMonitor monitor(nh, sc, monitor_settings);
 
   std::map<int, std::vector<Command>> commands;
   std::map<int, eval::PositionTrack> truth;
@@ -93,6 +103,9 @@ TEST(Fault, AffectedRobotsStopAndTheRunCompletesOnceItClears) {
   // after `plans_since` (a restarted planner's: respawned 5 s after the kill).
   std::map<int, double> last_expiry, first_new_plan;
   double plans_since = std::numeric_limits<double>::infinity();
+  // Shifted plans (4.18) each robot published while the fault held (received then).
+  std::map<int, int> fallbacks_held;
+  double held_from = std::numeric_limits<double>::infinity(), held_until = held_from;
   std::vector<ros::Subscriber> subs;
   for (const scenario::Robot& r : sc.robots) {
     const std::string ns = "/robot_" + std::to_string(r.id) + "/";
@@ -112,11 +125,13 @@ TEST(Fault, AffectedRobotsStopAndTheRunCompletesOnceItClears) {
         }));
     subs.push_back(nh.subscribe<mvpc_testbed::RobotPlan>(
         ns + "plan", 10, [&, id = r.id](const mvpc_testbed::RobotPlanConstPtr& m) {
-          if (ros::Time::now().toSec() > plans_since) {
+          const double now = ros::Time::now().toSec();
+          if (now > plans_since) {
             first_new_plan.emplace(id, m->header.stamp.toSec());
           } else {
             last_expiry[id] = std::max(last_expiry[id], m->expires.toSec());
           }
+          if (m->fallback && now >= held_from && now <= held_until) ++fallbacks_held[id];
         }));
   }
   // The fault's switch: latched /estop, the simulator's tag cover, brake or camera shutter,
@@ -127,7 +142,8 @@ TEST(Fault, AffectedRobotsStopAndTheRunCompletesOnceItClears) {
       {"tag_hidden", "/robot_" + std::to_string(faulty) + "/sim/tag_hidden"},
       {"blocked", "/robot_" + std::to_string(faulty) + "/sim/blocked"},
       {"camera_dropped", "/" + camera + "/sim/frames_dropped"},
-      {"links_degraded", "/sim/links_degraded"}};
+      {"links_degraded", "/sim/links_degraded"},
+      {"plans_late", "/sim/links_degraded"}};
   ros::Publisher fault_switch;
   if (switches.count(fault))
     fault_switch = nh.advertise<std_msgs::Bool>(switches.at(fault), 1, true);
@@ -160,6 +176,8 @@ TEST(Fault, AffectedRobotsStopAndTheRunCompletesOnceItClears) {
   } else {
     std_msgs::Bool on;
     on.data = true;
+    held_from = t_fault;
+    held_until = t_fault + hold;
     fault_switch.publish(on);
     ASSERT_TRUE(spinUntil([&] { return ros::Time::now().toSec() >= t_fault + hold; }, 3 * hold));
   }
@@ -226,6 +244,19 @@ TEST(Fault, AffectedRobotsStopAndTheRunCompletesOnceItClears) {
       "after the fault: every robot at its goal %.1f s after the epoch; min distance %.4f m\n",
       summary.sim_seconds, summary.audit.min_pair_distance);
   EXPECT_GE(summary.audit.min_pair_distance, sc.planner.d_safe - safety_tolerance);
+  if (fault == "plans_late") {
+    int fallbacks = 0;
+    for (const auto& [id, n] : fallbacks_held) {
+      std::printf("robot %d: %d shifted plans published while the fault held\n", id, n);
+      fallbacks += n;
+    }
+    EXPECT_GT(fallbacks, 0) << "no robot published a shifted plan: no plan was late";
+    std::printf("%s", summary.table.c_str());
+    EXPECT_EQ(summary.audit.connectivity_violations, 0)
+        << "(robot, step instant) pairs with fewer than n_conn " << sc.planner.n_conn
+        << " others within eta_d " << sc.planner.eta_d << " m + "
+        << monitor_settings.connectivity_tolerance << " m";
+  }
 }
 
 }  // namespace
