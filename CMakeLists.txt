@@ -121,7 +121,8 @@ add_dependencies(mvpc_planner mvpc_dense_kkt)
 install(TARGETS mvpc_dense_kkt LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 
 add_library(mvpc_eval src/eval/audit.cpp src/eval/measured_run.cpp src/eval/safety.cpp
-  src/eval/run_report.cpp src/eval/report_json.cpp src/eval/run_summary.cpp)
+  src/eval/run_report.cpp src/eval/report_json.cpp src/eval/run_summary.cpp
+  src/eval/closed_loop_check.cpp)
 target_include_directories(mvpc_eval PUBLIC include)
 target_link_libraries(mvpc_eval PUBLIC mvpc_scenario mvpc_plan nlohmann_json::nlohmann_json)
 mvpc_strict(mvpc_eval)
@@ -361,6 +362,7 @@ if(CATKIN_ENABLE_TESTING)
   mvpc_unit_test(test_run_sim_clocks mvpc_run)
   # --- report tests ---
   mvpc_unit_test(test_run_report mvpc_eval)
+  mvpc_unit_test(test_closed_loop_check mvpc_eval)
   mvpc_unit_test(test_rmse_report_tool mvpc_ros mvpc_eval)
   add_dependencies(test_rmse_report_tool rmse_report)  # runs the tool itself
   mvpc_unit_test(test_report_json mvpc_eval)

@@ -1,11 +1,15 @@
 // rmse_report RUN.bag [PART.bag ...] [--out DIR] [--actual pose|ground_truth] [--from T]
-//             [--to T] [--scenario FILE] [--no-plots]
+//             [--to T] [--scenario FILE] [--tolerance M] [--check] [--no-plots]
 // Tracking RMSE and constraint audit of a recorded run (launch/record.launch), without a
 // roscore: reads every robot's plan, pose and ground_truth, the latched /scenario and
 // /run_epoch with the rosbag API, and writes into DIR (default: <bag stem>_report next to
 // the bag) summary.md (a table to paste into a paper), summary.json, robot_<id>.csv time
 // series, robot_<id>_desired.tum / _actual.tum (TUM format, the bag's clock, for evo),
 // pairs.csv, and PNG plots through scripts/plot_report when matplotlib is there.
+// --check: what a closed-loop run must show (eval/closed_loop_check.h: every robot arrives,
+// no pair closer than d_safe - M, n_conn others within eta_d + M at every step instant;
+// M = --tolerance, default 0) as a last line "check: PASS|FAIL ..." and in summary.json;
+// exit status 3 when it fails.
 // A bag whose recording was killed mid-write is reindexed (a copy, with `rosbag reindex`)
 // and reported on as far as it goes, with a warning. A recording split into parts
 // (rosbag record --split: record.launch split_seconds) is reported on as one run.
@@ -31,6 +35,7 @@
 #include <string>
 
 #include "cli.h"
+#include "mvpc_testbed/eval/closed_loop_check.h"
 #include "mvpc_testbed/eval/report_json.h"
 #include "mvpc_testbed/eval/run_report.h"
 #include "mvpc_testbed/scenario/scenario_loader.h"
@@ -45,13 +50,17 @@ namespace {
 
 void usage(std::ostream& out) {
   out << "usage: rmse_report RUN.bag [PART.bag ...] [--out DIR] [--actual pose|ground_truth]\n"
-         "                   [--from T] [--to T] [--scenario FILE] [--no-plots]\n"
+         "                   [--from T] [--to T] [--scenario FILE] [--tolerance M] [--check]\n"
+         "                   [--no-plots]\n"
          "Tracking RMSE (desired from the plan in force at every actual pose) and constraint\n"
          "audit of a recorded run. Several bags: the parts of one split recording, in any\n"
          "order. T: seconds after the run's epoch. --scenario: for a bag without /scenario\n"
          "(it replaces the bag's). Writes DIR (default <first bag's stem>_report next to it):\n"
          "summary.md, summary.json, robot_<id>.csv, robot_<id>_desired.tum,\n"
-         "robot_<id>_actual.tum, pairs.csv and PNG plots.\n";
+         "robot_<id>_actual.tum, pairs.csv and PNG plots. --tolerance M: a link up to eta_d + M\n"
+         "counts (default 0). --check: every robot arrived, no pair closer than d_safe - M,\n"
+         "no connectivity shortfall at the step instants; a last line check: PASS|FAIL, and\n"
+         "exit status 3 when it fails.\n";
 }
 
 void warn(const std::string& what) { std::cerr << "rmse_report: warning: " << what << "\n"; }
@@ -347,7 +356,7 @@ void writePairs(const fs::path& dir, const eval::PairDistances& pairs) {
 }
 
 std::string markdown(const scenario::Scenario& sc, const eval::RunReport& report,
-                     const eval::ReportSource& info) {
+                     const eval::ReportSource& info, double tolerance) {
   std::ostringstream md;
   const scenario::PlannerSettings& p = sc.planner;
   md << "# Run report: " << sc.name << " (" << fs::path(info.bags.front()).filename().string();
@@ -378,12 +387,12 @@ std::string markdown(const scenario::Scenario& sc, const eval::RunReport& report
         a.measured.min_pair_distance >= p.d_safe ? "held" : "VIOLATED");
     md << line;
     std::snprintf(line, sizeof line,
-                  "- Connectivity (n_conn %d within eta_d %.3f m): some robot with fewer for "
-                  "%.2f s of %.2f s; %d (robot, step instant) shortfalls over %d step instants; "
-                  "the farthest neighbour a robot needed was %.4f m %s eta_d.\n",
-                  p.n_conn, p.eta_d, a.time_short, span, a.measured.connectivity_violations,
-                  a.measured.step_instants, std::abs(a.worst_link_gap),
-                  a.worst_link_gap > 0.0 ? "beyond" : "inside");
+                  "- Connectivity (n_conn %d within eta_d %.3f m + %.3f m): some robot with "
+                  "fewer for %.2f s of %.2f s; %d (robot, step instant) shortfalls over %d step "
+                  "instants; the farthest neighbour a robot needed was %.4f m %s eta_d.\n",
+                  p.n_conn, p.eta_d, tolerance, a.time_short, span,
+                  a.measured.connectivity_violations, a.measured.step_instants,
+                  std::abs(a.worst_link_gap), a.worst_link_gap > 0.0 ? "beyond" : "inside");
     md << line;
   } else {
     md << "- No constraint audit (fewer than two robots with actual poses over a common "
@@ -425,9 +434,9 @@ void plot(const fs::path& dir, std::vector<std::string>* warnings) {
 int main(int argc, char** argv) {
   tools::CommandLine args;
   std::string error;
-  const bool parsed =
-      tools::parseCommandLine(argc, argv, {"--out", "--actual", "--from", "--to", "--scenario"},
-                              {"--no-plots"}, &args, &error);
+  const bool parsed = tools::parseCommandLine(
+      argc, argv, {"--out", "--actual", "--from", "--to", "--scenario", "--tolerance"},
+      {"--no-plots", "--check"}, &args, &error);
   if (const int status = tools::commandLineExit(parsed, args, error, usage); status >= 0)
     return status;
   if (args.positional.empty()) {
@@ -453,6 +462,14 @@ int main(int argc, char** argv) {
     std::cerr << "error: --to must be later than --from\n";
     return 2;
   }
+  if (args.has("--tolerance") &&
+      (!tools::parseDouble(args.value("--tolerance"), &settings.connectivity_tolerance) ||
+       settings.connectivity_tolerance < 0.0)) {
+    std::cerr << "error: --tolerance expects metres >= 0, got '" << args.value("--tolerance")
+              << "'\n";
+    return 2;
+  }
+  const double tolerance = settings.connectivity_tolerance;  // safety's too (--check)
   const std::vector<std::string>& bag_files = args.positional;
   const std::string& bag_file = bag_files.front();
   const fs::path bag_path = fs::absolute(bag_file);
@@ -496,10 +513,15 @@ int main(int argc, char** argv) {
     fs::create_directories(dir);
     for (const eval::RobotReport& r : report.robots) writeRobotFiles(dir, r, info.epoch);
     writePairs(dir, report.audit.pair_distances);
+    const std::optional<eval::ClosedLoopCheck> check =
+        args.flag("--check") ? std::optional(eval::checkClosedLoop(sc, report, tolerance))
+                             : std::nullopt;
     const auto writeSummaries = [&]() {
       report.warnings = warnings;
-      std::ofstream(dir / "summary.json") << summaryJson(sc, report, info, bag).dump(1) << "\n";
-      std::ofstream(dir / "summary.md") << markdown(sc, report, info);
+      eval::Json summary = summaryJson(sc, report, info, bag);
+      if (check) summary["check"] = eval::checkJson(*check);
+      std::ofstream(dir / "summary.json") << summary.dump(1) << "\n";
+      std::ofstream(dir / "summary.md") << markdown(sc, report, info, tolerance);
     };
     writeSummaries();  // the plots read summary.json
     if (!args.flag("--no-plots")) {
@@ -508,7 +530,12 @@ int main(int argc, char** argv) {
       if (warnings.size() != before) writeSummaries();
     }
     for (const std::string& w : warnings) warn(w);
-    std::cout << markdown(sc, report, info) << "\nreport: " << fs::absolute(dir).string() << "\n";
+    std::cout << markdown(sc, report, info, tolerance) << "\nreport: " << fs::absolute(dir).string()
+              << "\n";
+    if (check) {
+      std::cout << "check: " << eval::checkLine(sc, *check) << "\n";
+      if (!check->passed()) return 3;
+    }
   } catch (const std::exception& e) {
     fs::remove_all(scratch);
     std::cerr << "rmse_report: error: " << e.what() << "\n";

@@ -268,6 +268,25 @@ TEST_F(RmseReportTool, IntactBagGivesTheOffsetsAndTheCoresNumbers) {
   const Json truth_json = readJson(dir_ / "truth" / "summary.json");
   EXPECT_NEAR(number(truth_json, "position_rmse", 1), 0.0, 1e-6);
   EXPECT_NEAR(number(truth_json, "position_rmse", 2), 0.0, 1e-6);
+
+  // --check: neither robot is seen at rest at its goal (the run stops mid-path), the pair
+  // never comes closer than 1.42 m (d_safe 0.5 m), the link is never short: it fails on
+  // the arrivals alone, exit status 3, and says so in its last line and summary.json.
+  const ToolRun checked =
+      runTool(bag.string() + " --actual ground_truth --check --tolerance 0.05 " +
+                  "--no-plots --out " + (dir_ / "checked").string(),
+              dir_);
+  EXPECT_EQ(checked.status, 3) << checked.err;
+  EXPECT_NE(checked.out.find("\ncheck: FAIL  arrived 0/2 (not: 1,2)  safety 0 pair(s) < d_safe "
+                             "0.500 - 0.050 m"),
+            std::string::npos)
+      << checked.out;
+  EXPECT_NE(checked.out.find("connectivity 0 shortfall(s)"), std::string::npos) << checked.out;
+  const Json check = readJson(dir_ / "checked" / "summary.json").at("check");
+  EXPECT_FALSE(check.at("passed").get<bool>());
+  EXPECT_EQ(check.at("not_arrived"), Json::parse("[1, 2]"));
+  EXPECT_EQ(check.at("safety_tolerance"), 0.05);
+  EXPECT_FALSE(readJson(dir_ / "truth" / "summary.json").contains("check"));
 }
 
 TEST_F(RmseReportTool, TruncatedBagIsReportedAsFarAsItGoes) {
