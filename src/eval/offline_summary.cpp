@@ -27,6 +27,8 @@ PlannerCounts plannerCounts(const planner::OfflineRun& run) {
     c.deadlocks_detected += r.deadlocks_detected;
     c.deadlocks_resolved += r.deadlocks_resolved;
   }
+  for (const planner::StuckRobot& stuck : run.deadlock)
+    c.deadlock.push_back({stuck.robot, stuck.since_step, stuck.waits});
   return c;
 }
 

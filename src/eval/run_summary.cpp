@@ -15,6 +15,8 @@ const char* toString(Outcome outcome) {
       return "complete";
     case Outcome::kIncomplete:
       return "incomplete";
+    case Outcome::kUnsolvable:
+      return "unsolvable";
   }
   return "?";
 }
@@ -24,8 +26,9 @@ int PlannerCounts::fallbacksOutOfTime() const {
                                         [](const FallbackRecord& f) { return f.out_of_time; }));
 }
 
-Outcome outcomeOf(const AuditResult& audit, const PlannerCounts&) {
-  return audit.all_arrived ? Outcome::kComplete : Outcome::kIncomplete;
+Outcome outcomeOf(const AuditResult& audit, const PlannerCounts& planner) {
+  if (audit.all_arrived) return Outcome::kComplete;
+  return planner.deadlock.empty() ? Outcome::kIncomplete : Outcome::kUnsolvable;
 }
 
 int totalViolations(const AuditResult& a) {
@@ -155,6 +158,10 @@ Json runSummaryJson(const scenario::Scenario& sc, const RunSummary& summary) {
   js["reorder_helped"] = p.reorder_helped;
   js["deadlocks_detected"] = p.deadlocks_detected;
   js["deadlocks_resolved"] = p.deadlocks_resolved;
+  Json stuck = Json::array();
+  for (const DeadlockRecord& d : p.deadlock)
+    stuck.push_back({{"robot", d.robot}, {"since_step", d.since_step}, {"waits", d.waits}});
+  js["deadlock"] = stuck;
   js["robot_solves"] = p.robot_solves;
   js["solve_ms"] = timesJson(p.solve_ms);
   js["round_ms"] = timesJson(p.round_ms);
@@ -176,7 +183,9 @@ void printSummary(std::ostream& out, const scenario::Scenario& sc, const RunSumm
   } else if (a.all_arrived) {
     out << kNoGoals << ", no completion time";
   } else {
-    out << "the steps ran out; not at the goal:";
+    out << (summary.outcome == Outcome::kUnsolvable
+                ? "every robot not at its goal is stuck; not at the goal:"
+                : "the steps ran out; not at the goal:");
     for (int id : notArrived(sc, a)) out << ' ' << id;
   }
   out << " (" << p.steps << " steps)\narrival:";
@@ -218,6 +227,12 @@ void printSummary(std::ostream& out, const scenario::Scenario& sc, const RunSumm
     out << "  ... " << p.fallbacks.size() - kListed << " more fallbacks (--json lists all)\n";
   out << "deadlocks detected " << p.deadlocks_detected << ", resolved " << p.deadlocks_resolved
       << "\n";
+  for (const DeadlockRecord& d : p.deadlock) {
+    out << "  stuck: robot " << d.robot << " since step " << d.since_step << ":";
+    if (d.waits.empty()) out << " nothing the planner can name holds it";
+    for (std::size_t w = 0; w < d.waits.size(); ++w) out << (w == 0 ? " " : "; ") << d.waits[w];
+    out << "\n";
+  }
   std::snprintf(line, sizeof line,
                 "solve ms: median %.2f  p99 %.2f  max %.2f  (%d robot solves); round ms: median "
                 "%.2f  p99 %.2f\n",

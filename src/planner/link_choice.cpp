@@ -26,17 +26,19 @@ Links mustLinks(const PlanRequest& rq) {
 
 Links declaredLinks(const PlanRequest& rq, const Links& kept, const RobotPlan& plan) {
   const int h = rq.settings->horizon, need = rq.settings->n_conn;
+  const double eta = rq.settings->eta_d;
   Links declared(h);
   for (int k = 0; k < h && k < static_cast<int>(kept.size()); ++k) {
+    // Any robot in range in the plan as solved may be counted on, not only the links the
+    // solve was held to.
     std::vector<std::tuple<int, double, int>> ranked;  // (preference, distance, id)
-    for (int id : kept[k]) {
-      const Neighbour& nb = rq.others[neighbourIndex(rq, id)];
-      const bool holds_still = holdsStill(*nb.plan);
+    for (const Neighbour& nb : rq.others) {
+      const int id = nb.robot->id;
+      const double d = (nb.plan->points[k] - plan.points[k]).norm();
+      const bool kept_link = std::find(kept[k].begin(), kept[k].end(), id) != kept[k].end();
+      if (!kept_link && d > eta + kLinkSlack) continue;
       const bool counts_on_me = k < static_cast<int>(nb.counts_on_me.size()) && nb.counts_on_me[k];
-      ranked.emplace_back(holds_still    ? 0
-                          : counts_on_me ? 2
-                                         : 1,
-                          (nb.plan->points[k] - plan.points[k]).norm(), id);
+      ranked.emplace_back(holdsStill(*nb.plan) ? 0 : counts_on_me ? 2 : 1, d, id);
     }
     std::sort(ranked.begin(), ranked.end());
     for (int r = 0; r < need && r < static_cast<int>(ranked.size()); ++r)

@@ -53,6 +53,11 @@ OfflineRun runOffline(
     record();
     run.steps = step + 1;
     if (on_round) on_round(report, planner);
+    if (planner.deadlocked(state)) {
+      run.unsolvable = true;
+      run.deadlock = planner.stuckRobots();
+      break;
+    }
   }
   if (!run.finished) {
     run.finished = std::all_of(sc.robots.begin(), sc.robots.end(),

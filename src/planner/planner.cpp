@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -19,10 +20,11 @@ SequentialPlanner::SequentialPlanner(const scenario::Scenario& scenario,
     : settings_(scenario.planner), options_(options), solver_(options) {
   // Every link is planned within the planned range, inside eta_d by the planning margin.
   settings_.eta_d = scenario::plannedRange(scenario.planner);
-  // Right of way at crossings: a robot never rests in a zone of a robot ahead of it in
-  // this fixed priority (the given decision order; robot ids when the order is random).
-  // The first robot is then never blocked by a resting one, so it progresses; once it is
-  // done the next one is first, and so on: no cycle of robots waiting for each other.
+  // Right of way (right_of_way.h): a robot never rests where it would block a robot it
+  // gives way to and that has still to pass — every robot ahead of it in this fixed
+  // priority (the given decision order; robot ids when the order is random), and any robot
+  // its goal would block for good. Resting robots then never block the first robot, so
+  // it progresses; once it is done the next one is first, and so on (docs/planner.md).
   priority_ = settings_.order.random ? scenario.robotIds() : settings_.order.ids;
   const auto rank = [this](int id) {
     return std::find(priority_.begin(), priority_.end(), id) - priority_.begin();
@@ -32,19 +34,24 @@ SequentialPlanner::SequentialPlanner(const scenario::Scenario& scenario,
                      std::forward_as_tuple(r, settings_.dt));
     joined_.push_back(r.id);
   }
-  for (const scenario::Robot& r : scenario.robots) {
-    std::vector<ConflictZone>& zones = members_.at(r.id).zones;
-    for (const scenario::Robot& other : scenario.robots) {
-      if (rank(other.id) >= rank(r.id)) continue;
-      for (const ConflictZone& z : zonesAgainst(r, other)) zones.push_back(z);
+  for (auto& [id, mine] : members_) {
+    for (const auto& [other_id, theirs] : members_) {
+      if (other_id != id) giveWay(mine, theirs, rank(other_id) < rank(id));
     }
   }
 }
 
-std::vector<ConflictZone> SequentialPlanner::zonesAgainst(const scenario::Robot& later,
-                                                          const scenario::Robot& earlier) const {
-  const double d = scenario::enforcedSafeDistance(settings_, later.limits, earlier.limits);
-  return conflictZones(later, earlier, d + 0.02);
+std::vector<ConflictZone> SequentialPlanner::zonesAgainst(const Member& mine,
+                                                          const Member& theirs) const {
+  const double d =
+      scenario::enforcedSafeDistance(settings_, mine.robot.limits, theirs.robot.limits);
+  return conflictZones(mine.cells, theirs.cells, theirs.robot.id, d);
+}
+
+void SequentialPlanner::giveWay(Member& mine, const Member& theirs, bool theirs_first) const {
+  std::vector<ConflictZone> zones = zonesAgainst(mine, theirs);
+  if (!theirs_first && !blocksAtGoal(zones, mine.robot)) return;
+  mine.zones.insert(mine.zones.end(), zones.begin(), zones.end());
 }
 
 void SequentialPlanner::addRobot(const scenario::Robot& robot) {
@@ -53,11 +60,12 @@ void SequentialPlanner::addRobot(const scenario::Robot& robot) {
                         .emplace(std::piecewise_construct, std::forward_as_tuple(robot.id),
                                  std::forward_as_tuple(robot, settings_.dt))
                         .first->second;
-  // Last in right of way: it rests clear of every robot already here, and they of none
-  // of its zones.
+  // Last in right of way: it gives way to every robot already here, and they to it only
+  // where their goals would block it.
   for (int id : joined_) {
-    for (const ConflictZone& z : zonesAgainst(joining.robot, members_.at(id).robot))
-      joining.zones.push_back(z);
+    Member& other = members_.at(id);
+    giveWay(joining, other, true);
+    giveWay(other, joining, false);
   }
   joined_.push_back(robot.id);
   priority_.push_back(robot.id);
@@ -80,6 +88,7 @@ void SequentialPlanner::removeRobot(int robot_id) {
   plans_.erase(robot_id);
   stats_.erase(robot_id);
   frozen_.erase(robot_id);
+  progress_.erase(robot_id);
 }
 
 const SequentialPlanner::Member& SequentialPlanner::member(int robot_id) const {
@@ -204,6 +213,7 @@ PlanOutcome SequentialPlanner::planRobot(int id, long step, const RobotState& st
 }
 
 void SequentialPlanner::forgetPlansBefore(long step) {
+  progress_.clear();  // robots held by the emergency stop are not stuck
   for (auto it = plans_.begin(); it != plans_.end();) {
     if (it->second.step < step) {
       stats_.erase(it->first);
@@ -254,6 +264,93 @@ std::map<int, PlanOutcome> SequentialPlanner::solveRound(long step,
   return outcomes;
 }
 
+void SequentialPlanner::trackProgress(long step, const std::map<int, RobotState>& start,
+                                      RoundReport* report) {
+  constexpr double kMovedOn = 1e-3;  // m along its path
+  for (int id : joined_) {
+    const RobotState& s = start.at(id);
+    Progress& p = progress_.try_emplace(id, Progress{s.u, step, false}).first->second;
+    if (atGoal(id, s) || frozen(id) || s.u > p.u + kMovedOn) {
+      if (p.stuck) ++report->deadlocks_resolved;
+      p = {s.u, step, false};
+    } else if (!p.stuck && step - p.step >= options_.stuck_steps) {
+      p.stuck = true;
+      ++report->deadlocks_detected;
+    }
+  }
+}
+
+std::vector<StuckRobot> SequentialPlanner::stuckRobots() const {
+  std::vector<StuckRobot> stuck;
+  for (int id : joined_) {
+    const auto it = progress_.find(id);
+    if (it != progress_.end() && it->second.stuck)
+      stuck.push_back({id, it->second.step, waitsOf(id)});
+  }
+  return stuck;
+}
+
+bool SequentialPlanner::deadlocked(const std::map<int, RobotState>& state) const {
+  bool any = false;
+  for (int id : joined_) {
+    if (atGoal(id, state.at(id))) continue;
+    const auto it = progress_.find(id);
+    if (it == progress_.end() || !it->second.stuck) return false;
+    any = true;
+  }
+  return any;
+}
+
+std::vector<std::string> SequentialPlanner::waitsOf(int robot_id) const {
+  std::vector<std::string> waits;
+  const auto mine = plans_.find(robot_id);
+  if (mine == plans_.end()) return waits;
+  const Member& me = member(robot_id);
+  const double u = mine->second.start_u;
+  const auto metres = [](double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2f", v);
+    return std::string(text);
+  };
+  // Right of way: the nearest zone ahead whose robot has not passed yet, per robot.
+  std::set<int> giving_way;
+  for (const ConflictZone& z : me.zones) {
+    const auto other = plans_.find(z.other);
+    if (other == plans_.end() || z.to < u || other->second.start_u >= z.other_until ||
+        !giving_way.insert(z.other).second)
+      continue;
+    waits.push_back("gives way to robot " + std::to_string(z.other) + ": may not rest in u [" +
+                    metres(z.from) + ", " + metres(z.to) + "] m until it passes u = " +
+                    metres(z.other_until) + " m (it is at " + metres(other->second.start_u) + ")");
+  }
+  // Links: robots whose plans count on it (it must stay in their range).
+  for (const auto& [id, plan] : plans_) {
+    if (id == robot_id) continue;
+    const bool counts = std::any_of(
+        plan.links.begin(), plan.links.end(),
+        [robot_id](const auto& l) { return std::find(l.begin(), l.end(), robot_id) != l.end(); });
+    if (counts)
+      waits.push_back("keeps the link robot " + std::to_string(id) + " counts on (within " +
+                      metres(settings_.eta_d) + " m)");
+  }
+  // Robots standing within the safety distance of its path ahead.
+  const double ahead = me.robot.limits.s_max * settings_.dt * settings_.horizon;
+  for (const auto& [id, plan] : plans_) {
+    if (id == robot_id) continue;
+    const double d =
+        scenario::enforcedSafeDistance(settings_, me.robot.limits, member(id).robot.limits);
+    const Eigen::Vector2d there = plan.points.empty() ? Eigen::Vector2d::Zero() : plan.points[0];
+    for (double a = u; a <= std::min(u + ahead, me.robot.path.length()); a += 0.05) {
+      if ((me.robot.path.position(a) - there).norm() < d) {
+        waits.push_back("robot " + std::to_string(id) + " is in its way at u = " + metres(a) +
+                        " m");
+        break;
+      }
+    }
+  }
+  return waits;
+}
+
 void SequentialPlanner::setTimeBudgets(const PlannerOptions& options) {
   copyTimeBudgets(options, &options_);
   solver_.setTimeBudgets(options_);
@@ -264,6 +361,13 @@ RoundReport SequentialPlanner::plan(long step, const std::map<int, RobotState>& 
   RoundReport report;
   report.step = step;
   report.order = decisionOrder(step);
+  trackProgress(step, start, &report);
+  // A stuck robot solves first (the order only: right of way stays fixed), with the
+  // others' plans in force as they stand.
+  std::stable_partition(report.order.begin(), report.order.end(), [this](int id) {
+    const auto it = progress_.find(id);
+    return it != progress_.end() && it->second.stuck;
+  });
   int fallbacks = 0;
   const Deadline deadline = options_.deterministic
                                 ? Deadline::none()

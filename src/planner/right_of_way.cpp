@@ -1,72 +1,62 @@
 #include "mvpc_testbed/planner/right_of_way.h"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "mvpc_testbed/planner/constraint_set.h"
+#include "mvpc_testbed/scenario/coordination_diagram.h"
 
 namespace mvpc::planner {
 
 std::vector<ConflictZone> conflictZones(const scenario::Robot& robot, const scenario::Robot& other,
                                         double distance) {
+  return conflictZones(scenario::pathCells(robot.path), scenario::pathCells(other.path), other.id,
+                       distance);
+}
+
+std::vector<ConflictZone> conflictZones(const scenario::PathCells& mine,
+                                        const scenario::PathCells& theirs, int other_id,
+                                        double distance) {
+  // The pair's coordination diagram with the other's path as rows, blocked generously:
+  // every cell any point of which comes within `distance` (an outer approximation, where
+  // the loader's diagram is an inner one), so a rest outside the zones surely leaves the
+  // other's way free.
+  const scenario::DiagramGrid grid =
+      scenario::diagramGrid(theirs, mine, distance + (mine.cell + theirs.cell) * (1.0 + 1e-6));
+  // until[b]: how far along its path the other must be before this robot may rest in its
+  // cell b — past the farthest point at which the two would be too close (-1: never).
+  std::vector<double> until(mine.centres.size(), -1.0);
+  for (int a = 0; a < static_cast<int>(grid.rows.size()); ++a) {
+    for (const scenario::BlockedRun& run : grid.rows[a]) {
+      for (int b = run.from; b <= run.to; ++b) until[b] = std::max(until[b], (a + 1) * theirs.cell);
+    }
+  }
+  // Runs of blocked cells, cut where the other's `until` spreads by more than
+  // kUntilSpread, each with the largest `until` of its cells: the robot may follow the
+  // other into a long shared stretch as the other moves on.
+  constexpr double kUntilSpread = 0.05;  // m
   std::vector<ConflictZone> zones;
-  const double step = 0.02;
-  const auto samples = [step](const path::SplinePath& p) {
-    std::vector<Eigen::Vector2d> pts;
-    const int n = std::max(1, static_cast<int>(std::ceil(p.length() / step)));
-    for (int k = 0; k <= n; ++k) pts.push_back(p.position(p.length() * k / n));
-    return pts;
-  };
-  const std::vector<Eigen::Vector2d> mine = samples(robot.path), theirs = samples(other.path);
-  // Paths whose sampled bounding boxes stay `distance` apart have no zone.
-  const auto box = [](const std::vector<Eigen::Vector2d>& pts) {
-    Eigen::AlignedBox2d b;
-    for (const Eigen::Vector2d& p : pts) b.extend(p);
-    return b;
-  };
-  if (box(mine).exteriorDistance(box(theirs)) >= distance) return zones;
-  const auto nearest = [](const Eigen::Vector2d& q, const std::vector<Eigen::Vector2d>& pts,
-                          double* best) {
-    int arg = 0;
-    *best = std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k < pts.size(); ++k) {
-      const double d = (pts[k] - q).squaredNorm();
-      if (d < *best) {
-        *best = d;
-        arg = static_cast<int>(k);
-      }
-    }
-    *best = std::sqrt(*best);
-    return arg;
-  };
-  // The other's path stretch near this one: where it ends, the other has passed.
-  double other_until = -1.0;
-  for (std::size_t k = 0; k < theirs.size(); ++k) {
-    double d = 0.0;
-    nearest(theirs[k], mine, &d);
-    if (d < distance) other_until = other.path.length() * k / (theirs.size() - 1);
-  }
-  if (other_until < 0.0) return zones;
-  const double mine_step = robot.path.length() / (mine.size() - 1);
-  for (std::size_t k = 0; k < mine.size(); ++k) {
-    double d = 0.0;
-    nearest(mine[k], theirs, &d);
-    if (d >= distance) continue;
-    const double u = mine_step * k;
-    if (!zones.empty() && u - zones.back().to <= 1.5 * mine_step) {
-      zones.back().to = u;
+  double lowest = 0.0;
+  for (int b = 0; b < static_cast<int>(until.size()); ++b) {
+    if (until[b] < 0.0) continue;
+    const bool extends =
+        !zones.empty() && zones.back().to >= b * mine.cell - 1e-9 &&
+        std::max(zones.back().other_until, until[b]) - std::min(lowest, until[b]) <= kUntilSpread;
+    if (extends) {
+      zones.back().to = (b + 1) * mine.cell;
+      zones.back().other_until = std::max(zones.back().other_until, until[b]);
+      lowest = std::min(lowest, until[b]);
     } else {
-      zones.push_back({other.id, u, u, other_until + step});
+      zones.push_back({other_id, b * mine.cell, (b + 1) * mine.cell, until[b]});
+      lowest = until[b];
     }
-  }
-  // Widen by a sample each side: the true boundary lies between samples.
-  for (ConflictZone& z : zones) {
-    z.from = std::max(0.0, z.from - mine_step);
-    z.to = std::min(robot.path.length(), z.to + mine_step);
   }
   return zones;
+}
+
+bool blocksAtGoal(const std::vector<ConflictZone>& zones, const scenario::Robot& robot) {
+  return !robot.loop && !zones.empty() && zones.back().to >= robot.path.length() - 1e-9;
 }
 
 std::vector<std::pair<double, double>> restingGaps(const PlanRequest& rq, double reach) {

@@ -70,22 +70,37 @@ constexpr double kInf = kInfinity;
 
 // ---- right of way -------------------------------------------------------------------------
 
-// A on y = 1.5 from x = .5, B on x = 1.5 from y = .5, both 2 m: |p_A(u) - B's path| =
-// |u - 1|, so A's zone is u in (.7, 1.3), sampled every 2 cm and widened by a sample: from
-// in [.68, .70], to in [1.30, 1.32]. B is near A's path up to v = 1.28 (its last sample
-// within .3), so it has passed at 1.28 + .02 = 1.30.
-TEST(RightOfWay, ConflictZoneOfTwoCrossingLanes) {
+// A on y = 1.5 from x = .5, B on x = 1.5 from y = .5, both 2 m: A at u and B at v are
+// closer than .3 where (u - 1)^2 + (v - 1)^2 < .09. So A may not rest in u in (.7, 1.3)
+// until B has passed v = 1 + sqrt(.09 - (u - 1)^2) — 1.3 at the crossing, less towards the
+// ends. The zones cover that stretch, a few 1 cm cells wider at most (they are an outer
+// approximation), each asking B to have passed at least that far at every u in it, and
+// no farther than the outer disc's edge plus 5 cm (their spread) and a few cells.
+TEST(RightOfWay, ConflictZonesOfTwoCrossingLanes) {
   const scenario::Robot a = lane(1, 0.5, 1.5, 2.5);
   scenario::Robot b = lane(2, 0.0, 0.0, 1.0);
   b.path = path::SplinePath({{1.5, 0.5}, {1.5, 2.5}}, false);
   const std::vector<ConflictZone> zones = conflictZones(a, b, 0.3);
-  ASSERT_EQ(zones.size(), 1u);
-  EXPECT_EQ(zones[0].other, 2);
-  EXPECT_GE(zones[0].from, 0.68 - 1e-9);
-  EXPECT_LE(zones[0].from, 0.70 + 1e-9);
-  EXPECT_GE(zones[0].to, 1.30 - 1e-9);
-  EXPECT_LE(zones[0].to, 1.32 + 1e-9);
-  EXPECT_NEAR(zones[0].other_until, 1.30, 1e-9);
+  ASSERT_FALSE(zones.empty());
+  constexpr double kCells = 0.03;
+  EXPECT_GE(zones.front().from, 0.7 - kCells);
+  EXPECT_LE(zones.front().from, 0.7);
+  EXPECT_GE(zones.back().to, 1.3);
+  EXPECT_LE(zones.back().to, 1.3 + kCells);
+  for (std::size_t z = 0; z < zones.size(); ++z) {
+    EXPECT_EQ(zones[z].other, 2);
+    if (z > 0) {
+      EXPECT_NEAR(zones[z].from, zones[z - 1].to, 1e-9);  // one stretch
+    }
+    for (double u = zones[z].from; u <= zones[z].to; u += 0.002) {
+      const double r2 = 0.09 - (u - 1.0) * (u - 1.0);
+      if (r2 <= 0.0) continue;
+      EXPECT_GE(zones[z].other_until, 1.0 + std::sqrt(r2)) << u;
+      // The outer approximation blocks cells up to .3 + kCells apart.
+      const double outer = std::pow(0.3 + kCells, 2) - (u - 1.0) * (u - 1.0);
+      EXPECT_LE(zones[z].other_until, 1.0 + std::sqrt(outer) + 0.05 + kCells) << u;
+    }
+  }
   // Parallel lanes 1 m apart never come within .3.
   EXPECT_TRUE(conflictZones(lane(1, 0.5, 1.0, 5.5), lane(2, 0.5, 2.0, 5.5), 0.3).empty());
 }

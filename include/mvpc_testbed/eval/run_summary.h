@@ -17,8 +17,16 @@ namespace mvpc::eval {
 enum class Outcome {
   kComplete,    // every robot with a goal arrived (a run of loops only lasts its step limit)
   kIncomplete,  // the steps ran out first
+  kUnsolvable,  // stopped early: every robot not at its goal was stuck, nothing could move
 };
-const char* toString(Outcome outcome);  // "complete", "incomplete"
+const char* toString(Outcome outcome);  // "complete", "incomplete", "unsolvable"
+
+// A robot stuck when the run stopped unsolvable, and what held it.
+struct DeadlockRecord {
+  int robot = -1;
+  long since_step = 0;             // the round it last moved on
+  std::vector<std::string> waits;  // who it waits on, and why
+};
 
 // A robot-step whose plan in force was a fallback (4.18), and why the solve gave up.
 struct FallbackRecord {
@@ -36,6 +44,7 @@ struct PlannerCounts {
   std::vector<FallbackRecord> fallbacks;
   int reordered_rounds = 0, reorder_helped = 0;
   int deadlocks_detected = 0, deadlocks_resolved = 0;  // summed over the rounds
+  std::vector<DeadlockRecord> deadlock;                // unresolved: the run is unsolvable
   std::vector<double> solve_ms;                        // every robot solve counted in robot_solves
   std::vector<double> round_ms;                        // every round
 

@@ -15,8 +15,8 @@ namespace mvpc::planner {
 // planned last, and they count towards its n_conn).
 Links mustLinks(const PlanRequest& request);
 
-// Of the links a plan keeps (`kept`: the must-links and those chosen, all in range in
-// `plan`), the ones it declares — counts on — at each step: n_conn of them (all when fewer).
+// The links a plan declares — counts on — at each step: n_conn of the robots in range of
+// `plan` (its solved motion; `kept`, the links the solve was held to, are in range).
 // Every declared link binds its partner in turn (DESIGN.md), so the fewest are declared,
 // robots that hold still (at their goals, frozen) first, then robots that do not count on
 // this one already, nearest first: two robots that each count only on the other would

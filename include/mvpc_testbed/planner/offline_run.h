@@ -28,6 +28,10 @@ struct OfflineRun {
   std::vector<std::vector<double>> u, s;
   bool finished = false;  // every robot reached its goal
   long steps = 0;
+  // Ended early: every robot not at its goal was stuck (SequentialPlanner::deadlocked),
+  // each with what holds it.
+  bool unsolvable = false;
+  std::vector<StuckRobot> deadlock;
 };
 
 // `on_round` (optional) sees each round as it completes: a progress line for long runs.

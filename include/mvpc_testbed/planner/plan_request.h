@@ -39,10 +39,10 @@ struct PlanOutcome {
   SolveStats stats;
 };
 
-// A stretch [from, to] of a robot's path within the (effective) safety distance of
-// another robot's path. A robot resting there would block the other, so plans come to
-// rest outside the zones of higher-priority robots that still have to pass: the round
-// is then free of deadlock (robots stopped in each other's way for good).
+// A stretch [from, to] of a robot's path where, at rest, it would come within the safety
+// distance of the other robot's path before `other_until` along it. Plans come to rest
+// outside the zones of the robots they give way to until those have passed
+// (right_of_way.h), so no robot rests in the way of one it must let by.
 struct ConflictZone {
   int other = -1;
   double from = 0.0, to = 0.0;  // m along this robot's path

@@ -47,6 +47,14 @@ class RobotSolver {
   std::unique_ptr<Impl> impl_;
 };
 
+// A robot not at its goal that has not moved on for PlannerOptions::stuck_steps rounds,
+// and what holds it (right of way, links others count on it with, robots in its way).
+struct StuckRobot {
+  int robot = -1;
+  long since_step = 0;             // the round it last moved on
+  std::vector<std::string> waits;  // e.g. "gives way to robot 3 (...)"
+};
+
 struct RoundReport {
   long step = 0;
   std::vector<int> order;  // decision order used (robot ids)
@@ -114,6 +122,12 @@ class SequentialPlanner {
   // other options stay as constructed.
   void setTimeBudgets(const PlannerOptions& options);
   const PlannerOptions& options() const { return options_; }
+
+  // Robots stuck now (StuckRobot), with what holds each, from the latest plans.
+  std::vector<StuckRobot> stuckRobots() const;
+  // Every robot not at its goal is stuck: nothing moves, so nothing will change — the
+  // scenario cannot be finished this way (a deadlock the planner could not resolve).
+  bool deadlocked(const std::map<int, RobotState>& state) const;
   // Order to use at `step` (the scenario's, or a seeded random permutation).
   std::vector<int> decisionOrder(long step) const;
 
@@ -122,17 +136,21 @@ class SequentialPlanner {
   // member never moves: they live in a map) and its conflict zones against robots before
   // it in right of way.
   struct Member {
-    Member(const scenario::Robot& r, double dt) : robot(r), cap(robot.path, robot.limits, dt) {}
+    Member(const scenario::Robot& r, double dt)
+        : robot(r), cap(robot.path, robot.limits, dt), cells(scenario::pathCells(robot.path)) {}
     Member(const Member&) = delete;
     Member& operator=(const Member&) = delete;
     scenario::Robot robot;
     TurnRateCap cap;
+    scenario::PathCells cells;  // its path's cells of the coordination diagrams
     std::vector<ConflictZone> zones;
   };
   const Member& member(int robot_id) const;
-  // Zones of `later`'s path against `earlier`'s (earlier has the right of way).
-  std::vector<ConflictZone> zonesAgainst(const scenario::Robot& later,
-                                         const scenario::Robot& earlier) const;
+  // Zones of robot `mine`'s path against robot `theirs`'s.
+  std::vector<ConflictZone> zonesAgainst(const Member& mine, const Member& theirs) const;
+  // Adds to `mine`'s zones those against `theirs` if it gives way to it: `theirs` comes
+  // first in right of way, or `mine` at its goal would block it for good.
+  void giveWay(Member& mine, const Member& theirs, bool theirs_first) const;
   // Others as robot `id` sees them, with the links their plans count on it with.
   std::vector<Neighbour> neighboursOf(int id, const std::map<int, RobotPlan>& fresh,
                                       const std::map<int, RobotPlan>& previous) const;
@@ -141,6 +159,16 @@ class SequentialPlanner {
   std::map<int, PlanOutcome> solveRound(long step, const std::map<int, RobotState>& start,
                                         const std::vector<int>& order, const Deadline& deadline,
                                         int* fallbacks);
+
+  // Counts deadlocks detected (a robot stuck) and resolved (it moved on again).
+  void trackProgress(long step, const std::map<int, RobotState>& start, RoundReport* report);
+  std::vector<std::string> waitsOf(int robot_id) const;
+
+  struct Progress {
+    double u = 0.0;  // where it last moved on
+    long step = 0;   // ... and when
+    bool stuck = false;
+  };
 
   scenario::PlannerSettings settings_;
   PlannerOptions options_;
@@ -151,6 +179,7 @@ class SequentialPlanner {
   std::map<int, RobotPlan> plans_;
   std::map<int, SolveStats> stats_;  // of plans_, by robot
   std::set<int> frozen_;
+  std::map<int, Progress> progress_;
   RobotSolver solver_;
 };
 

@@ -41,6 +41,9 @@ struct PlannerOptions {
   bool keep_relied_links = true;        // later robots keep links earlier new plans count on
                                         // (DESIGN.md; off only to show what it prevents)
   double arrival_tolerance = 1e-3;      // m and m/s: at the goal and at rest
+  int stuck_steps = 20;                 // a robot not at its goal that has not moved on for
+                                        // this many rounds is stuck (a deadlock detected):
+                                        // it solves first until it moves again
 };
 
 // The time budgets (max_cpu_time, robot_time_budget, round_time_budget), the options that
