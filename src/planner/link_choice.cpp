@@ -1,17 +1,11 @@
 #include "mvpc_testbed/planner/link_choice.h"
 
 #include <algorithm>
+#include <string>
 #include <tuple>
 #include <utility>
 
 namespace mvpc::planner {
-namespace {
-
-// m beyond the planned range at which a link still counts as kept (well inside the
-// planning margin, scenario/safety_distance.h).
-constexpr double kLinkSlack = 1e-6;
-
-}  // namespace
 
 Links mustLinks(const PlanRequest& rq) {
   const int h = rq.settings->horizon;
@@ -154,8 +148,8 @@ RobotPlan warmStartMotion(const PlanRequest& rq, const std::vector<double>& spee
   return guess;
 }
 
-void relaxedBinaries(const PlanRequest& rq, const RequestGeometry& geo, const Links& must,
-                     std::vector<Binary>* binaries, std::vector<LinkCountRow>* rows) {
+std::string relaxedBinaries(const PlanRequest& rq, const RequestGeometry& geo, const Links& must,
+                            std::vector<Binary>* binaries, std::vector<LinkCountRow>* rows) {
   const int h = rq.settings->horizon;
   for (int k = 1; k <= h; ++k) {
     const int need = rq.settings->n_conn - static_cast<int>(must[k - 1].size());
@@ -168,9 +162,15 @@ void relaxedBinaries(const PlanRequest& rq, const RequestGeometry& geo, const Li
       row.binaries.push_back(static_cast<int>(binaries->size()));
       binaries->push_back({k, n, id});
     }
-    row.rhs = std::min<double>(need, row.binaries.size());
-    if (row.rhs > 0) rows->push_back(row);
+    if (static_cast<int>(row.binaries.size()) < need) {
+      return "at step " + std::to_string(k) + " only " +
+             std::to_string(must[k - 1].size() + row.binaries.size()) +
+             " robots can be in range, n_conn is " + std::to_string(rq.settings->n_conn);
+    }
+    row.rhs = need;
+    rows->push_back(row);
   }
+  return "";
 }
 
 }  // namespace mvpc::planner

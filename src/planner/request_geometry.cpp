@@ -62,7 +62,8 @@ bool RequestGeometry::linkable(std::size_t n, int k) const {
   const int samples = std::max(2, static_cast<int>(std::ceil((hi - lo) / 0.05)));
   for (int i = 0; i <= samples; ++i) {
     const double u = lo + (hi - lo) * i / samples;
-    if ((request_->robot->path.position(u) - instantTarget(n, k)).norm() <= eta) return true;
+    if ((request_->robot->path.position(u) - instantTarget(n, k)).norm() <= eta + kLinkSlack)
+      return true;
   }
   return false;
 }

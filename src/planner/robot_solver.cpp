@@ -7,6 +7,7 @@
 #include <sstream>
 #include <utility>
 
+#include "mvpc_testbed/check/check.h"
 #include "mvpc_testbed/planner/branch_and_bound.h"
 #include "mvpc_testbed/planner/ipopt_runner.h"
 #include "mvpc_testbed/planner/link_choice.h"
@@ -156,6 +157,9 @@ struct RobotSolver::Impl {
   }
 
   PlanOutcome solve(const PlanRequest& rq);
+  // The plan in force kept (4.18); `stays`: it keeps the robot where it is.
+  PlanOutcome fallBack(const PlanRequest& rq, Deadline::Clock::time_point t0, bool stays,
+                       SolveStats stats) const;
 
   PlannerOptions options;
   IpoptRunner runner;
@@ -196,14 +200,21 @@ PlanOutcome RobotSolver::Impl::solve(const PlanRequest& rq) {
     links = must;
     ok = nlp.withLinks(builder, gaps, links, warm, &result);
   } else if (options.fast_path) {
+    // A choice short of n_conn at some step would let the plan drive out of range there:
+    // only full choices are solved.
+    const auto full = [&rq](const Links& l) {
+      return std::all_of(l.begin(), l.end(), [&rq](const std::vector<int>& at) {
+        return static_cast<int>(at.size()) >= rq.settings->n_conn;
+      });
+    };
     links = chooseLinks(rq, builder.geometry(), must,
                         rq.previous != nullptr ? &rq.previous->links : nullptr,
                         freeMotion(rq, options.end_at_rest));
-    ok = nlp.withLinks(builder, gaps, links, warm, &result);
+    ok = full(links) && nlp.withLinks(builder, gaps, links, warm, &result);
     if (!ok) {
       const Links nearest =
           chooseLinks(rq, builder.geometry(), must, nullptr, warmStartMotion(rq, warm));
-      if (nearest != links) {
+      if (nearest != links && full(nearest)) {
         links = nearest;
         ok = nlp.withLinks(builder, gaps, links, warm, &result);
         path = SolvePath::kNearestLinks;
@@ -213,7 +224,12 @@ PlanOutcome RobotSolver::Impl::solve(const PlanRequest& rq) {
   if (!ok && rq.settings->n_conn > 0) {
     std::vector<Binary> binaries;
     std::vector<LinkCountRow> rows;
-    relaxedBinaries(rq, builder.geometry(), must, &binaries, &rows);
+    const std::string shortfall = relaxedBinaries(rq, builder.geometry(), must, &binaries, &rows);
+    if (!shortfall.empty()) {
+      // No choice of links can keep n_conn: the robot keeps its plan in force (connected).
+      stats.failure = "connectivity: " + shortfall;
+      return fallBack(rq, t0, in_force_still, std::move(stats));
+    }
     const Links heuristic =
         chooseLinks(rq, builder.geometry(), must, nullptr, freeMotion(rq, options.end_at_rest));
     IpoptOracle oracle(nlp, builder, gaps, must, binaries, rows, heuristic);
@@ -231,6 +247,11 @@ PlanOutcome RobotSolver::Impl::solve(const PlanRequest& rq) {
     stats.wall_ms = millisecondsSince(t0);
     return {makePlan(rq, result, links, path), stats};
   }
+  return fallBack(rq, t0, in_force_still, std::move(stats));
+}
+
+PlanOutcome RobotSolver::Impl::fallBack(const PlanRequest& rq, Deadline::Clock::time_point t0,
+                                        bool stays, SolveStats stats) const {
   RobotPlan fallback =
       rq.previous != nullptr
           ? *rq.previous
@@ -239,7 +260,7 @@ PlanOutcome RobotSolver::Impl::solve(const PlanRequest& rq) {
   fallback.fallback = true;
   fallback.solve_path = SolvePath::kFallback;
   // A fallback that stays where the robot is may count on whoever is in range now.
-  if (in_force_still) {
+  if (stays) {
     fallback.links =
         holdingLinks(rq.others, fallback, rq.previous, rq.settings->n_conn, rq.settings->eta_d);
   }
@@ -268,7 +289,8 @@ std::string RobotSolver::checkDerivatives(const PlanRequest& rq, bool relaxed) {
   // The branch-and-bound root: every binary free, strictly inside (0, 1).
   std::vector<Binary> binaries;
   std::vector<LinkCountRow> rows;
-  relaxedBinaries(rq, builder.geometry(), must, &binaries, &rows);
+  MVPC_CHECK_MSG(relaxedBinaries(rq, builder.geometry(), must, &binaries, &rows).empty(),
+                 "checkDerivatives: the request cannot keep n_conn");
   const Node root(binaries.size(), -1);
   SpeedProblem problem = builder.relaxation(must, binaries, rows, root);
   std::vector<double> start = builder.warmStart();

@@ -198,7 +198,7 @@ TEST(LinkChoice, RelaxedBinariesWhereTheMustLinksFallShort) {
   const RequestGeometry geo(l.rq, 1);
   std::vector<Binary> binaries;
   std::vector<LinkCountRow> rows;
-  relaxedBinaries(l.rq, geo, {{}, {3}, {}, {}}, &binaries, &rows);
+  EXPECT_EQ(relaxedBinaries(l.rq, geo, {{}, {3}, {}, {}}, &binaries, &rows), "");
   ASSERT_EQ(binaries.size(), 3u);
   const int steps[] = {1, 3, 4};
   for (int b = 0; b < 3; ++b) {
@@ -211,13 +211,12 @@ TEST(LinkChoice, RelaxedBinariesWhereTheMustLinksFallShort) {
     EXPECT_EQ(rows[b].binaries, std::vector<int>{b});
     EXPECT_EQ(rows[b].rhs, 1.0);
   }
-  // Two needed, one can be had: the rows ask for one.
+  // Two needed, only robot 2 can be had at step 1: no choice keeps the robot connected.
   l.settings.n_conn = 2;
   binaries.clear();
   rows.clear();
-  relaxedBinaries(l.rq, geo, Links(4), &binaries, &rows);
-  EXPECT_EQ(binaries.size(), 4u);
-  for (const LinkCountRow& row : rows) EXPECT_EQ(row.rhs, 1.0);
+  EXPECT_EQ(relaxedBinaries(l.rq, geo, Links(4), &binaries, &rows),
+            "at step 1 only 1 robots can be in range, n_conn is 2");
 }
 
 // ---- problem builder ------------------------------------------------------------------------

@@ -3,6 +3,8 @@
 // and the binaries branch-and-bound decides.
 #pragma once
 
+#include <string>
+
 #include <vector>
 
 #include "mvpc_testbed/planner/links.h"
@@ -49,9 +51,10 @@ RobotPlan warmStartMotion(const PlanRequest& request, const std::vector<double>&
 
 // The binaries C_j(k) of the steps whose must-links do not reach n_conn, one per robot
 // that can be in range then (RequestGeometry::linkable), with the count rows (4.15) over
-// them. Where fewer robots can be in range than needed, the row asks for as many as can
-// be (the shortfall is unavoidable, and refusing to plan would strand the robot).
-void relaxedBinaries(const PlanRequest& request, const RequestGeometry& geometry, const Links& must,
-                     std::vector<Binary>* binaries, std::vector<LinkCountRow>* rows);
+// them. Where fewer robots can be in range than n_conn needs, no choice of links keeps the
+// robot connected: returns why (the step and the count), else "".
+std::string relaxedBinaries(const PlanRequest& request, const RequestGeometry& geometry,
+                            const Links& must, std::vector<Binary>* binaries,
+                            std::vector<LinkCountRow>* rows);
 
 }  // namespace mvpc::planner

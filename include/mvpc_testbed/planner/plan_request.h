@@ -49,6 +49,11 @@ struct ConflictZone {
   double other_until = 0.0;     // m along the other's path: past this, it has passed
 };
 
+// m beyond the planned range (eta_d less the planning margin) at which a link still counts
+// as kept: a solve meets it only to within its tolerance. Well inside the margin
+// (scenario/safety_distance.h), so the audit against eta_d never sees it.
+constexpr double kLinkSlack = 1e-6;
+
 // What one robot in the order sees of another.
 struct Neighbour {
   const scenario::Robot* robot = nullptr;
