@@ -44,13 +44,8 @@ Links declaredLinks(const PlanRequest& rq, const Links& kept, const RobotPlan& p
 }
 
 bool holdsStill(const RobotPlan& plan) {
-  if (plan.solve_path == SolvePath::kAtGoal || plan.solve_path == SolvePath::kFrozen ||
-      plan.solve_path == SolvePath::kWaiting)
-    return true;
-  constexpr double kStill = 1e-6;  // m, m/s
-  return plan.start_s <= kStill &&
-         std::all_of(plan.arc_lengths.begin(), plan.arc_lengths.end(),
-                     [&plan](double u) { return std::abs(u - plan.start_u) <= kStill; });
+  return plan.solve_path == SolvePath::kAtGoal || plan.solve_path == SolvePath::kFrozen ||
+         plan.solve_path == SolvePath::kWaiting;
 }
 
 Links holdingLinks(const std::vector<Neighbour>& others, const RobotPlan& hold,

@@ -32,8 +32,8 @@ Links declaredLinks(const PlanRequest& request, const Links& kept, const RobotPl
 Links holdingLinks(const std::vector<Neighbour>& others, const RobotPlan& hold,
                    const RobotPlan* previous, int n_conn, double eta_d);
 
-// A plan whose robot stays where it is for the whole horizon: at its goal, frozen, waiting,
-// or any plan at rest throughout.
+// A plan that holds its robot still by what it is: at its goal, frozen, waiting. (A fresh
+// plan that happens to rest throughout is not counted: preferring it measured worse.)
 bool holdsStill(const RobotPlan& plan);
 
 // Tops each step's `must` links up to n_conn: first with `preferred` (previous choices)
