@@ -252,13 +252,19 @@ target_compile_definitions(rmse_report PRIVATE
 add_executable(bench_planner bench/planner.cpp)
 target_link_libraries(bench_planner PRIVATE mvpc_planner mvpc_eval)
 mvpc_strict(bench_planner)
+# The shared-arena suite, planned and audited against its lower bound (bench_suite --help).
+add_executable(bench_suite bench/suite.cpp)
+target_link_libraries(bench_suite PRIVATE mvpc_planner mvpc_eval)
+target_compile_definitions(bench_suite PRIVATE
+  MVPC_SUITE_DIR="${PROJECT_SOURCE_DIR}/config/scenarios/suite")
+mvpc_strict(bench_suite)
 add_executable(bench_follower bench/follower.cpp)
 target_link_libraries(bench_follower PRIVATE mvpc_control mvpc_sim mvpc_planner)
 mvpc_strict(bench_follower)
 add_executable(bench_localiser bench/localiser.cpp)
 target_link_libraries(bench_localiser PRIVATE mvpc_sim_camera mvpc_eval)
 mvpc_strict(bench_localiser)
-install(TARGETS bench_planner bench_follower bench_localiser
+install(TARGETS bench_planner bench_suite bench_follower bench_localiser
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(TARGETS mvpc_path mvpc_comm mvpc_scenario mvpc_plan mvpc_planner mvpc_eval mvpc_control mvpc_sim

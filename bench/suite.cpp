@@ -1,0 +1,380 @@
+// bench_suite [DIR] [--generate COUNT [--seed-base S] [--layouts L,L,...] [--n-conn K,K,...]
+//             [--robots N,N,...] [--horizon H]] [--max-steps N] [--deterministic]
+// Runs the planner on shared-arena scenarios and audits each run: every *.yaml in DIR
+// (default config/scenarios/suite/), or COUNT scenarios drawn by the generator (instance
+// i: seed S + i, layout and n_conn in turn from the lists, N from --robots or drawn in
+// 4..20 from the seed, a quarter of the robots fast in every other instance). One row per
+// instance: N, outcome, completion time, the lower bound (eval/lower_bound.h), their
+// ratio, violations of each kind (eval::audit), fallbacks (for lack of time, for
+// infeasibility), deadlocks detected / resolved, solve median and p99, round p99; then a
+// summary line, and every refusal with its reason. A progress line per instance on stderr.
+// Built with the project, never run as a test.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <limits>
+#include <optional>
+#include <random>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "../src/tools/cli.h"
+#include "mvpc_testbed/eval/audit.h"
+#include "mvpc_testbed/eval/lower_bound.h"
+#include "mvpc_testbed/eval/statistics.h"
+#include "mvpc_testbed/planner/offline_run.h"
+#include "mvpc_testbed/scenario/scenario_generator.h"
+#include "mvpc_testbed/scenario/scenario_loader.h"
+
+using namespace mvpc;
+using mvpc::eval::percentile;
+
+namespace {
+
+void usage(std::ostream& out) {
+  out << "usage: bench_suite [DIR] [--generate COUNT [--seed-base S] [--layouts L,L,...]\n"
+         "                   [--n-conn K,K,...] [--robots N,N,...] [--horizon H]]\n"
+         "                   [--max-steps N] [--deterministic]\n"
+         "Plans and audits every scenario of DIR (default config/scenarios/suite/), or COUNT\n"
+         "generated ones (seed S + i; layouts and n_conn taken in turn; N from --robots or\n"
+         "drawn in 4..20; defaults: seed-base 1000, every shared layout, n-conn 0,1,2,\n"
+         "horizon 10). --max-steps: per instance (default: 4 x the lower bound + 50 steps).\n"
+         "--deterministic: iteration and node limits only, no wall-clock budget.\n";
+}
+
+// "a,b,c" -> items; false on an empty item.
+bool splitList(const std::string& text, std::vector<std::string>* out) {
+  std::vector<std::string> items;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    if (item.empty()) return false;
+    items.push_back(item);
+  }
+  if (items.empty() || text.back() == ',') return false;
+  *out = items;
+  return true;
+}
+
+bool parseIntList(const std::string& text, long lo, long hi, std::vector<int>* out) {
+  std::vector<std::string> items;
+  if (!splitList(text, &items)) return false;
+  out->clear();
+  for (const std::string& item : items) {
+    long v = 0;
+    if (!tools::parseLong(item, &v) || v < lo || v > hi) return false;
+    out->push_back(static_cast<int>(v));
+  }
+  return true;
+}
+
+// Where an instance comes from: a file, or generator settings.
+struct Instance {
+  std::string name;
+  std::string file;                                     // set for a file
+  std::optional<scenario::GeneratorSettings> settings;  // set for a generated one
+};
+
+struct Row {
+  std::string name;
+  int robots = 0, n_conn = 0;
+  std::string outcome;  // complete, incomplete, refused, error
+  std::string reason;   // why refused or failed
+  double completion = -1.0, bound = -1.0;
+  eval::AuditResult audit;
+  std::size_t solves = 0;
+  int fallbacks_time = 0, fallbacks_infeasible = 0;
+  int deadlocks_detected = 0, deadlocks_resolved = 0;
+  double solve_med = 0.0, solve_p99 = 0.0, round_p99 = 0.0;
+  long steps = 0;
+  double wall_s = 0.0;
+
+  int violations() const {
+    return audit.safety_violations + audit.connectivity_violations + audit.speed_violations +
+           audit.acceleration_violations + audit.turn_rate_violations +
+           audit.goal_overrun_violations;
+  }
+  double ratio() const { return completion >= 0.0 && bound > 0.0 ? completion / bound : -1.0; }
+};
+
+Row runInstance(const Instance& in, const planner::PlannerOptions& options, long max_steps) {
+  Row row;
+  row.name = in.name;
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto finish = [&row, t0] {
+    row.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  scenario::Scenario sc;
+  try {
+    sc = in.settings ? scenario::parseScenario(scenario::generateScenarioYaml(*in.settings),
+                                               scenario::generatorCommand(*in.settings))
+                     : scenario::loadScenario(in.file);
+  } catch (const std::exception& e) {  // ScenarioError, or settings the generator refuses
+    row.outcome = "refused";
+    row.reason = e.what();
+    if (in.settings) row.robots = in.settings->robots;
+    finish();
+    return row;
+  }
+  row.robots = static_cast<int>(sc.robots.size());
+  row.n_conn = sc.planner.n_conn;
+  const eval::AuditSettings audit_settings;
+  const auto bound = eval::completionLowerBound(sc, audit_settings.arrival_tolerance);
+  row.bound = bound ? bound->time : -1.0;
+  const long steps_allowed =
+      max_steps > 0
+          ? max_steps
+          : static_cast<long>(std::ceil(4.0 * std::max(0.0, row.bound) / sc.planner.dt)) + 50;
+  try {
+    const planner::OfflineRun run = planner::runOffline(sc, options, steps_allowed);
+    std::vector<double> solve_ms, round_ms;
+    for (const planner::OfflineStep& r : run.rows) {
+      if (r.solve_path == plan::SolvePath::kAtGoal) continue;
+      solve_ms.push_back(r.stats.wall_ms);
+      if (r.fallback) (r.stats.out_of_time ? row.fallbacks_time : row.fallbacks_infeasible) += 1;
+    }
+    for (const planner::RoundReport& r : run.rounds) {
+      round_ms.push_back(r.wall_ms);
+      row.deadlocks_detected += r.deadlocks_detected;
+      row.deadlocks_resolved += r.deadlocks_resolved;
+    }
+    std::vector<eval::ExecutedTrajectory> executed;
+    for (std::size_t i = 0; i < run.robot_ids.size(); ++i) {
+      executed.push_back({run.robot_ids[i], run.u[i], run.s[i]});
+    }
+    row.audit = eval::audit(sc, executed, audit_settings);
+    row.completion = row.audit.completion_time;
+    row.outcome = run.finished ? "complete" : "incomplete";
+    row.solves = solve_ms.size();
+    row.solve_med = percentile(solve_ms, 0.5);
+    row.solve_p99 = percentile(solve_ms, 0.99);
+    row.round_p99 = percentile(round_ms, 0.99);
+    row.steps = run.steps;
+  } catch (const std::exception& e) {
+    row.outcome = "error";
+    row.reason = e.what();
+  }
+  finish();
+  return row;
+}
+
+void printHeader() {
+  std::printf(
+      "%-34s %3s %2s %-10s %7s %6s %5s %4s %4s %4s %4s %4s %4s %5s %5s %5s %8s %8s %8s %5s\n",
+      "instance", "N", "nc", "outcome", "done_s", "bound", "ratio", "safe", "conn", "spd", "acc",
+      "turn", "u>U", "fb_t", "fb_in", "dl", "solve50", "solve99", "round99", "steps");
+}
+
+void printRow(const Row& r) {
+  const auto seconds = [](double v, char* buf, std::size_t n) {
+    if (v >= 0.0) {
+      std::snprintf(buf, n, "%.1f", v);
+    } else {
+      std::snprintf(buf, n, "-");
+    }
+    return buf;
+  };
+  char done[16], bound[16], ratio[16], deadlocks[16];
+  std::snprintf(deadlocks, sizeof deadlocks, "%d/%d", r.deadlocks_detected, r.deadlocks_resolved);
+  if (r.ratio() >= 0.0) {
+    std::snprintf(ratio, sizeof ratio, "%.2f", r.ratio());
+  } else {
+    std::snprintf(ratio, sizeof ratio, "-");
+  }
+  const eval::AuditResult& a = r.audit;
+  std::printf(
+      "%-34s %3d %2d %-10s %7s %6s %5s %4d %4d %4d %4d %4d %4d %5d %5d %5s %8.2f %8.2f %8.2f "
+      "%5ld\n",
+      r.name.c_str(), r.robots, r.n_conn, r.outcome.c_str(), seconds(r.completion, done, 16),
+      seconds(r.bound, bound, 16), ratio, a.safety_violations, a.connectivity_violations,
+      a.speed_violations, a.acceleration_violations, a.turn_rate_violations,
+      a.goal_overrun_violations, r.fallbacks_time, r.fallbacks_infeasible, deadlocks, r.solve_med,
+      r.solve_p99, r.round_p99, r.steps);
+}
+
+void printSummary(const std::vector<Row>& rows) {
+  int complete = 0, refused = 0, failed = 0, violations = 0, detected = 0, resolved = 0;
+  long fallbacks_time = 0, fallbacks_infeasible = 0, solves = 0;
+  std::vector<double> ratios, round_p99;
+  for (const Row& r : rows) {
+    complete += r.outcome == "complete" ? 1 : 0;
+    refused += r.outcome == "refused" ? 1 : 0;
+    failed += r.outcome == "error" ? 1 : 0;
+    violations += r.violations();
+    detected += r.deadlocks_detected;
+    resolved += r.deadlocks_resolved;
+    fallbacks_time += r.fallbacks_time;
+    fallbacks_infeasible += r.fallbacks_infeasible;
+    solves += static_cast<long>(r.solves);
+    if (r.outcome == "complete" && r.ratio() >= 0.0) ratios.push_back(r.ratio());
+    if (r.outcome != "refused" && r.outcome != "error") round_p99.push_back(r.round_p99);
+  }
+  const int ran = static_cast<int>(rows.size()) - refused - failed;
+  std::printf(
+      "\nsummary: %zu instances, %d complete, %d incomplete, %d refused, %d errors; violations "
+      "%d; deadlocks detected %d, resolved %d; fallbacks %ld for time (%.2f %% of %ld robot "
+      "solves), %ld for infeasibility; ratio to bound median %.2f, worst %.2f (over %zu "
+      "complete); round p99 worst %.1f ms\n",
+      rows.size(), complete, ran - complete, refused, failed, violations, detected, resolved,
+      fallbacks_time, solves > 0 ? 100.0 * fallbacks_time / solves : 0.0, solves,
+      fallbacks_infeasible, percentile(ratios, 0.5),
+      ratios.empty() ? 0.0 : *std::max_element(ratios.begin(), ratios.end()), ratios.size(),
+      round_p99.empty() ? 0.0 : *std::max_element(round_p99.begin(), round_p99.end()));
+  for (const Row& r : rows) {
+    if (!r.reason.empty())
+      std::printf("%s %s: %s\n", r.outcome.c_str(), r.name.c_str(), r.reason.c_str());
+  }
+}
+
+const char* buildNote() {
+#if defined(NDEBUG) && defined(__OPTIMIZE__)
+  return "optimized, NDEBUG";
+#else
+  return "NOT a Release build - timings not representative";
+#endif
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  tools::CommandLine args;
+  std::string error;
+  const bool parsed = tools::parseCommandLine(argc, argv,
+                                              {"--generate", "--seed-base", "--layouts", "--n-conn",
+                                               "--robots", "--horizon", "--max-steps"},
+                                              {"--deterministic"}, &args, &error);
+  const int exit_now = tools::commandLineExit(parsed, args, error, usage);
+  if (exit_now >= 0) return exit_now;
+  const auto fail = [](const std::string& message) {
+    std::cerr << "error: " << message << "\n";
+    usage(std::cerr);
+    return 2;
+  };
+  if (args.positional.size() > 1) return fail("at most one scenario directory");
+  const bool generate = args.has("--generate");
+  if (generate && !args.positional.empty()) return fail("give a directory or --generate, not both");
+  for (const char* option : {"--seed-base", "--layouts", "--n-conn", "--robots", "--horizon"}) {
+    if (!generate && args.has(option)) return fail(std::string(option) + " needs --generate");
+  }
+  planner::PlannerOptions options;
+  options.deterministic = args.flag("--deterministic");
+  long max_steps = 0;
+  if (args.has("--max-steps") &&
+      (!tools::parseLong(args.value("--max-steps"), &max_steps) || max_steps < 1)) {
+    return fail("--max-steps expects a positive integer, got '" + args.value("--max-steps") + "'");
+  }
+
+  std::vector<Instance> instances;
+  std::string source;
+  if (generate) {
+    long count = 0, seed_base = 1000, horizon = 10;
+    if (!tools::parseLong(args.value("--generate"), &count) || count < 1 || count > 100000) {
+      return fail("--generate expects a count in 1..100000, got '" + args.value("--generate") +
+                  "'");
+    }
+    if (args.has("--seed-base") &&
+        (!tools::parseLong(args.value("--seed-base"), &seed_base) || seed_base < 0 ||
+         seed_base + count - 1 > static_cast<long>(std::numeric_limits<unsigned>::max()))) {
+      return fail(
+          "--seed-base expects a non-negative integer (seed-base + count - 1 within "
+          "unsigned), got '" +
+          args.value("--seed-base") + "'");
+    }
+    if (args.has("--horizon") &&
+        (!tools::parseLong(args.value("--horizon"), &horizon) || horizon < 1 || horizon > 1000)) {
+      return fail("--horizon expects an integer in 1..1000, got '" + args.value("--horizon") + "'");
+    }
+    std::vector<scenario::GeneratorLayout> layouts;
+    if (args.has("--layouts")) {
+      std::vector<std::string> names;
+      if (!splitList(args.value("--layouts"), &names)) {
+        return fail("--layouts expects a comma-separated list of layout names");
+      }
+      for (const std::string& name : names) {
+        const auto layout = scenario::parseLayout(name);
+        if (!layout) return fail("--layouts: unknown layout '" + name + "'");
+        layouts.push_back(*layout);
+      }
+    } else {
+      for (const auto l : scenario::allLayouts()) {
+        if (l != scenario::GeneratorLayout::kTiles) layouts.push_back(l);
+      }
+    }
+    std::vector<int> n_conn = {0, 1, 2}, robots;
+    if (args.has("--n-conn") && !parseIntList(args.value("--n-conn"), 0, 99, &n_conn)) {
+      return fail("--n-conn expects a comma-separated list of integers in 0..99");
+    }
+    if (args.has("--robots") && !parseIntList(args.value("--robots"), 1, 100, &robots)) {
+      return fail("--robots expects a comma-separated list of integers in 1..100");
+    }
+    for (long i = 0; i < count; ++i) {
+      scenario::GeneratorSettings g;
+      g.seed = static_cast<unsigned>(seed_base + i);
+      g.layout = layouts[i % layouts.size()];
+      g.n_conn = n_conn[(i / layouts.size()) % n_conn.size()];
+      g.horizon = static_cast<int>(horizon);
+      // The instance's own draws (not the layout's): its size and its fast share.
+      std::mt19937 draw(g.seed);
+      g.robots = robots.empty() ? std::uniform_int_distribution<int>(4, 20)(draw)
+                                : robots[i % robots.size()];
+      g.fast_fraction = i % 2 == 1 ? 0.25 : 0.0;
+      instances.push_back({scenario::layoutName(g.layout) + "_n" + std::to_string(g.robots) + "_c" +
+                               std::to_string(g.n_conn) + "_s" + std::to_string(g.seed),
+                           "", g});
+    }
+    source =
+        "generated: " + std::to_string(count) + " instances from seed " + std::to_string(seed_base);
+  } else {
+    const std::string dir =
+        args.positional.empty() ? std::string(MVPC_SUITE_DIR) : args.positional.front();
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+      if (entry.path().extension() == ".yaml") {
+        instances.push_back({entry.path().stem().string(), entry.path().string(), std::nullopt});
+      }
+    }
+    if (ec) {
+      std::cerr << "error: cannot read directory " << dir << ": " << ec.message() << "\n";
+      return 1;
+    }
+    if (instances.empty()) {
+      std::cerr << "error: no *.yaml scenario in " << dir << "\n";
+      return 1;
+    }
+    std::sort(instances.begin(), instances.end(),
+              [](const Instance& a, const Instance& b) { return a.name < b.name; });
+    source = dir;
+  }
+
+  std::printf("machine: nproc %u; build: %s; planner single-threaded, %s\n",
+              std::thread::hardware_concurrency(), buildNote(),
+              options.deterministic ? "deterministic (no wall-clock budget)"
+                                    : "default PlannerOptions (wall-clock budgets)");
+  std::printf("scenarios: %s; max-steps %s\n", source.c_str(),
+              max_steps > 0 ? std::to_string(max_steps).c_str() : "4 x bound + 50");
+  std::printf(
+      "done_s: audited completion; bound: largest solo minimum (eval/lower_bound.h); "
+      "violations (robot-steps) safe conn spd acc turn u>U; fb_t/fb_in: fallbacks for time / "
+      "infeasibility; dl: deadlocks detected/resolved; solve/round times in ms\n\n");
+  printHeader();
+  std::fflush(stdout);
+  std::vector<Row> rows;
+  for (std::size_t i = 0; i < instances.size(); ++i) {
+    std::fprintf(stderr, "[%zu/%zu] %s ...\n", i + 1, instances.size(), instances[i].name.c_str());
+    rows.push_back(runInstance(instances[i], options, max_steps));
+    const Row& r = rows.back();
+    std::fprintf(stderr, "[%zu/%zu] %s: %s in %.1f s\n", i + 1, instances.size(), r.name.c_str(),
+                 r.outcome.c_str(), r.wall_s);
+    printRow(r);
+    std::fflush(stdout);
+  }
+  printSummary(rows);
+  const bool clean = std::all_of(rows.begin(), rows.end(), [](const Row& r) {
+    return r.outcome == "complete" && r.violations() == 0;
+  });
+  return clean ? 0 : 1;
+}
