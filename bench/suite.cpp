@@ -130,7 +130,15 @@ Row runInstance(const Instance& in, const planner::PlannerOptions& options, long
           ? max_steps
           : static_cast<long>(std::ceil(4.0 * std::max(0.0, row.bound) / sc.planner.dt)) + 50;
   try {
-    const planner::OfflineRun run = planner::runOffline(sc, options, steps_allowed);
+    // A progress line every 50 rounds: one large instance can run for many minutes.
+    const auto progress = [&in, steps_allowed](const planner::RoundReport& r,
+                                               const planner::SequentialPlanner&) {
+      if (r.step % 50 == 0) {
+        std::fprintf(stderr, "  %s: step %ld of at most %ld, round %.0f ms, %d fallbacks\n",
+                     in.name.c_str(), r.step, steps_allowed, r.wall_ms, r.fallbacks);
+      }
+    };
+    const planner::OfflineRun run = planner::runOffline(sc, options, steps_allowed, progress);
     std::vector<double> solve_ms, round_ms;
     for (const planner::OfflineStep& r : run.rows) {
       if (r.solve_path == plan::SolvePath::kAtGoal) continue;
@@ -149,6 +157,12 @@ Row runInstance(const Instance& in, const planner::PlannerOptions& options, long
     row.audit = eval::audit(sc, executed, audit_settings);
     row.completion = row.audit.completion_time;
     row.outcome = run.finished ? "complete" : "incomplete";
+    if (!run.finished) {
+      row.reason = "not at the goal after " + std::to_string(run.steps) + " steps: robots";
+      for (const int id : run.robot_ids) {
+        if (row.audit.arrival_time.count(id) == 0) row.reason += " " + std::to_string(id);
+      }
+    }
     row.solves = solve_ms.size();
     row.solve_med = percentile(solve_ms, 0.5);
     row.solve_p99 = percentile(solve_ms, 0.99);
