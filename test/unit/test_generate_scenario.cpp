@@ -113,9 +113,9 @@ std::vector<SharedCase> sharedCases() {
 
 class SharedLayout : public ::testing::TestWithParam<SharedCase> {};
 
-// Over ten seeds: the scenario loads; no start or goal lies within the pair's enforced
-// safety distance of another robot's path (so that no robot parked there blocks the
-// other); the robots share the arena (at least N / 2 pairs of paths come within that
+// Over ten seeds: the scenario loads; no start or goal lies within 1.1 times the pair's
+// enforced safety distance of another robot's path (so that no robot parked there blocks
+// the other); the robots share the arena (at least N / 2 pairs of paths come within that
 // distance of each other somewhere); the fast share has the fast s_max.
 TEST_P(SharedLayout, LoadsWithStartsAndGoalsClearOfOtherPaths) {
   const SharedCase c = GetParam();
@@ -135,9 +135,9 @@ TEST_P(SharedLayout, LoadsWithStartsAndGoalsClearOfOtherPaths) {
       for (const Robot& b : s.robots) {
         if (a.id == b.id) continue;
         const double d = enforcedSafeDistance(s.planner, a.limits, b.limits);
-        EXPECT_GT(distanceToPath(a.start(), b), d)
+        EXPECT_GT(distanceToPath(a.start(), b), 1.1 * d)
             << "seed " << seed << ": robot " << a.id << "'s start on robot " << b.id << "'s path";
-        EXPECT_GT(distanceToPath(a.goal(), b), d)
+        EXPECT_GT(distanceToPath(a.goal(), b), 1.1 * d)
             << "seed " << seed << ": robot " << a.id << "'s goal on robot " << b.id << "'s path";
         if (a.id < b.id) interacting += pathsWithin(a, b, d) ? 1 : 0;
       }
