@@ -27,6 +27,7 @@
 #include "mvpc_testbed/eval/lower_bound.h"
 #include "mvpc_testbed/eval/statistics.h"
 #include "mvpc_testbed/planner/offline_run.h"
+#include "mvpc_testbed/scenario/coordination_diagram.h"
 #include "mvpc_testbed/scenario/scenario_generator.h"
 #include "mvpc_testbed/scenario/scenario_loader.h"
 
@@ -113,7 +114,9 @@ Row runInstance(const Instance& in, const planner::PlannerOptions& options, long
     sc = in.settings ? scenario::parseScenario(scenario::generateScenarioYaml(*in.settings),
                                                scenario::generatorCommand(*in.settings))
                      : scenario::loadScenario(in.file);
-  } catch (const std::exception& e) {  // ScenarioError, or settings the generator refuses
+    scenario::requireCoordination(sc);  // a pair that can never pass each other
+  } catch (const std::exception& e) {   // ScenarioError (load or coordination), or settings
+                                        // the generator refuses
     row.outcome = "refused";
     row.reason = e.what();
     if (in.settings) row.robots = in.settings->robots;
