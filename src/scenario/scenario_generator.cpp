@@ -67,10 +67,13 @@ SharedGeometry sharedGeometry(const GeneratorSettings& g) {
   planner.dt = g.dt;
   Limits fastest;
   fastest.s_max = g.fast_fraction > 0.0 ? std::max(g.s_max, g.fast_s_max) : g.s_max;
+  // Rounded up to the centimetre: a change of the safety distance by a fraction of a
+  // millimetre (a planning margin) leaves the layouts, and the shipped suite, as they are.
+  const auto centimetres = [](double m) { return std::ceil(100.0 * m - 1e-9) / 100.0; };
   SharedGeometry geo;
-  geo.clear = kClearance * enforcedSafeDistance(planner, fastest, fastest);
+  geo.clear = centimetres(kClearance * enforcedSafeDistance(planner, fastest, fastest));
   geo.spacing = std::max(g.spacing, geo.clear);
-  geo.lead = std::max(kLeadIn, 1.5 * geo.clear);
+  geo.lead = std::max(kLeadIn, centimetres(1.5 * geo.clear));
   return geo;
 }
 

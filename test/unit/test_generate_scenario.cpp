@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "mvpc_testbed/scenario/coordination_diagram.h"
 #include "mvpc_testbed/scenario/safety_distance.h"
 #include "mvpc_testbed/scenario/scenario_generator.h"
 #include "mvpc_testbed/scenario/scenario_loader.h"
@@ -116,7 +117,8 @@ class SharedLayout : public ::testing::TestWithParam<SharedCase> {};
 // Over ten seeds: the scenario loads; no start or goal lies within 1.1 times the pair's
 // enforced safety distance of another robot's path (so that no robot parked there blocks
 // the other); the robots share the arena (at least N / 2 pairs of paths come within that
-// distance of each other somewhere); the fast share has the fast s_max.
+// distance of each other somewhere), yet every pair can pass (the coordination
+// diagrams, coordination_diagram.h); the fast share has the fast s_max.
 TEST_P(SharedLayout, LoadsWithStartsAndGoalsClearOfOtherPaths) {
   const SharedCase c = GetParam();
   for (unsigned seed = 1; seed <= 10; ++seed) {
@@ -129,6 +131,7 @@ TEST_P(SharedLayout, LoadsWithStartsAndGoalsClearOfOtherPaths) {
     const Scenario s = parseScenario(generateScenarioYaml(g), "generated");
     ASSERT_EQ(static_cast<int>(s.robots.size()), c.robots);
     EXPECT_EQ(s.planner.n_conn, std::min(c.n_conn, c.robots - 1));
+    EXPECT_NO_THROW(requireCoordination(s)) << "seed " << seed;
     int fast = 0, interacting = 0;
     for (const Robot& a : s.robots) {
       fast += a.limits.s_max == g.fast_s_max ? 1 : 0;
