@@ -1,13 +1,16 @@
 // bench_suite [DIR] [--generate COUNT [--seed-base S] [--layouts L,L,...] [--n-conn K,K,...]
-//             [--robots N,N,...] [--horizon H]] [--max-steps N] [--deterministic]
+//             [--robots N,N,...] [--horizon H]] [--max-steps N] [--stall-steps N]
+//             [--deterministic]
 // Runs the planner on shared-arena scenarios and audits each run: every *.yaml in DIR
 // (default config/scenarios/suite/), or COUNT scenarios drawn by the generator (instance
 // i: seed S + i, layout and n_conn in turn from the lists, N from --robots or drawn in
 // 4..20 from the seed, a quarter of the robots fast in every other instance). One row per
-// instance: N, outcome, completion time, the lower bound (eval/lower_bound.h), their
-// ratio, violations of each kind (eval::audit), fallbacks (for lack of time, for
-// infeasibility), deadlocks detected / resolved, solve median and p99, round p99; then a
-// summary line, and every refusal with its reason. A progress line per instance on stderr.
+// instance: N, outcome (complete; incomplete after max-steps; stalled: cut short when
+// nothing has moved for --stall-steps steps; refused), completion time, the lower bound
+// (eval/lower_bound.h), their ratio, violations of each kind (eval::audit), fallbacks
+// (for lack of time, for infeasibility), deadlocks detected / resolved, solve median and
+// p99, round p99; then a summary line, and every refusal or failure with its reason.
+// Progress lines on stderr.
 // Built with the project, never run as a test.
 #include <algorithm>
 #include <chrono>
@@ -39,11 +42,13 @@ namespace {
 void usage(std::ostream& out) {
   out << "usage: bench_suite [DIR] [--generate COUNT [--seed-base S] [--layouts L,L,...]\n"
          "                   [--n-conn K,K,...] [--robots N,N,...] [--horizon H]]\n"
-         "                   [--max-steps N] [--deterministic]\n"
+         "                   [--max-steps N] [--stall-steps N] [--deterministic]\n"
          "Plans and audits every scenario of DIR (default config/scenarios/suite/), or COUNT\n"
          "generated ones (seed S + i; layouts and n_conn taken in turn; N from --robots or\n"
          "drawn in 4..20; defaults: seed-base 1000, every shared layout, n-conn 0,1,2,\n"
          "horizon 10). --max-steps: per instance (default: 4 x the lower bound + 50 steps).\n"
+         "--stall-steps N: cut an instance short, as stalled, once the robots' summed progress\n"
+         "has not grown by 1 mm in N steps (default 60; 0: never).\n"
          "--deterministic: iteration and node limits only, no wall-clock budget.\n";
 }
 
@@ -83,7 +88,7 @@ struct Instance {
 struct Row {
   std::string name;
   int robots = 0, n_conn = 0;
-  std::string outcome;  // complete, incomplete, refused, error
+  std::string outcome;  // complete, incomplete, stalled, refused, error
   std::string reason;   // why refused or failed
   double completion = -1.0, bound = -1.0;
   eval::AuditResult audit;
@@ -102,7 +107,11 @@ struct Row {
   double ratio() const { return completion >= 0.0 && bound > 0.0 ? completion / bound : -1.0; }
 };
 
-Row runInstance(const Instance& in, const planner::PlannerOptions& options, long max_steps) {
+// Thrown from the round callback to cut short a run in which nothing moves any more.
+struct StalledRun {};
+
+Row runInstance(const Instance& in, const planner::PlannerOptions& options, long max_steps,
+                long stall_steps) {
   Row row;
   row.name = in.name;
   const auto t0 = std::chrono::steady_clock::now();
@@ -132,45 +141,66 @@ Row runInstance(const Instance& in, const planner::PlannerOptions& options, long
       max_steps > 0
           ? max_steps
           : static_cast<long>(std::ceil(4.0 * std::max(0.0, row.bound) / sc.planner.dt)) + 50;
-  try {
-    // A progress line every 50 rounds: one large instance can run for many minutes.
-    const auto progress = [&in, steps_allowed](const planner::RoundReport& r,
-                                               const planner::SequentialPlanner&) {
-      if (r.step % 50 == 0) {
-        std::fprintf(stderr, "  %s: step %ld of at most %ld, round %.0f ms, %d fallbacks\n",
-                     in.name.c_str(), r.step, steps_allowed, r.wall_ms, r.fallbacks);
+  // What each round executes, recorded as it runs (runOffline's own record is lost when
+  // a stalled run is cut short): every robot takes the first step of its plan, snapped to
+  // its goal once there, as runOffline does.
+  std::vector<eval::ExecutedTrajectory> executed;
+  for (const scenario::Robot& r : sc.robots) executed.push_back({r.id, {0.0}, {r.start_speed}});
+  std::vector<double> solve_ms, round_ms;
+  double progress = 0.0;   // m, summed over the robots: the most seen so far
+  long progressed_at = 0;  // step at which it last grew by a millimetre
+  const auto on_round = [&](const planner::RoundReport& report,
+                            const planner::SequentialPlanner& planner) {
+    round_ms.push_back(report.wall_ms);
+    row.deadlocks_detected += report.deadlocks_detected;
+    row.deadlocks_resolved += report.deadlocks_resolved;
+    double total = 0.0;
+    for (std::size_t i = 0; i < sc.robots.size(); ++i) {
+      const scenario::Robot& robot = sc.robots[i];
+      const plan::RobotPlan& p = planner.plan(robot.id);
+      if (p.solve_path != plan::SolvePath::kAtGoal) {
+        const planner::SolveStats& stats = planner.solveStats(robot.id);
+        solve_ms.push_back(stats.wall_ms);
+        if (p.fallback) (stats.out_of_time ? row.fallbacks_time : row.fallbacks_infeasible) += 1;
       }
-    };
-    const planner::OfflineRun run = planner::runOffline(sc, options, steps_allowed, progress);
-    std::vector<double> solve_ms, round_ms;
-    for (const planner::OfflineStep& r : run.rows) {
-      if (r.solve_path == plan::SolvePath::kAtGoal) continue;
-      solve_ms.push_back(r.stats.wall_ms);
-      if (r.fallback) (r.stats.out_of_time ? row.fallbacks_time : row.fallbacks_infeasible) += 1;
+      plan::RobotState next{p.arc_lengths.front(), p.speeds.front()};
+      if (planner.atGoal(robot.id, next)) next = {robot.path.length(), 0.0};
+      executed[i].u.push_back(next.u);
+      executed[i].s.push_back(next.s);
+      total += next.u;
     }
-    for (const planner::RoundReport& r : run.rounds) {
-      round_ms.push_back(r.wall_ms);
-      row.deadlocks_detected += r.deadlocks_detected;
-      row.deadlocks_resolved += r.deadlocks_resolved;
+    row.steps = report.step + 1;
+    if (total > progress + 1e-3) progress = total, progressed_at = report.step;
+    // A progress line every 50 rounds: one large instance can run for many minutes.
+    if (report.step % 50 == 0) {
+      std::fprintf(stderr, "  %s: step %ld of at most %ld, round %.0f ms, %d fallbacks\n",
+                   in.name.c_str(), report.step, steps_allowed, report.wall_ms, report.fallbacks);
     }
-    std::vector<eval::ExecutedTrajectory> executed;
-    for (std::size_t i = 0; i < run.robot_ids.size(); ++i) {
-      executed.push_back({run.robot_ids[i], run.u[i], run.s[i]});
+    if (stall_steps > 0 && report.step - progressed_at >= stall_steps) throw StalledRun();
+  };
+  try {
+    bool finished = false, stalled = false;
+    try {
+      finished = planner::runOffline(sc, options, steps_allowed, on_round).finished;
+    } catch (const StalledRun&) {
+      stalled = true;
     }
     row.audit = eval::audit(sc, executed, audit_settings);
     row.completion = row.audit.completion_time;
-    row.outcome = run.finished ? "complete" : "incomplete";
-    if (!run.finished) {
-      row.reason = "not at the goal after " + std::to_string(run.steps) + " steps: robots";
-      for (const int id : run.robot_ids) {
-        if (row.audit.arrival_time.count(id) == 0) row.reason += " " + std::to_string(id);
+    row.outcome = finished ? "complete" : stalled ? "stalled" : "incomplete";
+    if (!finished) {
+      row.reason = (stalled ? "no progress for " + std::to_string(stall_steps) +
+                                  " steps, cut off at step " + std::to_string(row.steps)
+                            : "not at the goal after " + std::to_string(row.steps) + " steps") +
+                   ": robots not at their goals";
+      for (const scenario::Robot& r : sc.robots) {
+        if (row.audit.arrival_time.count(r.id) == 0) row.reason += " " + std::to_string(r.id);
       }
     }
     row.solves = solve_ms.size();
     row.solve_med = percentile(solve_ms, 0.5);
     row.solve_p99 = percentile(solve_ms, 0.99);
     row.round_p99 = percentile(round_ms, 0.99);
-    row.steps = run.steps;
   } catch (const std::exception& e) {
     row.outcome = "error";
     row.reason = e.what();
@@ -214,11 +244,13 @@ void printRow(const Row& r) {
 }
 
 void printSummary(const std::vector<Row>& rows) {
-  int complete = 0, refused = 0, failed = 0, violations = 0, detected = 0, resolved = 0;
+  int complete = 0, stalled = 0, refused = 0, failed = 0, violations = 0, detected = 0,
+      resolved = 0;
   long fallbacks_time = 0, fallbacks_infeasible = 0, solves = 0;
   std::vector<double> ratios, round_p99;
   for (const Row& r : rows) {
     complete += r.outcome == "complete" ? 1 : 0;
+    stalled += r.outcome == "stalled" ? 1 : 0;
     refused += r.outcome == "refused" ? 1 : 0;
     failed += r.outcome == "error" ? 1 : 0;
     violations += r.violations();
@@ -232,13 +264,14 @@ void printSummary(const std::vector<Row>& rows) {
   }
   const int ran = static_cast<int>(rows.size()) - refused - failed;
   std::printf(
-      "\nsummary: %zu instances, %d complete, %d incomplete, %d refused, %d errors; violations "
+      "\nsummary: %zu instances, %d complete, %d incomplete, %d stalled, %d refused, %d errors; "
+      "violations "
       "%d; deadlocks detected %d, resolved %d; fallbacks %ld for time (%.2f %% of %ld robot "
       "solves), %ld for infeasibility; ratio to bound median %.2f, worst %.2f (over %zu "
       "complete); round p99 worst %.1f ms\n",
-      rows.size(), complete, ran - complete, refused, failed, violations, detected, resolved,
-      fallbacks_time, solves > 0 ? 100.0 * fallbacks_time / solves : 0.0, solves,
-      fallbacks_infeasible, percentile(ratios, 0.5),
+      rows.size(), complete, ran - complete - stalled, stalled, refused, failed, violations,
+      detected, resolved, fallbacks_time, solves > 0 ? 100.0 * fallbacks_time / solves : 0.0,
+      solves, fallbacks_infeasible, percentile(ratios, 0.5),
       ratios.empty() ? 0.0 : *std::max_element(ratios.begin(), ratios.end()), ratios.size(),
       round_p99.empty() ? 0.0 : *std::max_element(round_p99.begin(), round_p99.end()));
   for (const Row& r : rows) {
@@ -283,6 +316,12 @@ int main(int argc, char** argv) {
   if (args.has("--max-steps") &&
       (!tools::parseLong(args.value("--max-steps"), &max_steps) || max_steps < 1)) {
     return fail("--max-steps expects a positive integer, got '" + args.value("--max-steps") + "'");
+  }
+  long stall_steps = 60;
+  if (args.has("--stall-steps") &&
+      (!tools::parseLong(args.value("--stall-steps"), &stall_steps) || stall_steps < 0)) {
+    return fail("--stall-steps expects a non-negative integer, got '" +
+                args.value("--stall-steps") + "'");
   }
 
   std::vector<Instance> instances;
@@ -382,7 +421,7 @@ int main(int argc, char** argv) {
   std::vector<Row> rows;
   for (std::size_t i = 0; i < instances.size(); ++i) {
     std::fprintf(stderr, "[%zu/%zu] %s ...\n", i + 1, instances.size(), instances[i].name.c_str());
-    rows.push_back(runInstance(instances[i], options, max_steps));
+    rows.push_back(runInstance(instances[i], options, max_steps, stall_steps));
     const Row& r = rows.back();
     std::fprintf(stderr, "[%zu/%zu] %s: %s in %.1f s\n", i + 1, instances.size(), r.name.c_str(),
                  r.outcome.c_str(), r.wall_s);
