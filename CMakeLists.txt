@@ -121,10 +121,16 @@ add_dependencies(mvpc_planner mvpc_dense_kkt)
 install(TARGETS mvpc_dense_kkt LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 
 add_library(mvpc_eval src/eval/audit.cpp src/eval/measured_run.cpp src/eval/safety.cpp
-  src/eval/run_report.cpp src/eval/report_json.cpp src/eval/lower_bound.cpp)
+  src/eval/run_report.cpp src/eval/report_json.cpp src/eval/run_summary.cpp
+  src/eval/lower_bound.cpp)
 target_include_directories(mvpc_eval PUBLIC include)
 target_link_libraries(mvpc_eval PUBLIC mvpc_scenario mvpc_plan nlohmann_json::nlohmann_json)
 mvpc_strict(mvpc_eval)
+# An offline run's summary (eval/offline_summary.h) reads the planner's types: only the
+# planning tools link it.
+add_library(mvpc_offline_summary src/eval/offline_summary.cpp)
+target_link_libraries(mvpc_offline_summary PUBLIC mvpc_planner mvpc_eval)
+mvpc_strict(mvpc_offline_summary)
 
 # --- health module: stamp checks and diagnostic levels of the live system ---
 add_library(mvpc_health src/health/level.cpp src/health/stamp_check.cpp)
@@ -239,7 +245,7 @@ endfunction()
 
 mvpc_tool(describe_scenario mvpc_scenario)
 mvpc_tool(generate_scenario mvpc_scenario)
-mvpc_tool(plan_scenario mvpc_planner mvpc_eval)
+mvpc_tool(plan_scenario mvpc_offline_summary)
 # Tools on recorded frames and bags (the rosbag API; still no roscore).
 mvpc_tool(render_footage mvpc_sim_camera mvpc_ros_camera mvpc_planner mvpc_eval)
 mvpc_tool(localise_frames mvpc_ros_camera)
@@ -250,11 +256,11 @@ target_compile_definitions(rmse_report PRIVATE
 
 # Benchmarks: built with the project, never run as tests.
 add_executable(bench_planner bench/planner.cpp)
-target_link_libraries(bench_planner PRIVATE mvpc_planner mvpc_eval)
+target_link_libraries(bench_planner PRIVATE mvpc_offline_summary)
 mvpc_strict(bench_planner)
 # The shared-arena suite, planned and audited against its lower bound (bench_suite --help).
 add_executable(bench_suite bench/suite.cpp)
-target_link_libraries(bench_suite PRIVATE mvpc_planner mvpc_eval)
+target_link_libraries(bench_suite PRIVATE mvpc_offline_summary)
 target_compile_definitions(bench_suite PRIVATE
   MVPC_SUITE_DIR="${PROJECT_SOURCE_DIR}/config/scenarios/suite")
 mvpc_strict(bench_suite)
@@ -270,7 +276,8 @@ mvpc_strict(bench_localiser)
 install(TARGETS bench_planner bench_suite bench_follower bench_localiser bench_coordination
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
-install(TARGETS mvpc_path mvpc_comm mvpc_scenario mvpc_plan mvpc_planner mvpc_eval mvpc_control mvpc_sim
+install(TARGETS mvpc_path mvpc_comm mvpc_scenario mvpc_plan mvpc_planner mvpc_eval mvpc_offline_summary
+  mvpc_control mvpc_sim
   mvpc_health mvpc_run mvpc_localisation mvpc_sim_camera mvpc_viz mvpc_ros mvpc_ros_camera mvpc_ros_viz
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
@@ -325,7 +332,7 @@ if(CATKIN_ENABLE_TESTING)
   mvpc_unit_test(test_planner_parts mvpc_planner)
   mvpc_unit_test(test_planner_deterministic mvpc_planner)
   mvpc_unit_test(test_planner_fleet mvpc_planner)
-  mvpc_unit_test(test_planner_lower_bound mvpc_planner mvpc_eval)
+  mvpc_unit_test(test_planner_lower_bound mvpc_offline_summary)
   mvpc_unit_test(test_lower_bound mvpc_eval)
   mvpc_unit_test(test_dense_kkt mvpc_dense_kkt)
   mvpc_unit_test(test_path_progress mvpc_plan)
@@ -366,6 +373,8 @@ if(CATKIN_ENABLE_TESTING)
   mvpc_unit_test(test_rmse_report_tool mvpc_ros mvpc_eval)
   add_dependencies(test_rmse_report_tool rmse_report)  # runs the tool itself
   mvpc_unit_test(test_report_json mvpc_eval)
+  mvpc_unit_test(test_audit mvpc_eval)
+  mvpc_unit_test(test_planner_offline_summary mvpc_offline_summary)
   add_dependencies(test_report_json plan_scenario)  # runs the tool itself
   mvpc_unit_test(test_scenario_conversions mvpc_ros)
   mvpc_unit_test(test_node_params mvpc_ros)

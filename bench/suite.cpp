@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <optional>
 #include <random>
 #include <sstream>
@@ -26,8 +27,9 @@
 #include <vector>
 
 #include "../src/tools/cli.h"
-#include "mvpc_testbed/eval/audit.h"
 #include "mvpc_testbed/eval/lower_bound.h"
+#include "mvpc_testbed/eval/offline_summary.h"
+#include "mvpc_testbed/eval/run_summary.h"
 #include "mvpc_testbed/eval/statistics.h"
 #include "mvpc_testbed/planner/offline_run.h"
 #include "mvpc_testbed/scenario/coordination_diagram.h"
@@ -88,27 +90,65 @@ struct Instance {
 struct Row {
   std::string name;
   int robots = 0, n_conn = 0;
-  std::string outcome;  // complete, incomplete, stalled, refused, error
-  std::string reason;   // why refused or failed
-  double completion = -1.0, bound = -1.0;
-  eval::AuditResult audit;
-  std::size_t solves = 0;
-  int fallbacks_time = 0, fallbacks_infeasible = 0;
-  int deadlocks_detected = 0, deadlocks_resolved = 0;
-  double solve_med = 0.0, solve_p99 = 0.0, round_p99 = 0.0;
-  long steps = 0;
+  std::string status;  // complete, incomplete, stalled, refused, error
+  std::string reason;  // why refused, failed, or not complete
+  double bound = -1.0;
+  std::optional<eval::RunSummary> summary;  // of a run (complete, incomplete or stalled)
   double wall_s = 0.0;
 
-  int violations() const {
-    return audit.safety_violations + audit.connectivity_violations + audit.speed_violations +
-           audit.acceleration_violations + audit.turn_rate_violations +
-           audit.goal_overrun_violations;
+  int violations() const { return summary ? eval::totalViolations(summary->audit) : 0; }
+  double ratio() const {
+    const double done = summary ? summary->audit.completion_time : -1.0;
+    return done >= 0.0 && bound > 0.0 ? done / bound : -1.0;
   }
-  double ratio() const { return completion >= 0.0 && bound > 0.0 ? completion / bound : -1.0; }
 };
 
 // Thrown from the round callback to cut short a run in which nothing moves any more.
 struct StalledRun {};
+
+// What runOffline records, recorded again round by round from the callback: a run cut
+// short by StalledRun returns nothing, and is summarised from this copy instead. Every
+// robot executes the first step of its plan, snapped to its goal once there.
+struct RunRecorder {
+  const scenario::Scenario& sc;
+  planner::OfflineRun run;
+
+  explicit RunRecorder(const scenario::Scenario& scenario) : sc(scenario) {
+    for (const scenario::Robot& r : sc.robots) {
+      run.robot_ids.push_back(r.id);
+      run.u.push_back({0.0});
+      run.s.push_back({r.start_speed});
+    }
+  }
+  void record(const planner::RoundReport& report, const planner::SequentialPlanner& planner) {
+    run.rounds.push_back(report);
+    for (std::size_t i = 0; i < sc.robots.size(); ++i) {
+      const scenario::Robot& r = sc.robots[i];
+      const plan::RobotPlan& p = planner.plan(r.id);
+      planner::OfflineStep row;
+      row.step = report.step;
+      row.time = report.step * sc.planner.dt;
+      row.robot = r.id;
+      row.u = run.u[i].back();
+      row.s = run.s[i].back();
+      row.position = r.path.position(row.u);
+      row.fallback = p.fallback;
+      row.solve_path = p.solve_path;
+      row.stats = planner.solveStats(r.id);
+      run.rows.push_back(row);
+      plan::RobotState next{p.arc_lengths.front(), p.speeds.front()};
+      if (planner.atGoal(r.id, next)) next = {r.path.length(), 0.0};
+      run.u[i].push_back(next.u);
+      run.s[i].push_back(next.s);
+    }
+    run.steps = report.step + 1;
+  }
+  double progress() const {  // m, summed over the robots
+    double total = 0.0;
+    for (const std::vector<double>& u : run.u) total += u.back();
+    return total;
+  }
+};
 
 Row runInstance(const Instance& in, const planner::PlannerOptions& options, long max_steps,
                 long stall_steps) {
@@ -126,7 +166,7 @@ Row runInstance(const Instance& in, const planner::PlannerOptions& options, long
     scenario::requireCoordination(sc);  // a pair that can never pass each other
   } catch (const std::exception& e) {   // ScenarioError (load or coordination), or settings
                                         // the generator refuses
-    row.outcome = "refused";
+    row.status = "refused";
     row.reason = e.what();
     if (in.settings) row.robots = in.settings->robots;
     finish();
@@ -141,36 +181,16 @@ Row runInstance(const Instance& in, const planner::PlannerOptions& options, long
       max_steps > 0
           ? max_steps
           : static_cast<long>(std::ceil(4.0 * std::max(0.0, row.bound) / sc.planner.dt)) + 50;
-  // What each round executes, recorded as it runs (runOffline's own record is lost when
-  // a stalled run is cut short): every robot takes the first step of its plan, snapped to
-  // its goal once there, as runOffline does.
-  std::vector<eval::ExecutedTrajectory> executed;
-  for (const scenario::Robot& r : sc.robots) executed.push_back({r.id, {0.0}, {r.start_speed}});
-  std::vector<double> solve_ms, round_ms;
-  double progress = 0.0;   // m, summed over the robots: the most seen so far
+  RunRecorder recorder(sc);
+  double progress = 0.0;   // the most summed progress seen so far
   long progressed_at = 0;  // step at which it last grew by a millimetre
   const auto on_round = [&](const planner::RoundReport& report,
                             const planner::SequentialPlanner& planner) {
-    round_ms.push_back(report.wall_ms);
-    row.deadlocks_detected += report.deadlocks_detected;
-    row.deadlocks_resolved += report.deadlocks_resolved;
-    double total = 0.0;
-    for (std::size_t i = 0; i < sc.robots.size(); ++i) {
-      const scenario::Robot& robot = sc.robots[i];
-      const plan::RobotPlan& p = planner.plan(robot.id);
-      if (p.solve_path != plan::SolvePath::kAtGoal) {
-        const planner::SolveStats& stats = planner.solveStats(robot.id);
-        solve_ms.push_back(stats.wall_ms);
-        if (p.fallback) (stats.out_of_time ? row.fallbacks_time : row.fallbacks_infeasible) += 1;
-      }
-      plan::RobotState next{p.arc_lengths.front(), p.speeds.front()};
-      if (planner.atGoal(robot.id, next)) next = {robot.path.length(), 0.0};
-      executed[i].u.push_back(next.u);
-      executed[i].s.push_back(next.s);
-      total += next.u;
+    recorder.record(report, planner);
+    if (recorder.progress() > progress + 1e-3) {
+      progress = recorder.progress();
+      progressed_at = report.step;
     }
-    row.steps = report.step + 1;
-    if (total > progress + 1e-3) progress = total, progressed_at = report.step;
     // A progress line every 50 rounds: one large instance can run for many minutes.
     if (report.step % 50 == 0) {
       std::fprintf(stderr, "  %s: step %ld of at most %ld, round %.0f ms, %d fallbacks\n",
@@ -179,30 +199,30 @@ Row runInstance(const Instance& in, const planner::PlannerOptions& options, long
     if (stall_steps > 0 && report.step - progressed_at >= stall_steps) throw StalledRun();
   };
   try {
-    bool finished = false, stalled = false;
+    bool stalled = false;
     try {
-      finished = planner::runOffline(sc, options, steps_allowed, on_round).finished;
+      row.summary = eval::summarizeOfflineRun(
+          sc, planner::runOffline(sc, options, steps_allowed, on_round), audit_settings);
     } catch (const StalledRun&) {
       stalled = true;
+      row.summary = eval::summarizeOfflineRun(sc, recorder.run, audit_settings);
     }
-    row.audit = eval::audit(sc, executed, audit_settings);
-    row.completion = row.audit.completion_time;
-    row.outcome = finished ? "complete" : stalled ? "stalled" : "incomplete";
-    if (!finished) {
+    const bool complete = row.summary->outcome == eval::Outcome::kComplete;
+    row.status = complete ? "complete" : stalled ? "stalled" : "incomplete";
+    if (!complete) {
+      const long steps = row.summary->planner.steps;
       row.reason = (stalled ? "no progress for " + std::to_string(stall_steps) +
-                                  " steps, cut off at step " + std::to_string(row.steps)
-                            : "not at the goal after " + std::to_string(row.steps) + " steps") +
+                                  " steps, cut off at step " + std::to_string(steps)
+                            : "not at the goal after " + std::to_string(steps) + " steps") +
                    ": robots not at their goals";
       for (const scenario::Robot& r : sc.robots) {
-        if (row.audit.arrival_time.count(r.id) == 0) row.reason += " " + std::to_string(r.id);
+        if (row.summary->audit.arrival_time.count(r.id) == 0) {
+          row.reason += " " + std::to_string(r.id);
+        }
       }
     }
-    row.solves = solve_ms.size();
-    row.solve_med = percentile(solve_ms, 0.5);
-    row.solve_p99 = percentile(solve_ms, 0.99);
-    row.round_p99 = percentile(round_ms, 0.99);
   } catch (const std::exception& e) {
-    row.outcome = "error";
+    row.status = "error";
     row.reason = e.what();
   }
   finish();
@@ -210,73 +230,56 @@ Row runInstance(const Instance& in, const planner::PlannerOptions& options, long
 }
 
 void printHeader() {
-  std::printf(
-      "%-34s %3s %2s %-10s %7s %6s %5s %4s %4s %4s %4s %4s %4s %5s %5s %5s %8s %8s %8s %5s\n",
-      "instance", "N", "nc", "outcome", "done_s", "bound", "ratio", "safe", "conn", "spd", "acc",
-      "turn", "u>U", "fb_t", "fb_in", "dl", "solve50", "solve99", "round99", "steps");
+  for (int line = 0; line < 2; ++line) {
+    std::printf("%-30s %3s %2s %-10s %6s %5s %s\n", line == 0 ? "instance" : "",
+                line == 0 ? "N" : "", line == 0 ? "nc" : "", line == 0 ? "status" : "",
+                line == 0 ? "bound" : "s", line == 0 ? "ratio" : "",
+                eval::summaryRowHeader(line).c_str());
+  }
 }
 
 void printRow(const Row& r) {
-  const auto seconds = [](double v, char* buf, std::size_t n) {
-    if (v >= 0.0) {
-      std::snprintf(buf, n, "%.1f", v);
-    } else {
-      std::snprintf(buf, n, "-");
-    }
-    return buf;
-  };
-  char done[16], bound[16], ratio[16], deadlocks[16];
-  std::snprintf(deadlocks, sizeof deadlocks, "%d/%d", r.deadlocks_detected, r.deadlocks_resolved);
-  if (r.ratio() >= 0.0) {
-    std::snprintf(ratio, sizeof ratio, "%.2f", r.ratio());
-  } else {
-    std::snprintf(ratio, sizeof ratio, "-");
-  }
-  const eval::AuditResult& a = r.audit;
-  std::printf(
-      "%-34s %3d %2d %-10s %7s %6s %5s %4d %4d %4d %4d %4d %4d %5d %5d %5s %8.2f %8.2f %8.2f "
-      "%5ld\n",
-      r.name.c_str(), r.robots, r.n_conn, r.outcome.c_str(), seconds(r.completion, done, 16),
-      seconds(r.bound, bound, 16), ratio, a.safety_violations, a.connectivity_violations,
-      a.speed_violations, a.acceleration_violations, a.turn_rate_violations,
-      a.goal_overrun_violations, r.fallbacks_time, r.fallbacks_infeasible, deadlocks, r.solve_med,
-      r.solve_p99, r.round_p99, r.steps);
+  char bound[16], ratio[16];
+  std::snprintf(bound, sizeof bound, r.bound >= 0.0 ? "%.1f" : "-", r.bound);
+  std::snprintf(ratio, sizeof ratio, r.ratio() >= 0.0 ? "%.2f" : "-", r.ratio());
+  std::printf("%-30s %3d %2d %-10s %6s %5s %s\n", r.name.c_str(), r.robots, r.n_conn,
+              r.status.c_str(), bound, ratio,
+              r.summary ? eval::summaryRow(*r.summary).c_str() : "");
 }
 
 void printSummary(const std::vector<Row>& rows) {
-  int complete = 0, stalled = 0, refused = 0, failed = 0, violations = 0, detected = 0,
-      resolved = 0;
-  long fallbacks_time = 0, fallbacks_infeasible = 0, solves = 0;
-  std::vector<double> ratios, round_p99;
+  std::map<std::string, int> status;
+  int violations = 0, detected = 0, resolved = 0, fallbacks_time = 0, fallbacks_infeasible = 0;
+  long solves = 0;
+  std::vector<double> ratios;
+  double round_p99 = 0.0;
   for (const Row& r : rows) {
-    complete += r.outcome == "complete" ? 1 : 0;
-    stalled += r.outcome == "stalled" ? 1 : 0;
-    refused += r.outcome == "refused" ? 1 : 0;
-    failed += r.outcome == "error" ? 1 : 0;
+    ++status[r.status];
+    if (!r.summary) continue;
+    const eval::PlannerCounts& p = r.summary->planner;
     violations += r.violations();
-    detected += r.deadlocks_detected;
-    resolved += r.deadlocks_resolved;
-    fallbacks_time += r.fallbacks_time;
-    fallbacks_infeasible += r.fallbacks_infeasible;
-    solves += static_cast<long>(r.solves);
-    if (r.outcome == "complete" && r.ratio() >= 0.0) ratios.push_back(r.ratio());
-    if (r.outcome != "refused" && r.outcome != "error") round_p99.push_back(r.round_p99);
+    detected += p.deadlocks_detected;
+    resolved += p.deadlocks_resolved;
+    fallbacks_time += p.fallbacksOutOfTime();
+    fallbacks_infeasible += p.fallbacksInfeasible();
+    solves += p.robot_solves;
+    if (r.status == "complete" && r.ratio() >= 0.0) ratios.push_back(r.ratio());
+    round_p99 = std::max(round_p99, percentile(p.round_ms, 0.99));
   }
-  const int ran = static_cast<int>(rows.size()) - refused - failed;
   std::printf(
       "\nsummary: %zu instances, %d complete, %d incomplete, %d stalled, %d refused, %d errors; "
-      "violations "
-      "%d; deadlocks detected %d, resolved %d; fallbacks %ld for time (%.2f %% of %ld robot "
-      "solves), %ld for infeasibility; ratio to bound median %.2f, worst %.2f (over %zu "
-      "complete); round p99 worst %.1f ms\n",
-      rows.size(), complete, ran - complete - stalled, stalled, refused, failed, violations,
-      detected, resolved, fallbacks_time, solves > 0 ? 100.0 * fallbacks_time / solves : 0.0,
-      solves, fallbacks_infeasible, percentile(ratios, 0.5),
+      "violations %d; deadlocks detected %d, resolved %d; fallbacks %d for time (%.2f %% of "
+      "%ld robot solves), %d for infeasibility; ratio to bound median %.2f, worst %.2f (over "
+      "%zu complete); round p99 worst %.1f ms\n",
+      rows.size(), status["complete"], status["incomplete"], status["stalled"], status["refused"],
+      status["error"], violations, detected, resolved, fallbacks_time,
+      solves > 0 ? 100.0 * fallbacks_time / solves : 0.0, solves, fallbacks_infeasible,
+      percentile(ratios, 0.5),
       ratios.empty() ? 0.0 : *std::max_element(ratios.begin(), ratios.end()), ratios.size(),
-      round_p99.empty() ? 0.0 : *std::max_element(round_p99.begin(), round_p99.end()));
+      round_p99);
   for (const Row& r : rows) {
     if (!r.reason.empty())
-      std::printf("%s %s: %s\n", r.outcome.c_str(), r.name.c_str(), r.reason.c_str());
+      std::printf("%s %s: %s\n", r.status.c_str(), r.name.c_str(), r.reason.c_str());
   }
 }
 
@@ -413,9 +416,9 @@ int main(int argc, char** argv) {
   std::printf("scenarios: %s; max-steps %s\n", source.c_str(),
               max_steps > 0 ? std::to_string(max_steps).c_str() : "4 x bound + 50");
   std::printf(
-      "done_s: audited completion; bound: largest solo minimum (eval/lower_bound.h); "
-      "violations (robot-steps) safe conn spd acc turn u>U; fb_t/fb_in: fallbacks for time / "
-      "infeasibility; dl: deadlocks detected/resolved; solve/round times in ms\n\n");
+      "bound: largest solo minimum (eval/lower_bound.h); ratio: completion / bound; "
+      "violations in robot-steps; fb_time / fb_inf: fallbacks for time / infeasibility; dl / "
+      "dl_ok: deadlocks detected / resolved\n\n");
   printHeader();
   std::fflush(stdout);
   std::vector<Row> rows;
@@ -424,13 +427,13 @@ int main(int argc, char** argv) {
     rows.push_back(runInstance(instances[i], options, max_steps, stall_steps));
     const Row& r = rows.back();
     std::fprintf(stderr, "[%zu/%zu] %s: %s in %.1f s\n", i + 1, instances.size(), r.name.c_str(),
-                 r.outcome.c_str(), r.wall_s);
+                 r.status.c_str(), r.wall_s);
     printRow(r);
     std::fflush(stdout);
   }
   printSummary(rows);
   const bool clean = std::all_of(rows.begin(), rows.end(), [](const Row& r) {
-    return r.outcome == "complete" && r.violations() == 0;
+    return r.status == "complete" && r.violations() == 0;
   });
   return clean ? 0 : 1;
 }

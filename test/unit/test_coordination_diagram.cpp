@@ -13,6 +13,7 @@
 
 #include "mvpc_testbed/scenario/coordination_diagram.h"
 #include "mvpc_testbed/scenario/scenario_loader.h"
+#include "mvpc_testbed/scenario/safety_distance.h"
 
 using namespace mvpc::scenario;
 using Eigen::Vector2d;
@@ -20,8 +21,8 @@ using Eigen::Vector2d;
 namespace {
 
 // d_safe 0.3 m, s_max 0.2 m/s for both, dt 1 s, one checked instant per step:
-// D = sqrt(0.3^2 + ((0.2 + 0.2) * 1 / 2)^2) = sqrt(0.13).
-const double kD = std::sqrt(0.13);
+// D = sqrt(0.3^2 + ((0.2 + 0.2) * 1 / 2)^2) = sqrt(0.13), plus the planning margin.
+const double kD = std::sqrt(0.13) + kPlanningMargin;
 
 // A two-robot scenario on straight paths a -> b and c -> d in a 4 m x 4 m arena.
 std::string twoRobots(Vector2d a, Vector2d b, Vector2d c, Vector2d d) {
@@ -361,7 +362,7 @@ TEST(CoordinationDiagram, StartsAndGoalsAreCheckedAgainstTheEnforcedDistance) {
       const std::string what = e.what();
       EXPECT_EQ(e.field(), goals ? "robots[id=2].waypoints[1]" : "robots[id=2].waypoints[0]");
       EXPECT_TRUE(says(what, "0.33 m from robot 1's")) << what;
-      EXPECT_TRUE(says(what, "enforced safety distance 0.360555 m")) << what;
+      EXPECT_TRUE(says(what, "enforced safety distance 0.360655 m")) << what;
     }
   }
   // 0.37 m apart: accepted.

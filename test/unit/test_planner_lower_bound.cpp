@@ -7,8 +7,8 @@
 
 #include <string>
 
-#include "mvpc_testbed/eval/audit.h"
 #include "mvpc_testbed/eval/lower_bound.h"
+#include "mvpc_testbed/eval/offline_summary.h"
 #include "mvpc_testbed/planner/offline_run.h"
 #include "mvpc_testbed/scenario/scenario_loader.h"
 
@@ -29,11 +29,7 @@ double soloCompletion(const scenario::Scenario& s) {
   options.deterministic = true;
   const planner::OfflineRun run = planner::runOffline(s, options, 400);
   EXPECT_TRUE(run.finished);
-  std::vector<eval::ExecutedTrajectory> executed;
-  for (std::size_t i = 0; i < run.robot_ids.size(); ++i) {
-    executed.push_back({run.robot_ids[i], run.u[i], run.s[i]});
-  }
-  return eval::audit(s, executed).completion_time;
+  return eval::summarizeOfflineRun(s, run).audit.completion_time;
 }
 
 }  // namespace
