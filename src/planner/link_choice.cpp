@@ -1,17 +1,12 @@
 #include "mvpc_testbed/planner/link_choice.h"
 
 #include <algorithm>
+#include <cmath>
+#include <string>
 #include <tuple>
 #include <utility>
 
 namespace mvpc::planner {
-namespace {
-
-// m beyond the planned range at which a link still counts as kept (well inside the
-// planning margin, scenario/safety_distance.h).
-constexpr double kLinkSlack = 1e-6;
-
-}  // namespace
 
 Links mustLinks(const PlanRequest& rq) {
   const int h = rq.settings->horizon;
@@ -26,17 +21,19 @@ Links mustLinks(const PlanRequest& rq) {
 
 Links declaredLinks(const PlanRequest& rq, const Links& kept, const RobotPlan& plan) {
   const int h = rq.settings->horizon, need = rq.settings->n_conn;
+  const double eta = rq.settings->eta_d;
   Links declared(h);
   for (int k = 0; k < h && k < static_cast<int>(kept.size()); ++k) {
+    // Any robot in range in the plan as solved may be counted on, not only the links the
+    // solve was held to.
     std::vector<std::tuple<int, double, int>> ranked;  // (preference, distance, id)
-    for (int id : kept[k]) {
-      const Neighbour& nb = rq.others[neighbourIndex(rq, id)];
-      const bool holds_still = holdsStill(*nb.plan);
+    for (const Neighbour& nb : rq.others) {
+      const int id = nb.robot->id;
+      const double d = (nb.plan->points[k] - plan.points[k]).norm();
+      const bool kept_link = std::find(kept[k].begin(), kept[k].end(), id) != kept[k].end();
+      if (!kept_link && d > eta + kLinkSlack) continue;
       const bool counts_on_me = k < static_cast<int>(nb.counts_on_me.size()) && nb.counts_on_me[k];
-      ranked.emplace_back(holds_still    ? 0
-                          : counts_on_me ? 2
-                                         : 1,
-                          (nb.plan->points[k] - plan.points[k]).norm(), id);
+      ranked.emplace_back(holdsStill(*nb.plan) ? 0 : counts_on_me ? 2 : 1, d, id);
     }
     std::sort(ranked.begin(), ranked.end());
     for (int r = 0; r < need && r < static_cast<int>(ranked.size()); ++r)
@@ -152,8 +149,8 @@ RobotPlan warmStartMotion(const PlanRequest& rq, const std::vector<double>& spee
   return guess;
 }
 
-void relaxedBinaries(const PlanRequest& rq, const RequestGeometry& geo, const Links& must,
-                     std::vector<Binary>* binaries, std::vector<LinkCountRow>* rows) {
+std::string relaxedBinaries(const PlanRequest& rq, const RequestGeometry& geo, const Links& must,
+                            std::vector<Binary>* binaries, std::vector<LinkCountRow>* rows) {
   const int h = rq.settings->horizon;
   for (int k = 1; k <= h; ++k) {
     const int need = rq.settings->n_conn - static_cast<int>(must[k - 1].size());
@@ -166,9 +163,15 @@ void relaxedBinaries(const PlanRequest& rq, const RequestGeometry& geo, const Li
       row.binaries.push_back(static_cast<int>(binaries->size()));
       binaries->push_back({k, n, id});
     }
-    row.rhs = std::min<double>(need, row.binaries.size());
-    if (row.rhs > 0) rows->push_back(row);
+    if (static_cast<int>(row.binaries.size()) < need) {
+      return "at step " + std::to_string(k) + " only " +
+             std::to_string(must[k - 1].size() + row.binaries.size()) +
+             " robots can be in range, n_conn is " + std::to_string(rq.settings->n_conn);
+    }
+    row.rhs = need;
+    rows->push_back(row);
   }
+  return "";
 }
 
 }  // namespace mvpc::planner

@@ -3,6 +3,8 @@
 // and the binaries branch-and-bound decides.
 #pragma once
 
+#include <string>
+
 #include <vector>
 
 #include "mvpc_testbed/planner/links.h"
@@ -15,8 +17,8 @@ namespace mvpc::planner {
 // planned last, and they count towards its n_conn).
 Links mustLinks(const PlanRequest& request);
 
-// Of the links a plan keeps (`kept`: the must-links and those chosen, all in range in
-// `plan`), the ones it declares — counts on — at each step: n_conn of them (all when fewer).
+// The links a plan declares — counts on — at each step: n_conn of the robots in range of
+// `plan` (its solved motion; `kept`, the links the solve was held to, are in range).
 // Every declared link binds its partner in turn (DESIGN.md), so the fewest are declared,
 // robots that hold still (at their goals, frozen) first, then robots that do not count on
 // this one already, nearest first: two robots that each count only on the other would
@@ -30,7 +32,8 @@ Links declaredLinks(const PlanRequest& request, const Links& kept, const RobotPl
 Links holdingLinks(const std::vector<Neighbour>& others, const RobotPlan& hold,
                    const RobotPlan* previous, int n_conn, double eta_d);
 
-// A plan whose robot stays where it is for the whole horizon: at its goal, frozen, waiting.
+// A plan that holds its robot still by what it is: at its goal, frozen, waiting. (A fresh
+// plan that happens to rest throughout is not counted: preferring it measured worse.)
 bool holdsStill(const RobotPlan& plan);
 
 // Tops each step's `must` links up to n_conn: first with `preferred` (previous choices)
@@ -49,9 +52,10 @@ RobotPlan warmStartMotion(const PlanRequest& request, const std::vector<double>&
 
 // The binaries C_j(k) of the steps whose must-links do not reach n_conn, one per robot
 // that can be in range then (RequestGeometry::linkable), with the count rows (4.15) over
-// them. Where fewer robots can be in range than needed, the row asks for as many as can
-// be (the shortfall is unavoidable, and refusing to plan would strand the robot).
-void relaxedBinaries(const PlanRequest& request, const RequestGeometry& geometry, const Links& must,
-                     std::vector<Binary>* binaries, std::vector<LinkCountRow>* rows);
+// them. Where fewer robots can be in range than n_conn needs, no choice of links keeps the
+// robot connected: returns why (the step and the count), else "".
+std::string relaxedBinaries(const PlanRequest& request, const RequestGeometry& geometry,
+                            const Links& must, std::vector<Binary>* binaries,
+                            std::vector<LinkCountRow>* rows);
 
 }  // namespace mvpc::planner
