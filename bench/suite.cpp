@@ -5,12 +5,12 @@
 // (default config/scenarios/suite/), or COUNT scenarios drawn by the generator (instance
 // i: seed S + i, layout and n_conn in turn from the lists, N from --robots or drawn in
 // 4..20 from the seed, a quarter of the robots fast in every other instance). One row per
-// instance: N, outcome (complete; incomplete after max-steps; stalled: cut short when
-// nothing has moved for --stall-steps steps; refused), completion time, the lower bound
-// (eval/lower_bound.h), their ratio, violations of each kind (eval::audit), fallbacks
-// (for lack of time, for infeasibility), deadlocks detected / resolved, solve median and
-// p99, round p99; then a summary line, and every refusal or failure with its reason.
-// Progress lines on stderr.
+// instance: N, status (complete; incomplete after max-steps; unsolvable: the planner
+// found every robot not at its goal stuck, and who waits on whom is printed; stalled:
+// cut short when nothing has moved for --stall-steps steps; refused), completion time, the lower
+// bound (eval/lower_bound.h), their ratio, violations of each kind (eval::audit), fallbacks (for
+// lack of time, for infeasibility), deadlocks detected / resolved, solve median and p99, round p99;
+// then a summary line, and every refusal or failure with its reason. Progress lines on stderr.
 // Built with the project, never run as a test.
 #include <algorithm>
 #include <chrono>
@@ -90,7 +90,8 @@ struct Instance {
 struct Row {
   std::string name;
   int robots = 0, n_conn = 0;
-  std::string status;  // complete, incomplete, stalled, refused, error
+  std::string status;  // complete, incomplete, unsolvable (eval::Outcome), stalled, refused,
+                       // error
   std::string reason;  // why refused, failed, or not complete
   double bound = -1.0;
   std::optional<eval::RunSummary> summary;  // of a run (complete, incomplete or stalled)
@@ -207,10 +208,19 @@ Row runInstance(const Instance& in, const planner::PlannerOptions& options, long
       stalled = true;
       row.summary = eval::summarizeOfflineRun(sc, recorder.run, audit_settings);
     }
-    const bool complete = row.summary->outcome == eval::Outcome::kComplete;
-    row.status = complete ? "complete" : stalled ? "stalled" : "incomplete";
-    if (!complete) {
-      const long steps = row.summary->planner.steps;
+    const eval::Outcome outcome = row.summary->outcome;
+    row.status = stalled ? "stalled" : eval::toString(outcome);
+    const long steps = row.summary->planner.steps;
+    if (outcome == eval::Outcome::kUnsolvable) {
+      row.reason =
+          "stopped at step " + std::to_string(steps) + ", every robot not at its goal stuck:";
+      for (const eval::DeadlockRecord& d : row.summary->planner.deadlock) {
+        row.reason += " robot " + std::to_string(d.robot) + " (since step " +
+                      std::to_string(d.since_step) + ")";
+        for (const std::string& wait : d.waits) row.reason += " " + wait;
+        row.reason += ";";
+      }
+    } else if (outcome != eval::Outcome::kComplete) {
       row.reason = (stalled ? "no progress for " + std::to_string(stall_steps) +
                                   " steps, cut off at step " + std::to_string(steps)
                             : "not at the goal after " + std::to_string(steps) + " steps") +
@@ -267,14 +277,15 @@ void printSummary(const std::vector<Row>& rows) {
     round_p99 = std::max(round_p99, percentile(p.round_ms, 0.99));
   }
   std::printf(
-      "\nsummary: %zu instances, %d complete, %d incomplete, %d stalled, %d refused, %d errors; "
+      "\nsummary: %zu instances, %d complete, %d incomplete, %d unsolvable, %d stalled, %d "
+      "refused, %d errors; "
       "violations %d; deadlocks detected %d, resolved %d; fallbacks %d for time (%.2f %% of "
       "%ld robot solves), %d for infeasibility; ratio to bound median %.2f, worst %.2f (over "
       "%zu complete); round p99 worst %.1f ms\n",
-      rows.size(), status["complete"], status["incomplete"], status["stalled"], status["refused"],
-      status["error"], violations, detected, resolved, fallbacks_time,
-      solves > 0 ? 100.0 * fallbacks_time / solves : 0.0, solves, fallbacks_infeasible,
-      percentile(ratios, 0.5),
+      rows.size(), status["complete"], status["incomplete"], status["unsolvable"],
+      status["stalled"], status["refused"], status["error"], violations, detected, resolved,
+      fallbacks_time, solves > 0 ? 100.0 * fallbacks_time / solves : 0.0, solves,
+      fallbacks_infeasible, percentile(ratios, 0.5),
       ratios.empty() ? 0.0 : *std::max_element(ratios.begin(), ratios.end()), ratios.size(),
       round_p99);
   for (const Row& r : rows) {
