@@ -1,5 +1,6 @@
 // The parts of one robot's solve, each on its own: right of way (conflict zones, resting
-// gaps), link choice (must links, the heuristic choice, free motion, the binaries) and the
+// gaps, a goal that blocks for good), link choice (must links, the heuristic choice, free
+// motion, the binaries, the links a plan declares and a still plan holds) and the
 // problem builder (which rows each NLP gets). Robots on parallel straight lanes, so every
 // expected value is worked out by hand; no Ipopt solve.
 #include <gtest/gtest.h>
@@ -13,60 +14,13 @@
 #include "mvpc_testbed/planner/problem_builder.h"
 #include "mvpc_testbed/planner/right_of_way.h"
 #include "mvpc_testbed/scenario/safety_distance.h"
+#include "planner_lanes.h"
 
 using namespace mvpc;
 using namespace mvpc::planner;
-
-namespace {
-
-scenario::Robot lane(int id, double x0, double y, double x1) {
-  scenario::Robot r;
-  r.id = id;
-  r.limits.s_max = 0.3;
-  r.limits.a_min = -0.1;
-  r.limits.a_max = 0.1;
-  r.path = path::SplinePath({{x0, y}, {x1, y}}, false);
-  return r;
-}
-
-// Robot 1 on y = 1 from x = .5 (5 m), at rest at its start; H = 4, dt 1, eta_d 1.5,
-// n_conn 1, d_safe .3. Others, each at rest at its own start: 2 on y = 2 (1 m away), 4 on
-// y = .1 (.9 m), 3 on y = 3 (2 m), 5 on robot 1's line at x = 1 (.5 m ahead).
-// Robot 1 flat out from rest: u(k) - u(0) <= .05, .2, .45, .75 (the reach).
-struct Lanes {
-  scenario::PlannerSettings settings;
-  std::map<int, scenario::Robot> robots;
-  std::map<int, RobotPlan> plans;
-  PlanRequest rq;
-
-  explicit Lanes(const std::vector<int>& others) {
-    settings.dt = 1.0;
-    settings.horizon = 4;
-    settings.d_safe = 0.3;
-    settings.eta_d = 1.5;
-    settings.n_conn = 1;
-    robots.emplace(1, lane(1, 0.5, 1.0, 5.5));
-    robots.emplace(2, lane(2, 0.5, 2.0, 5.5));
-    robots.emplace(3, lane(3, 0.5, 3.0, 5.5));
-    robots.emplace(4, lane(4, 0.5, 0.1, 5.5));
-    robots.emplace(5, lane(5, 1.0, 1.0, 5.5));
-    for (const auto& [id, r] : robots)
-      plans.emplace(id, plan::restingPlan(r.path, id, 0, 1.0, 4, 0.0, 0.0, r.limits.a_min));
-    rq.robot = &robots.at(1);
-    rq.settings = &settings;
-    for (int id : others) {
-      Neighbour nb;
-      nb.robot = &robots.at(id);
-      nb.plan = &plans.at(id);
-      nb.counts_on_me.assign(4, 0);
-      rq.others.push_back(nb);
-    }
-  }
-};
-
-constexpr double kInf = kInfinity;
-
-}  // namespace
+using mvpc::planner::test::kInf;
+using mvpc::planner::test::lane;
+using mvpc::planner::test::Lanes;
 
 // ---- right of way -------------------------------------------------------------------------
 
@@ -218,6 +172,133 @@ TEST(LinkChoice, RelaxedBinariesWhereTheMustLinksFallShort) {
   relaxedBinaries(l.rq, geo, Links(4), &binaries, &rows);
   EXPECT_EQ(binaries.size(), 4u);
   for (const LinkCountRow& row : rows) EXPECT_EQ(row.rhs, 1.0);
+}
+
+// ---- links a plan declares, links a still plan holds ------------------------------------
+
+namespace {
+
+// A copy of `plan` as a moving robot's (not holding still), with the same points.
+RobotPlan moving(RobotPlan plan) {
+  plan.solve_path = SolvePath::kFixedLinks;
+  plan.fallback = false;
+  return plan;
+}
+
+}  // namespace
+
+TEST(LinkChoice, HoldsStillAtGoalFrozenOrWaitingOnly) {
+  EXPECT_TRUE(holdsStill(plan::restingPlan(lane(1, 0.5, 1.0, 5.5).path, 1, 0, 1.0, 4, 0.0, 0.0,
+                                           -0.1)));  // labelled kAtGoal
+  RobotPlan p;
+  for (SolvePath path : {SolvePath::kAtGoal, SolvePath::kFrozen, SolvePath::kWaiting}) {
+    p.solve_path = path;
+    EXPECT_TRUE(holdsStill(p)) << plan::toString(path);
+  }
+  for (SolvePath path : {SolvePath::kFixedLinks, SolvePath::kNearestLinks,
+                         SolvePath::kBranchAndBound, SolvePath::kFallback}) {
+    p.solve_path = path;
+    EXPECT_FALSE(holdsStill(p)) << plan::toString(path);
+  }
+}
+
+// Robot 1 at rest at (.5, 1); in range (eta_d 1.5): 5 (.5 m), 4 (.9), 2 (1.0); robot 3
+// (2 m) is not. Nothing kept by the solve: every robot in range is a candidate. One link
+// a step (n_conn 1): a robot that holds still first, then one that does not count on
+// robot 1, then the nearest.
+TEST(LinkChoice, DeclaredLinksPreferStillRobotsThenThoseNotCountingOnItThenTheNearest) {
+  Lanes l({2, 3, 4, 5});
+  const RobotPlan& mine = l.plans.at(1);
+  const Links none(4);
+  // All hold still: the nearest, 5.
+  EXPECT_EQ(declaredLinks(l.rq, none, mine), (Links{{5}, {5}, {5}, {5}}));
+  // 5 moves: 4 holds still, so 4 although 5 is nearer.
+  const RobotPlan moving5 = moving(l.plans.at(5)), moving4 = moving(l.plans.at(4)),
+                  moving2 = moving(l.plans.at(2));
+  l.rq.others[3].plan = &moving5;
+  EXPECT_EQ(declaredLinks(l.rq, none, mine), (Links{{4}, {4}, {4}, {4}}));
+  // All move: the nearest, 5, except where it counts on robot 1 (steps 2, 3): then 4,
+  // except where 4 counts on robot 1 too (step 3): then 2.
+  l.rq.others[0].plan = &moving2;
+  l.rq.others[2].plan = &moving4;
+  l.rq.others[3].counts_on_me = {0, 1, 1, 0};
+  l.rq.others[2].counts_on_me = {0, 0, 1, 0};
+  EXPECT_EQ(declaredLinks(l.rq, none, mine), (Links{{5}, {4}, {2}, {5}}));
+  // n_conn 2: exactly two a step, the best two (sorted by id).
+  l.settings.n_conn = 2;
+  EXPECT_EQ(declaredLinks(l.rq, none, mine), (Links{{4, 5}, {2, 4}, {2, 5}, {4, 5}}));
+}
+
+// Candidates are the robots in range of the solved plan (within eta_d, 1e-6 m of solver
+// tolerance allowed), whatever the solve was held to; a kept link is declared even where
+// the plan ends up a hair beyond the range. Robot 3 rests at (.5, 3); robot 1's plan has
+// it 2.0 (step 1), 1.5 + 5e-6 (step 2), 1.5 + 5e-7 (step 3) and 1.4 m (step 4) away.
+TEST(LinkChoice, DeclaredLinksAreAmongTheRobotsInRangeOfTheSolvedPlan) {
+  Lanes l({3});
+  RobotPlan mine = l.plans.at(1);
+  mine.points[1] = {0.5, 1.5 - 5e-6};
+  mine.points[2] = {0.5, 1.5 - 5e-7};
+  mine.points[3] = {0.5, 1.6};
+  EXPECT_EQ(declaredLinks(l.rq, Links(4), mine), (Links{{}, {}, {3}, {3}}));
+  EXPECT_EQ(declaredLinks(l.rq, {{}, {3}, {}, {}}, mine), (Links{{}, {3}, {3}, {3}}));
+}
+
+// A still plan at robot 1's start: robots within eta_d only (3, 2 m away, never), n_conn a
+// step, those that hold still first, then those its previous plan counted on, then the
+// nearest.
+TEST(LinkChoice, HoldingLinksPreferStillRobotsThenTheBoundOnesThenTheNearest) {
+  Lanes l({2, 3, 4, 5});
+  const RobotPlan& hold = l.plans.at(1);
+  EXPECT_EQ(holdingLinks(l.rq.others, hold, nullptr, 1, 1.5), (Links{{5}, {5}, {5}, {5}}));
+  EXPECT_EQ(holdingLinks(l.rq.others, hold, nullptr, 4, 1.5),
+            (Links{{2, 4, 5}, {2, 4, 5}, {2, 4, 5}, {2, 4, 5}}));
+  // 5 and 4 move, 2 holds still: 2.
+  const RobotPlan moving5 = moving(l.plans.at(5)), moving4 = moving(l.plans.at(4)),
+                  moving2 = moving(l.plans.at(2));
+  l.rq.others[2].plan = &moving4;
+  l.rq.others[3].plan = &moving5;
+  EXPECT_EQ(holdingLinks(l.rq.others, hold, nullptr, 1, 1.5), (Links{{2}, {2}, {2}, {2}}));
+  // All move: those the previous plan counted on (4 at steps 1 and 3; 3, out of range, at
+  // step 2), else the nearest (5).
+  l.rq.others[0].plan = &moving2;
+  RobotPlan previous = hold;
+  previous.links = {{4}, {3}, {4}, {}};
+  EXPECT_EQ(holdingLinks(l.rq.others, hold, &previous, 1, 1.5), (Links{{4}, {5}, {4}, {5}}));
+}
+
+// The range's edge: robot 3's plan 1.5 + 5e-7 m away at step 1 (within the 1e-6 allowed
+// for solver tolerance), 1.5 + 5e-6 at step 2, 2 m after.
+TEST(LinkChoice, HoldingLinksOnlyWithinTheRange) {
+  Lanes l({3});
+  RobotPlan three = l.plans.at(3);
+  three.points[0] = {0.5, 2.5 + 5e-7};
+  three.points[1] = {0.5, 2.5 + 5e-6};
+  l.rq.others[0].plan = &three;
+  EXPECT_EQ(holdingLinks(l.rq.others, l.plans.at(1), nullptr, 1, 1.5), (Links{{3}, {}, {}, {}}));
+}
+
+// ---- right of way: a goal that would block another for good -------------------------------
+
+// Robot 1's goal is (5.5, 1). Robot 2 crossing at x = 5.4 (.1 m before it) comes within .3
+// of robot 1's last .4 m, goal included: robot 1 at its goal would block it for good.
+// Crossing at x = 3 it only meets robot 1's path around u = 2.5. Robot 2 ends at y = 2
+// on its vertical lane, 1 m from robot 1's path: its goal blocks nobody.
+TEST(RightOfWay, AGoalInTheZonesBlocksTheOtherForGood) {
+  const scenario::Robot one = lane(1, 0.5, 1.0, 5.5);
+  scenario::Robot near_goal = lane(2, 0.0, 0.0, 1.0), mid_path = lane(2, 0.0, 0.0, 1.0);
+  near_goal.path = path::SplinePath({{5.4, 0.0}, {5.4, 2.0}}, false);
+  mid_path.path = path::SplinePath({{3.0, 0.0}, {3.0, 2.0}}, false);
+  EXPECT_TRUE(blocksAtGoal(conflictZones(one, near_goal, 0.3), one));
+  EXPECT_FALSE(blocksAtGoal(conflictZones(one, mid_path, 0.3), one));
+  EXPECT_FALSE(blocksAtGoal(conflictZones(near_goal, one, 0.3), near_goal));
+  // By hand: a zone reaching the path's end (5 m) blocks; one that ends before does not;
+  // no zones, or a closed path, never.
+  EXPECT_TRUE(blocksAtGoal({{2, 4.6, 5.0, 1.0}}, one));
+  EXPECT_FALSE(blocksAtGoal({{2, 2.2, 2.8, 1.0}}, one));
+  EXPECT_FALSE(blocksAtGoal({}, one));
+  scenario::Robot loop = one;
+  loop.loop = true;
+  EXPECT_FALSE(blocksAtGoal({{2, 4.6, 5.0, 1.0}}, loop));
 }
 
 // ---- problem builder ------------------------------------------------------------------------
