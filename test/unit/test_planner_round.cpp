@@ -1,0 +1,283 @@
+// The planner's round (issue 15): a robot with nowhere farther to rest waits without a
+// solve; every link a plan in force declares binds its partner, whichever planned last;
+// a robot whose goal would block another for good lets it pass first; robots that make no
+// progress are counted stuck once and resolved when they move on. Straight lanes and
+// crossings whose expected values are worked out by hand in the comments.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "mvpc_testbed/eval/audit.h"
+#include "mvpc_testbed/eval/offline_summary.h"
+#include "mvpc_testbed/planner/links.h"
+#include "mvpc_testbed/planner/offline_run.h"
+#include "mvpc_testbed/planner/planner.h"
+#include "mvpc_testbed/planner/right_of_way.h"
+#include "mvpc_testbed/scenario/safety_distance.h"
+#include "mvpc_testbed/scenario/scenario_loader.h"
+#include "planner_lanes.h"
+
+using namespace mvpc;
+using namespace mvpc::planner;
+using mvpc::planner::test::Lanes;
+
+namespace {
+
+PlannerOptions deterministic() {
+  PlannerOptions options;
+  options.deterministic = true;
+  return options;
+}
+
+}  // namespace
+
+// ---- waiting: nowhere farther to rest ------------------------------------------------------
+
+// Robot 1 at rest at u = 0, its plan in force at rest there. A zone [0, 1] of robot 2,
+// which has not passed (it is at 0 of the 2.0 it must pass): the gaps are (-inf, 0] only
+// (past 1 is out of reach: .75 m in 4 steps from rest), so it waits: no NLP, its plan in force kept
+// as kWaiting, links chosen afresh among the robots in range — robot 2 (1 m, holds still) before
+// robot 4 (.9 m, moving), though its previous plan counted on 4.
+TEST(Waiting, ARobotWithNowhereFartherToRestWaitsWithoutASolve) {
+  Lanes l({2, 4});
+  RobotPlan moving4 = l.plans.at(4);
+  moving4.solve_path = SolvePath::kFixedLinks;
+  l.rq.others[1].plan = &moving4;
+  const std::vector<ConflictZone> zones = {{2, 0.0, 1.0, 2.0}};
+  l.rq.zones = &zones;
+  RobotPlan in_force = l.plans.at(1);
+  in_force.links = {{4}, {4}, {}, {}};
+  l.rq.previous = &in_force;
+  RobotSolver solver(deterministic());
+  const PlanOutcome wait = solver.solve(l.rq);
+  EXPECT_EQ(wait.plan.solve_path, SolvePath::kWaiting);
+  EXPECT_FALSE(wait.plan.fallback);
+  EXPECT_EQ(wait.stats.nlp_solves, 0);
+  EXPECT_EQ(wait.plan.speeds, std::vector<double>(4, 0.0));
+  EXPECT_EQ(wait.plan.arc_lengths, std::vector<double>(4, 0.0));
+  EXPECT_EQ(wait.plan.links, (Links{{2}, {2}, {2}, {2}}));
+
+  // The zone starting .2 ahead leaves (-inf, .2] to rest in: a solve, ending at most there.
+  const std::vector<ConflictZone> ahead = {{2, 0.2, 1.2, 2.0}};
+  l.rq.zones = &ahead;
+  const PlanOutcome move = solver.solve(l.rq);
+  EXPECT_NE(move.plan.solve_path, SolvePath::kWaiting);
+  EXPECT_GE(move.stats.nlp_solves, 1);
+  EXPECT_FALSE(move.plan.fallback);
+  EXPECT_GT(move.plan.arc_lengths.back(), 0.1);
+  EXPECT_LE(move.plan.arc_lengths.back(), 0.2 + 1e-5);
+
+  // Robot 2 past 2.0: the zone no longer binds, nothing to wait for; flat out from rest
+  // and at rest again at step 4 (speeds .1 .2 .1 0) it gets to u = .4.
+  l.rq.zones = &zones;
+  l.plans.at(2).start_u = 2.0;
+  const PlanOutcome free = solver.solve(l.rq);
+  EXPECT_NE(free.plan.solve_path, SolvePath::kWaiting);
+  EXPECT_GE(free.stats.nlp_solves, 1);
+  EXPECT_NEAR(free.plan.arc_lengths.back(), 0.4, 1e-3);
+}
+
+// ---- two-sided links -------------------------------------------------------------------------
+
+namespace {
+
+// Robot 1 on y = 2, robot 2 on y = 3, robot 3 on y = 1, each from x = .5 to 5.5, all
+// 0.3 m/s, a = +-.1; eta_d 1.5 (planned to 1.4999), n_conn 1, H 10, order 1, 2, 3.
+const char* const kThreeLanes = R"(
+name: three_lanes
+arena: {width: 6.0, height: 4.0}
+limits: {s_min: 0.0, s_max: 0.3, a_min: -0.1, a_max: 0.1, omega_max: 1.0}
+planner: {dt: 1.0, horizon: 10, d_safe: 0.3, eta_d: 1.5, n_conn: 1, order: [1, 2, 3]}
+robots:
+  - {id: 1, tag: {id: 0}, waypoints: [[0.5, 2.0], [5.5, 2.0]]}
+  - {id: 2, tag: {id: 1}, waypoints: [[0.5, 3.0], [5.5, 3.0]]}
+  - {id: 3, tag: {id: 2}, waypoints: [[0.5, 1.0], [5.5, 1.0]]}
+)";
+
+// Robot 1's plan at step 0, first in the order, with robot 3 already driving off flat out
+// (its plan of step -1: speeds .1 .2 .3 .3 .3 .3 .3 .2 .1 0, counting on nobody) and
+// robots 1 and 2 at rest at their starts without a plan.
+RobotPlan firstRobotsPlan(const PlannerOptions& options, std::map<int, RobotPlan>* in_force) {
+  const scenario::Scenario sc = scenario::parseScenario(kThreeLanes, "three_lanes");
+  SequentialPlanner planner(sc, options);
+  RobotPlan three;
+  three.robot_id = 3;
+  three.step = -1;
+  three.speeds = {0.1, 0.2, 0.3, 0.3, 0.3, 0.3, 0.3, 0.2, 0.1, 0.0};
+  three.links.assign(10, {});
+  three.fallback = false;
+  three.solve_path = SolvePath::kFixedLinks;
+  plan::integrate(sc.robot(3).path, &three);
+  planner.recordPlan(three);
+  const std::map<int, RobotState> start = {{1, {}}, {2, {}}, {3, {0.05, 0.1}}};
+  *in_force = planner.shiftedPlans(0, start);
+  return planner.planRobot(1, 0, start.at(1), {}, *in_force).plan;
+}
+
+double largestDistanceTo(const RobotPlan& plan, const Eigen::Vector2d& q) {
+  double d = 0.0;
+  for (const Eigen::Vector2d& p : plan.points) d = std::max(d, (p - q).norm());
+  return d;
+}
+
+}  // namespace
+
+// Robot 2, at rest without a plan, gets its links before the round: robot 1 (1 m, at rest)
+// is the only robot in its range at every step (robot 3 is >= 2 m away), so its plan in
+// force counts on robot 1. Robot 1 solves first: no new plan before it counts on it, yet
+// it is held within the planned range of robot 2 — |x - .5| <= sqrt(1.4999^2 - 1) =
+// 1.1179 m, u <= 1.1179 at every step, where flat out it could cover 2.1 m. Under the old
+// one-sided rule (nothing binds the plans in force: keep_relied_links off does that for
+// the first robot) it counts on robot 3 driving along and leaves robot 2 out of range.
+TEST(TwoSidedLinks, AnEarlierRobotKeepsTheLinkALaterPlanInForceCountsOn) {
+  std::map<int, RobotPlan> in_force;
+  const RobotPlan bound = firstRobotsPlan(deterministic(), &in_force);
+  EXPECT_EQ(in_force.at(2).links, Links(10, std::vector<int>{1}));
+  EXPECT_FALSE(bound.fallback);
+  const double reach = std::sqrt(1.4999 * 1.4999 - 1.0);
+  for (int k = 0; k < bound.horizon(); ++k) {
+    EXPECT_LE(bound.arc_lengths[k], reach + 1e-6) << "step " << k + 1;
+    EXPECT_LE((bound.points[k] - Eigen::Vector2d(0.5, 3.0)).norm(), 1.5) << "step " << k + 1;
+  }
+  EXPECT_GT(bound.arc_lengths.back(), 1.0);  // it goes as far as the link lets it
+
+  PlannerOptions one_sided = deterministic();
+  one_sided.keep_relied_links = false;
+  const RobotPlan unbound = firstRobotsPlan(one_sided, &in_force);
+  EXPECT_GT(largestDistanceTo(unbound, {0.5, 3.0}), 1.5);
+}
+
+// ---- right of way from the goal rule ---------------------------------------------------------
+
+namespace {
+
+// Robot 1 (first in right of way, 0.3 m/s) comes down x = 2.5 from y = 3 to its goal at
+// (2.5, 1.1), .1 m from robot 2's lane y = 1 (x .5 to 4.5, 0.1 m/s). Enforced distance
+// sqrt(.3^2 + (.5 (.3 + .1) 1)^2) + 1e-4 = .36066 m.
+const char* const kGoalOnTheLane = R"(
+name: goal_on_the_lane
+arena: {width: 5.0, height: 3.5}
+limits: {s_min: 0.0, s_max: 0.3, a_min: -0.1, a_max: 0.1, omega_max: 1.0}
+planner: {dt: 1.0, horizon: 10, d_safe: 0.3, eta_d: 3.0, n_conn: 0, order: [1, 2]}
+robots:
+  - {id: 1, tag: {id: 0}, waypoints: [[2.5, 3.0], [2.5, 1.1]]}
+  - {id: 2, tag: {id: 1}, limits: {s_max: 0.1}, waypoints: [[0.5, 1.0], [4.5, 1.0]]}
+)";
+
+}  // namespace
+
+// Robot 1 alone reaches its goal in about 8 s; robot 2 needs over 20 s to get past x =
+// 2.5 + sqrt(D^2 - .1^2) = 2.8465 (u = 2.3465), where it leaves the enforced distance of
+// robot 1's goal. Robot 1 at its goal would block robot 2 for good (blocksAtGoal), so it
+// gives way although it comes first: it may not rest where it is within D of robot 2's
+// lane — u > 2 - D = 1.6393 — until robot 2 has passed, and arrives only after that.
+TEST(GoalRightOfWay, AHigherPriorityRobotWaitsBeforeAGoalOnTheOthersPath) {
+  const scenario::Scenario sc = scenario::parseScenario(kGoalOnTheLane, "goal_on_the_lane");
+  const double d =
+      scenario::enforcedSafeDistance(sc.planner, sc.robot(1).limits, sc.robot(2).limits);
+  ASSERT_NEAR(d, std::sqrt(0.13) + 1e-4, 1e-12);
+  EXPECT_TRUE(blocksAtGoal(conflictZones(sc.robot(1), sc.robot(2), d), sc.robot(1)));
+  EXPECT_FALSE(blocksAtGoal(conflictZones(sc.robot(2), sc.robot(1), d), sc.robot(2)));
+
+  const OfflineRun run = runOffline(sc, deterministic(), 200);
+  ASSERT_TRUE(run.finished);
+  EXPECT_FALSE(run.unsolvable);
+  const eval::AuditResult audit = eval::audit(sc, eval::executedTrajectories(run));
+  EXPECT_TRUE(audit.all_arrived);
+  EXPECT_EQ(audit.safety_violations, 0);
+  ASSERT_EQ(run.robot_ids, (std::vector<int>{1, 2}));
+  const std::vector<double>&u1 = run.u[0], &s1 = run.s[0], &u2 = run.u[1];
+  // Robot 2's u is its x - .5; robot 1's u is 3 - its y.
+  const double passed = 2.0 + std::sqrt(d * d - 0.01), zone_from = 2.0 - d;
+  bool waited = false;
+  for (std::size_t k = 0; k < u1.size(); ++k) {
+    if (u2[k] >= passed - 1e-9) break;  // robot 2 has passed
+    const bool at_rest = s1[k] <= 1e-6;
+    if (at_rest) {
+      EXPECT_LE(u1[k], zone_from + 1e-3) << "robot 1 rests in robot 2's way at instant " << k;
+    }
+    waited = waited || (at_rest && u1[k] > 1.0);
+  }
+  EXPECT_TRUE(waited) << "robot 1 should wait before its goal";
+  const long arrival = std::lround(audit.arrival_time.at(1) / sc.planner.dt);
+  EXPECT_GE(u2.at(arrival), passed - 1e-6);
+  EXPECT_GT(audit.arrival_time.at(1), 15.0);
+}
+
+// ---- stuck detection -------------------------------------------------------------------------
+
+namespace {
+
+// Two parallel lanes 1 m apart (5 m each), no links: nothing holds either robot, so the
+// progress the test feeds in is all there is.
+const char* const kTwoLanes = R"(
+name: two_lanes
+arena: {width: 6.0, height: 3.0}
+limits: {s_min: 0.0, s_max: 0.3, a_min: -0.1, a_max: 0.1, omega_max: 1.0}
+planner: {dt: 1.0, horizon: 10, d_safe: 0.3, eta_d: 1.5, n_conn: 0, order: [1, 2]}
+robots:
+  - {id: 1, tag: {id: 0}, waypoints: [[0.5, 1.0], [5.5, 1.0]]}
+  - {id: 2, tag: {id: 1}, waypoints: [[0.5, 2.0], [5.5, 2.0]]}
+)";
+
+}  // namespace
+
+// stuck_steps 3. Robot 1 moves on every round; robot 2 is held at u = 0 from round 0: at
+// round 3 (3 rounds without moving on) it is stuck — one detection — and solves first
+// (order 2, 1) while it stays stuck, without further detections; a creep of .5 mm (less
+// than the 1 mm that counts as moving on) changes nothing; at round 7 it moves 1 cm: one
+// resolution, order 1, 2 again. Not deadlocked while robot 1 moves.
+TEST(StuckDetection, ARobotHeldForStuckStepsIsDetectedOnceAndResolvedWhenItMovesOn) {
+  const scenario::Scenario sc = scenario::parseScenario(kTwoLanes, "two_lanes");
+  PlannerOptions options = deterministic();
+  options.stuck_steps = 3;
+  SequentialPlanner planner(sc, options);
+  const std::vector<double> u2 = {0, 0, 0, 0, 0, 0, 0.0005, 0.01};
+  const std::vector<int> detected = {0, 0, 0, 1, 0, 0, 0, 0}, resolved = {0, 0, 0, 0, 0, 0, 0, 1};
+  for (long step = 0; step < 8; ++step) {
+    const std::map<int, RobotState> state = {{1, {0.1 * step, 0.0}}, {2, {u2[step], 0.0}}};
+    const RoundReport report = planner.plan(step, state);
+    EXPECT_EQ(report.deadlocks_detected, detected[step]) << "round " << step;
+    EXPECT_EQ(report.deadlocks_resolved, resolved[step]) << "round " << step;
+    const bool stuck = step >= 3 && step < 7;
+    EXPECT_EQ(report.order, stuck ? (std::vector<int>{2, 1}) : (std::vector<int>{1, 2}))
+        << "round " << step;
+    const std::vector<StuckRobot> now = planner.stuckRobots();
+    ASSERT_EQ(now.size(), stuck ? 1u : 0u) << "round " << step;
+    if (stuck) {
+      EXPECT_EQ(now[0].robot, 2);
+      EXPECT_EQ(now[0].since_step, 0);
+    }
+    EXPECT_FALSE(planner.deadlocked(state)) << "round " << step;
+  }
+}
+
+// deadlocked(): every robot not at its goal is stuck. Both held from round 0: at round 3
+// both are stuck (two detections) — deadlocked. Then robot 1 at its goal (u = 5, at rest)
+// and robot 2 still held: still deadlocked (robot 1 does not count); both at their goals:
+// not deadlocked, robot 2 resolved.
+TEST(StuckDetection, DeadlockedOnlyWhenEveryRobotNotAtItsGoalIsStuck) {
+  const scenario::Scenario sc = scenario::parseScenario(kTwoLanes, "two_lanes");
+  PlannerOptions options = deterministic();
+  options.stuck_steps = 3;
+  SequentialPlanner planner(sc, options);
+  const std::map<int, RobotState> held = {{1, {}}, {2, {}}};
+  for (long step = 0; step < 3; ++step) {
+    EXPECT_EQ(planner.plan(step, held).deadlocks_detected, 0);
+    EXPECT_FALSE(planner.deadlocked(held)) << "round " << step;
+  }
+  EXPECT_EQ(planner.plan(3, held).deadlocks_detected, 2);
+  EXPECT_TRUE(planner.deadlocked(held));
+  const std::map<int, RobotState> one_arrived = {{1, {5.0, 0.0}}, {2, {}}};
+  const RoundReport arrived = planner.plan(4, one_arrived);
+  EXPECT_EQ(arrived.deadlocks_resolved, 1);  // robot 1, at its goal
+  EXPECT_TRUE(planner.deadlocked(one_arrived));
+  const std::map<int, RobotState> both = {{1, {5.0, 0.0}}, {2, {5.0, 0.0}}};
+  EXPECT_EQ(planner.plan(5, both).deadlocks_resolved, 1);
+  EXPECT_FALSE(planner.deadlocked(both));
+  EXPECT_TRUE(planner.stuckRobots().empty());
+}
