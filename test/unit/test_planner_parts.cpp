@@ -89,6 +89,25 @@ TEST(RightOfWay, RestingGapsBetweenTheZonesStillToBePassed) {
   EXPECT_EQ(restingGaps(l.rq, 2.0), (Gaps{{-kInf, kInf}}));
 }
 
+// FAILS on 3bbbf12 (planner bug, for the lead): a zone that reaches the path's end — the
+// robot's goal in it (blocksAtGoal) — leaves no gap beyond it: u <= U = 5, and at u = 5
+// robot 1 is in the zone. Robot 1 from u = 4.3 at rest (reach .75: u(H) <= 5.05), zone
+// [4.5, 5.0] of robot 2, which has not passed (0 of 2.0); its previous plan rests at 4.3,
+// in a gap. The one place to rest is (-inf, 4.5]. restingGaps also offers (5.0, inf),
+// whose lower end is the goal itself, so the plan may come to rest at its goal in robot
+// 2's way (goals_on_paths.yaml, cyclic_wait_three.yaml: the robot parks there for good).
+TEST(RightOfWay, NoRestingGapBeyondAZoneThatReachesTheGoal) {
+  Lanes l({2});
+  l.rq.start = {4.3, 0.0};
+  const std::vector<ConflictZone> zones = {{2, 4.5, 5.0, 2.0}};
+  l.rq.zones = &zones;
+  RobotPlan previous = l.plans.at(1);
+  previous.arc_lengths.assign(4, 4.3);
+  l.rq.previous = &previous;
+  using Gaps = std::vector<std::pair<double, double>>;
+  EXPECT_EQ(restingGaps(l.rq, 0.75), (Gaps{{-kInf, 4.5}}));
+}
+
 // ---- link choice ----------------------------------------------------------------------------
 
 TEST(LinkChoice, MustLinksAreWhatEarlierPlansCountOn) {
