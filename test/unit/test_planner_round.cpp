@@ -13,6 +13,7 @@
 
 #include "mvpc_testbed/eval/audit.h"
 #include "mvpc_testbed/eval/offline_summary.h"
+#include "mvpc_testbed/planner/link_choice.h"
 #include "mvpc_testbed/planner/links.h"
 #include "mvpc_testbed/planner/offline_run.h"
 #include "mvpc_testbed/planner/planner.h"
@@ -101,9 +102,12 @@ robots:
 // Robot 1's plan at step 0, first in the order, with robot 3 already driving off flat out
 // (its plan of step -1: speeds .1 .2 .3 .3 .3 .3 .3 .2 .1 0, counting on nobody) and
 // robots 1 and 2 at rest at their starts without a plan.
-RobotPlan firstRobotsPlan(const PlannerOptions& options, std::map<int, RobotPlan>* in_force) {
+// `freeze_two`: robot 2's pose is stale (setFrozen), not merely without a plan.
+RobotPlan firstRobotsPlan(const PlannerOptions& options, std::map<int, RobotPlan>* in_force,
+                          bool freeze_two = false) {
   const scenario::Scenario sc = scenario::parseScenario(kThreeLanes, "three_lanes");
   SequentialPlanner planner(sc, options);
+  planner.setFrozen(2, freeze_two);
   RobotPlan three;
   three.robot_id = 3;
   three.step = -1;
@@ -151,12 +155,43 @@ TEST(TwoSidedLinks, AnEarlierRobotKeepsTheLinkALaterPlanInForceCountsOn) {
   EXPECT_GT(largestDistanceTo(unbound, {0.5, 3.0}), 1.5);
 }
 
+// The same with robot 2 frozen (its pose stale): held at rest where last seen, its links
+// chosen before the round as for a robot without a plan — robot 1 — and robot 1 is held
+// within range of it just the same.
+TEST(TwoSidedLinks, AFrozenRobotsPlanInForceBindsToo) {
+  std::map<int, RobotPlan> in_force;
+  const RobotPlan bound = firstRobotsPlan(deterministic(), &in_force, true);
+  EXPECT_EQ(in_force.at(2).solve_path, SolvePath::kFrozen);
+  EXPECT_EQ(in_force.at(2).links, Links(10, std::vector<int>{1}));
+  for (int k = 0; k < bound.horizon(); ++k)
+    EXPECT_LE((bound.points[k] - Eigen::Vector2d(0.5, 3.0)).norm(), 1.5) << "step " << k + 1;
+  EXPECT_GT(bound.arc_lengths.back(), 1.0);
+}
+
+// FAILS on 3bbbf12 (planner bug, minor, for the lead): a robot without a plan that starts
+// moving (robot 3 at 0.2 m/s) brakes to rest in its plan in force (plan::restingPlan: u =
+// .05 .1 .1 ... at a_min = -.1), yet that plan is labelled kAtGoal, so holdsStill counts it
+// as holding still — others' declared and holding links prefer it as a partner that
+// stays put, and its plan message says "at goal" far from the goal. The robot at rest
+// (robot 1) does stay put.
+TEST(TwoSidedLinks, ABrakingRobotWithoutAPlanDoesNotHoldStill) {
+  const scenario::Scenario sc = scenario::parseScenario(kThreeLanes, "three_lanes");
+  SequentialPlanner planner(sc, deterministic());
+  const std::map<int, RobotPlan> in_force =
+      planner.shiftedPlans(0, {{1, {}}, {2, {}}, {3, {0.0, 0.2}}});
+  const RobotPlan& braking = in_force.at(3);
+  EXPECT_NEAR(braking.arc_lengths[0], 0.15, 1e-12);  // (.2 + .1) / 2
+  EXPECT_NEAR(braking.arc_lengths[1], 0.2, 1e-12);   // + (.1 + 0) / 2
+  EXPECT_TRUE(holdsStill(in_force.at(1)));
+  EXPECT_FALSE(holdsStill(braking)) << plan::toString(braking.solve_path);
+}
+
 // ---- right of way from the goal rule ---------------------------------------------------------
 
 namespace {
 
-// Robot 1 (first in right of way, 0.3 m/s) comes down x = 2.5 from y = 3 to its goal at
-// (2.5, 1.1), .1 m from robot 2's lane y = 1 (x .5 to 4.5, 0.1 m/s). Enforced distance
+// Robot 1 (first in right of way, 0.3 m/s) comes down x = 2.5 from y = 3.1 to its goal at
+// (2.5, 1.1) (2 m), .1 m from robot 2's lane y = 1 (x .5 to 4.5, 0.1 m/s). Enforced distance
 // sqrt(.3^2 + (.5 (.3 + .1) 1)^2) + 1e-4 = .36066 m.
 const char* const kGoalOnTheLane = R"(
 name: goal_on_the_lane
@@ -164,17 +199,19 @@ arena: {width: 5.0, height: 3.5}
 limits: {s_min: 0.0, s_max: 0.3, a_min: -0.1, a_max: 0.1, omega_max: 1.0}
 planner: {dt: 1.0, horizon: 10, d_safe: 0.3, eta_d: 3.0, n_conn: 0, order: [1, 2]}
 robots:
-  - {id: 1, tag: {id: 0}, waypoints: [[2.5, 3.0], [2.5, 1.1]]}
+  - {id: 1, tag: {id: 0}, waypoints: [[2.5, 3.1], [2.5, 1.1]]}
   - {id: 2, tag: {id: 1}, limits: {s_max: 0.1}, waypoints: [[0.5, 1.0], [4.5, 1.0]]}
 )";
 
 }  // namespace
 
-// Robot 1 alone reaches its goal in about 8 s; robot 2 needs over 20 s to get past x =
+// Robot 1 alone reaches its goal in about 9 s; robot 2 needs over 20 s to get past x =
 // 2.5 + sqrt(D^2 - .1^2) = 2.8465 (u = 2.3465), where it leaves the enforced distance of
 // robot 1's goal. Robot 1 at its goal would block robot 2 for good (blocksAtGoal), so it
 // gives way although it comes first: it may not rest where it is within D of robot 2's
-// lane — u > 2 - D = 1.6393 — until robot 2 has passed, and arrives only after that.
+// lane — u > 2.1 - D = 1.7393 — until robot 2 has passed, and arrives only after that.
+// FAILS on 3bbbf12: robot 1 parks at its goal (RightOfWay.NoRestingGapBeyondAZoneThatReaches-
+// TheGoal); with a 1.9 m path it passed, the zone's end then lying 2e-16 m beyond the goal.
 TEST(GoalRightOfWay, AHigherPriorityRobotWaitsBeforeAGoalOnTheOthersPath) {
   const scenario::Scenario sc = scenario::parseScenario(kGoalOnTheLane, "goal_on_the_lane");
   const double d =
@@ -191,8 +228,8 @@ TEST(GoalRightOfWay, AHigherPriorityRobotWaitsBeforeAGoalOnTheOthersPath) {
   EXPECT_EQ(audit.safety_violations, 0);
   ASSERT_EQ(run.robot_ids, (std::vector<int>{1, 2}));
   const std::vector<double>&u1 = run.u[0], &s1 = run.s[0], &u2 = run.u[1];
-  // Robot 2's u is its x - .5; robot 1's u is 3 - its y.
-  const double passed = 2.0 + std::sqrt(d * d - 0.01), zone_from = 2.0 - d;
+  // Robot 2's u is its x - .5; robot 1's u is 3.1 - its y.
+  const double passed = 2.0 + std::sqrt(d * d - 0.01), zone_from = 2.1 - d;
   bool waited = false;
   for (std::size_t k = 0; k < u1.size(); ++k) {
     if (u2[k] >= passed - 1e-9) break;  // robot 2 has passed
