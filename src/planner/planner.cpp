@@ -165,6 +165,9 @@ std::map<int, RobotPlan> SequentialPlanner::shiftedPlans(
     if (frozen(id)) {
       rest.fallback = false;
       rest.solve_path = SolvePath::kFrozen;
+    } else if (!atGoal(id, s)) {
+      // At rest it stays where it is until it plans; braking, it is not holding still.
+      rest.solve_path = s.s > 0.0 ? SolvePath::kFallback : SolvePath::kWaiting;
     }
     previous.emplace(r.id, std::move(rest));
     holding.push_back(id);

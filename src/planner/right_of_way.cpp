@@ -83,8 +83,11 @@ std::vector<std::pair<double, double>> restingGaps(const PlanRequest& rq, double
   ahead.emplace_back(free_from, kInfinity);
   // Ipopt meets the terminal bounds only to within its tolerance: allow for that.
   constexpr double kSlack = 1e-5;
+  const double goal = rq.robot->path.length();
   for (auto it = ahead.rbegin(); it != ahead.rend(); ++it) {
     if (it->second < lo - kSlack || it->first > hi) continue;  // out of reach
+    // A zone reaching the goal leaves no room past it: resting at the goal is inside it.
+    if (it->first >= goal - kSlack) continue;
     gaps.push_back(*it);
   }
   const auto legal = [&ahead](double u) {

@@ -168,7 +168,7 @@ TEST(TwoSidedLinks, AFrozenRobotsPlanInForceBindsToo) {
   EXPECT_GT(bound.arc_lengths.back(), 1.0);
 }
 
-// FAILS on 3bbbf12 (planner bug, minor, for the lead): a robot without a plan that starts
+// Fixed after 3bbbf12 (it failed there): a robot without a plan that starts
 // moving (robot 3 at 0.2 m/s) brakes to rest in its plan in force (plan::restingPlan: u =
 // .05 .1 .1 ... at a_min = -.1), yet that plan is labelled kAtGoal, so holdsStill counts it
 // as holding still — others' declared and holding links prefer it as a partner that
