@@ -1,8 +1,10 @@
 # Robot 2 enters at full speed (0.3 m/s) 0.41 m from robot 1, on a lane that passes robot
-# 1's start 0.32 m away. The planner keeps d_safe' = sqrt(d_safe^2 + ((s_1 + s_2) dt / 2)^2)
-# = 0.347 m at the step instants, and within one step robot 2 cannot avoid coming closer:
-# its first problem is infeasible, so it keeps its fallback (4.18: braking at a_min). The
-# fallback still keeps d_safe, and robot 2 goes on once slow robot 1 has moved off.
+# 1's start 0.32 m away. Checked once per step (safety_subsamples: 1), the planner keeps
+# the curved-path safety distance sqrt((d_safe + e)^2 + ((s_1 + s_2) dt / 2)^2) = 0.388 m
+# at the step instants (e = 0.046 m, docs/planner.md "Constraints over the whole step"),
+# and within one step robot 2 cannot avoid coming closer: its first problem is infeasible,
+# so it keeps its fallback (4.18: braking at a_min). The fallback still keeps d_safe, and
+# robot 2 goes on once slow robot 1 has moved off.
 name: late_braking
 
 arena: {width: 4.0, height: 4.0}
@@ -16,6 +18,7 @@ planner:
   eta_d: 3.0
   n_conn: 0
   order: [1, 2]
+  safety_subsamples: 1  # at the default 2 (0.324 m) robot 1's first 5 mm make room
 
 robots:
   - id: 1

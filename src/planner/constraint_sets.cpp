@@ -106,9 +106,15 @@ void RestingGapSet::bounds(const SpeedProfile& profile, double* lo, double* hi) 
 // ---- turn-rate cap ------------------------------------------------------------------------
 
 TurnRateCapSet::TurnRateCapSet(int horizon, const TurnRateCap& cap)
-    : ConstraintSet("turn-rate cap"), horizon_(horizon), cap_(&cap) {}
+    : ConstraintSet("turn-rate cap"), cap_(&cap) {
+  // Step k's end speed against the cap at its start (k = 2..H; k = 1 is a variable bound),
+  // then its start speed s(k-1) against the same cap (k = 2..H, i.e. s(k) <= v_turn(u(k))
+  // for k = 1..H-1; s(0) is the given start state): both ends of every step under the cap
+  // of the arc that step travels (docs/planner.md "Constraints over the whole step").
+  for (int k = 2; k <= horizon; ++k) rows_.push_back({k, k - 1});
+  for (int k = 1; k < horizon; ++k) rows_.push_back({k, k});
+}
 
-// Row r is s(k) - v_turn(u(k-1)) <= 0 for k = r + 2 (s(1)'s cap is a variable bound).
 void TurnRateCapSet::bounds(const SpeedProfile&, double* lo, double* hi) const {
   for (int r = 0; r < rows(); ++r) {
     lo[r] = -kInfinity;
@@ -116,33 +122,49 @@ void TurnRateCapSet::bounds(const SpeedProfile&, double* lo, double* hi) const {
   }
 }
 
+// Row r: s(speed) - v_turn(u(arc)) <= 0.
 void TurnRateCapSet::values(const ProfilePoint& at, double* g) const {
-  for (int k = 2; k <= horizon_; ++k) g[k - 2] = at.speed(k) - cap_->value(at.stepU(k - 1));
+  for (std::size_t r = 0; r < rows_.size(); ++r)
+    g[r] = at.speed(rows_[r].speed) - cap_->value(at.stepU(rows_[r].arc));
 }
 
+// d/ds = e_speed - v_turn'(u) w(arc). When arc == speed, u(k) reads s(k) itself: the
+// speed's entry is folded into w's, so no (row, column) pair is listed twice.
+namespace {
+bool arcReadsSpeed(const SpeedProfile& profile, int arc, int speed) {
+  return static_cast<int>(profile.stepArc(arc).w.size()) > speedColumn(speed);
+}
+}  // namespace
+
 void TurnRateCapSet::jacobianPattern(const SpeedProfile& profile, JacobianPattern& out) const {
-  for (int k = 2; k <= horizon_; ++k) {
-    for (std::size_t m = 0; m < profile.stepArc(k - 1).w.size(); ++m)
-      out.add(k - 2, static_cast<int>(m));
-    out.add(k - 2, speedColumn(k));
+  for (std::size_t r = 0; r < rows_.size(); ++r) {
+    const int row = static_cast<int>(r);
+    for (std::size_t m = 0; m < profile.stepArc(rows_[r].arc).w.size(); ++m)
+      out.add(row, static_cast<int>(m));
+    if (!arcReadsSpeed(profile, rows_[r].arc, rows_[r].speed))
+      out.add(row, speedColumn(rows_[r].speed));
   }
 }
 
 void TurnRateCapSet::jacobianValues(const ProfilePoint& at, JacobianValues& out) const {
-  for (int k = 2; k <= horizon_; ++k) {
+  for (const Row& row : rows_) {
     double v = 0.0, dv = 0.0, ddv = 0.0;
-    cap_->evaluate(at.stepU(k - 1), &v, &dv, &ddv);
-    for (double w : at.profile().stepArc(k - 1).w) out.add(-dv * w);
-    out.add(1.0);
+    cap_->evaluate(at.stepU(row.arc), &v, &dv, &ddv);
+    const std::vector<double>& w = at.profile().stepArc(row.arc).w;
+    for (std::size_t m = 0; m < w.size(); ++m)
+      out.add(-dv * w[m] + (static_cast<int>(m) == speedColumn(row.speed) ? 1.0 : 0.0));
+    if (!arcReadsSpeed(at.profile(), row.arc, row.speed)) out.add(1.0);
   }
 }
 
+// d2/ds2 = -v_turn''(u) w w^T.
 void TurnRateCapSet::addHessian(const ProfilePoint& at, const double* lambda,
                                 HessianAccumulator& out) const {
-  for (int k = 2; k <= horizon_; ++k) {
+  for (std::size_t r = 0; r < rows_.size(); ++r) {
+    if (lambda[r] == 0.0) continue;
     double v = 0.0, dv = 0.0, ddv = 0.0;
-    cap_->evaluate(at.stepU(k - 1), &v, &dv, &ddv);
-    out.addOuter(at.profile().stepArc(k - 1).w, -lambda[k - 2] * ddv);
+    cap_->evaluate(at.stepU(rows_[r].arc), &v, &dv, &ddv);
+    out.addOuter(at.profile().stepArc(rows_[r].arc).w, -lambda[r] * ddv);
   }
 }
 

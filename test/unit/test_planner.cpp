@@ -576,9 +576,10 @@ TEST(Derivatives, IpoptCheckerFindsNoErrors) {
   const int bare_rows = ipoptCount(bare_out, "Total number of inequality constraints");
   ASSERT_GE(full_rows, 0) << out;
   ASSERT_GE(bare_rows, 0) << bare_out;
-  // H - 1 cap rows (s(k) <= v_turn(u(k-1)), k = 2..H) plus at least one distance row
+  // 2 (H - 1) cap rows (s(k) <= v_turn(u(k-1)), k = 2..H; s(k) <= v_turn(u(k)),
+  // k = 1..H-1) plus at least one distance row
   // per step that the neighbour can reach.
-  EXPECT_GE(full_rows - bare_rows, (h - 1) + 1) << full_rows << " vs " << bare_rows;
+  EXPECT_GE(full_rows - bare_rows, 2 * (h - 1) + 1) << full_rows << " vs " << bare_rows;
 }
 
 // ---- 5. Audit on hand-made trajectories -------------------------------------------
@@ -836,9 +837,11 @@ TEST(Connectivity, LaterRobotKeepsTheLinkAnEarlierPlanCountsOn) {
 }
 
 // config/scenarios/late_braking.yaml: robot 2 starts at 0.3 m/s, 0.41 m from robot 1,
-// on a lane passing it 0.32 m away; the planner's between-steps margin needs 0.347 m at
-// the instants, and after one step robot 2 is at least 0.25 m further along — within
-// sqrt(0.347^2 - 0.32^2) = 0.134 m of the closest point — whatever it does. So its first
+// on a lane passing it 0.32 m away; checked once per step, the planner's between-steps
+// margin needs 0.388 m at the instants, and after one step robot 2 is at least 0.25 m
+// further along (0.256 m from the closest point at the start) — within
+// sqrt(0.388^2 - 0.325^2) = 0.21 m of the closest point, robot 1 having moved 5 mm at most
+// — whatever it does. So its first
 // problem is infeasible: it falls back (4.18), and the fallback still keeps d_safe.
 TEST(Fallback, InfeasibleRobotKeepsItsFallbackAndStaysSafe) {
   const scenario::Scenario sc =

@@ -44,6 +44,7 @@ struct Lanes {
     settings.d_safe = 0.3;
     settings.eta_d = 1.5;
     settings.n_conn = 1;
+    settings.safety_subsamples = 1;
     robots.emplace(1, lane(1, 0.5, 1.0, 5.5));
     robots.emplace(2, lane(2, 0.5, 2.0, 5.5));
     robots.emplace(3, lane(3, 0.5, 3.0, 5.5));
@@ -206,20 +207,22 @@ TEST(LinkChoice, RelaxedBinariesWhereTheMustLinksFallShort) {
 
 // ---- problem builder ------------------------------------------------------------------------
 
-// Robot 5 rests .5 m ahead on the same line. d_eff = sqrt(.3^2 + (.3 dt)^2) = sqrt(.18);
-// within reach from step 2 on (.5 <= .4243 + .2): three safety rows, d^2 >= .18. Robot 2
-// (1 m) only at step 4 (1 <= .4243 + .75): one more. Speeds .1 .2 .1 0 (u = .05 .2 .35 .4)
-// come within .3, .15, .1 of robot 5 at steps 2..4: the worst row is short by .18 - .01.
+// Robot 5 rests .5 m ahead on the same line. d_eff = sqrt((.3 + e)^2 + (.3 dt)^2) with the
+// bow e = 2 sqrt((omega_max s_max)^2 + a^2) / 8 = sqrt(.1) / 4 (omega_max 1, s_max .3,
+// a .1): d_eff^2 = .2336842, d_eff = .4834. Within reach from step 1 on (.5 <= .4834 +
+// .05): four safety rows, d^2 >= .2336842. Robot 2 (1 m) only at step 4 (1 <= .4834 + .75,
+// not 1 <= .4834 + .45): one more. Speeds .1 .2 .1 0 (u = .05 .2 .35 .4) come within .45,
+// .3, .15, .1 of robot 5 at steps 1..4: the worst row is short by .2336842 - .01.
 TEST(ProblemBuilder, SafetyRowsFromTheStepsANeighbourCanBeReached) {
   Lanes l({5, 2});
   const PlannerOptions options;
   const ProblemBuilder builder(l.rq, options);
-  EXPECT_EQ(builder.safetyRows().rows(), 3 + 1);
+  EXPECT_EQ(builder.safetyRows().rows(), 4 + 1);
   SpeedProblem p = builder.withLinks(Links(4));
   ASSERT_NE(p.resting_gap, nullptr);
-  // acceleration 4, goal u(1..3) 3, resting u(4) 1, no cap on a straight lane, safety 4.
-  EXPECT_EQ(p.evaluator->rows(), 4 + 3 + 1 + 4);
-  EXPECT_NEAR(p.evaluator->maxViolation({0.1, 0.2, 0.1, 0.0}), 0.17, 1e-9);
+  // acceleration 4, goal u(1..3) 3, resting u(4) 1, no cap on a straight lane, safety 5.
+  EXPECT_EQ(p.evaluator->rows(), 4 + 3 + 1 + 5);
+  EXPECT_NEAR(p.evaluator->maxViolation({0.1, 0.2, 0.1, 0.0}), 0.2236842, 1e-7);
   EXPECT_NEAR(p.evaluator->maxViolation({0.0, 0.0, 0.0, 0.0}), 0.0, 1e-12);
 }
 
@@ -231,18 +234,19 @@ TEST(ProblemBuilder, FixedLinksRideOnSafetyRowsOrGetTheirOwn) {
   const ProblemBuilder builder(l.rq, PlannerOptions());
   SpeedProblem p = builder.withLinks({{2}, {}, {5}, {}});
   ProblemEvaluator& e = *p.evaluator;
-  ASSERT_EQ(e.rows(), 12 + 1);
-  std::vector<double> xl(4), xu(4), gl(13), gu(13);
+  ASSERT_EQ(e.rows(), 13 + 1);
+  std::vector<double> xl(4), xu(4), gl(14), gu(14);
   e.bounds(xl.data(), xu.data(), gl.data(), gu.data());
-  // Rows 8..11: safety of robot 5 at steps 2, 3, 4 and of robot 2 at step 4; row 12: the
+  // Rows 8..12: safety of robot 5 at steps 1..4 and of robot 2 at step 4; row 13: the
   // link to robot 2.
-  for (int r = 8; r <= 11; ++r) EXPECT_NEAR(gl[r], 0.18, 1e-12) << r;
+  for (int r = 8; r <= 12; ++r) EXPECT_NEAR(gl[r], 0.2336842, 1e-7) << r;
   EXPECT_EQ(gu[8], kInf);
-  EXPECT_NEAR(gu[9], 2.25, 1e-12);
-  EXPECT_EQ(gu[10], kInf);
+  EXPECT_EQ(gu[9], kInf);
+  EXPECT_NEAR(gu[10], 2.25, 1e-12);
   EXPECT_EQ(gu[11], kInf);
-  EXPECT_EQ(gl[12], -kInf);
-  EXPECT_NEAR(gu[12], 2.25, 1e-12);
+  EXPECT_EQ(gu[12], kInf);
+  EXPECT_EQ(gl[13], -kInf);
+  EXPECT_NEAR(gu[13], 2.25, 1e-12);
   // Variable bounds: 0 <= s <= .3, s(4) = 0.
   EXPECT_EQ(xu, (std::vector<double>{0.3, 0.3, 0.3, 0.0}));
 }

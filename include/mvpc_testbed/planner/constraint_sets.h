@@ -4,7 +4,8 @@
 //   AccelerationSet   a_min dt <= s(k) - s(k-1) <= a_max dt, k = 1..H              (4.11)
 //   GoalProgressSet   u(k) <= U, k = 1..H-1 (open paths)                           (4.7)
 //   RestingGapSet     gap_lo <= u(H) <= min(U, gap_hi): where the plan comes to rest
-//   TurnRateCapSet    s(k) <= v_turn(u(k-1)), k = 2..H                             (4.3)
+//   TurnRateCapSet    s(k) <= v_turn(u(k-1)), k = 2..H; s(k) <= v_turn(u(k)),      (4.3)
+//                     k = 1..H-1: both end speeds of a step under its arc's cap
 //   PairSafetySet     |p - q_j|^2 >= d_eff^2 at the samples                        (4.13*)
 //   LinkDistanceSet   |p - q_j|^2 <= eta_d^2 for a link fixed at an instant        (4.14, C = 1)
 //   BigMLinkSet       |p - q_j|^2 <= (M (1 - C) + eta_d)^2, C relaxed              (4.14 as 4.17)
@@ -85,10 +86,14 @@ class RestingGapSet : public StepArcRows {
   double goal_u_, lo_ = -kInfinity, hi_ = kInfinity;
 };
 
+// Speed is linear within a step, so over step k it is at most max(s(k-1), s(k)), and the
+// arc travelled lies in [u(k-1), u(k-1) + s_max dt], the window v_turn(u(k-1)) covers:
+// bounding both end speeds by it keeps s |kappa| <= omega_max at every instant of the step
+// (docs/planner.md "Constraints over the whole step").
 class TurnRateCapSet : public ConstraintSet {
  public:
   TurnRateCapSet(int horizon, const TurnRateCap& cap);
-  int rows() const override { return horizon_ - 1; }
+  int rows() const override { return static_cast<int>(rows_.size()); }  // 2 (H - 1)
   void bounds(const SpeedProfile& profile, double* lo, double* hi) const override;
   void values(const ProfilePoint& at, double* g) const override;
   void jacobianPattern(const SpeedProfile& profile, JacobianPattern& out) const override;
@@ -97,8 +102,12 @@ class TurnRateCapSet : public ConstraintSet {
                   HessianAccumulator& out) const override;
 
  private:
-  int horizon_;
+  struct Row {
+    int speed;  // k of s(k)
+    int arc;    // i of u(i), >= 1 (u(0) is known: s(1)'s cap is a variable bound)
+  };
   const TurnRateCap* cap_;
+  std::vector<Row> rows_;
 };
 
 // Rows lo <= |ps(u(sample)) - target|^2 <= hi, for the families that bound the distance to

@@ -1,8 +1,10 @@
 // The turn-rate bound omega = s kappa(u) (seed 4.3) as a smooth speed cap along a path
-// (DESIGN.md): v_turn(u) = omega_max / max |kappa| over [u, u + s_max dt], precomputed
-// once per path and interpolated by a C2 spline so the planner's constraint
-// s(k) <= v_turn(u(k-1)) stays twice differentiable. Values far above s_max are clipped
-// at 2 s_max, where the cap can never bind (s <= s_max is a bound of its own).
+// (DESIGN.md): v_turn(u) <= omega_max / max |kappa| over [u, u + s_max dt], precomputed
+// once per path as a C2 cubic spline so the planner's rows s <= v_turn(u) stay twice
+// differentiable. It is built as a B-spline whose coefficients are local minima of the
+// sampled cap, so it never rises above it between its knots (no interpolation overshoot)
+// and is never negative; |kappa| is bounded on every 2 mm of path. Values far above s_max are
+// clipped at 2 s_max, where the cap can never bind (s <= s_max is a bound of its own).
 #pragma once
 
 #include "mvpc_testbed/path/cubic_spline.h"

@@ -62,8 +62,8 @@ struct PlannerSettings {
   double eta_d = 0.0;   // m, communication range (given, or derived from `radio`)
   std::optional<comm::RadioParameters> radio;  // set when eta_d was derived
   int n_conn = 1;                              // neighbours within eta_d each robot must keep
-  int safety_subsamples = 1;  // instants per step where the safety distance is enforced
-                              // (safety_distance.h)
+  int safety_subsamples = 2;  // instants per step where the safety distance is enforced
+                              // (safety_distance.h); 2: measured in docs/planner.md
   DecisionOrder order;
 };
 
