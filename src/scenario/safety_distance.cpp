@@ -21,7 +21,9 @@ double enforcedSafeDistance(const PlannerSettings& settings, const Limits& a, co
   const double tau = settings.dt / settings.safety_subsamples;
   const double bow = (accelerationBound(a) + accelerationBound(b)) * tau * tau / 8.0;
   const double half_chord = 0.5 * (a.s_max + b.s_max) * tau;
-  return std::hypot(settings.d_safe + bow, half_chord);
+  return std::hypot(settings.d_safe + bow, half_chord) + kPlanningMargin;
 }
+
+double plannedRange(const PlannerSettings& settings) { return settings.eta_d - kPlanningMargin; }
 
 }  // namespace mvpc::scenario

@@ -12,6 +12,7 @@
 #include "mvpc_testbed/planner/link_choice.h"
 #include "mvpc_testbed/planner/problem_builder.h"
 #include "mvpc_testbed/planner/right_of_way.h"
+#include "mvpc_testbed/scenario/safety_distance.h"
 
 using namespace mvpc;
 using namespace mvpc::planner;
@@ -207,12 +208,17 @@ TEST(LinkChoice, RelaxedBinariesWhereTheMustLinksFallShort) {
 
 // ---- problem builder ------------------------------------------------------------------------
 
-// Robot 5 rests .5 m ahead on the same line. d_eff = sqrt((.3 + e)^2 + (.3 dt)^2) with the
-// bow e = 2 sqrt((omega_max s_max)^2 + a^2) / 8 = sqrt(.1) / 4 (omega_max 1, s_max .3,
-// a .1): d_eff^2 = .2336842, d_eff = .4834. Within reach from step 1 on (.5 <= .4834 +
-// .05): four safety rows, d^2 >= .2336842. Robot 2 (1 m) only at step 4 (1 <= .4834 + .75,
-// not 1 <= .4834 + .45): one more. Speeds .1 .2 .1 0 (u = .05 .2 .35 .4) come within .45,
-// .3, .15, .1 of robot 5 at steps 1..4: the worst row is short by .2336842 - .01.
+// The squared safety distance of the lanes below, with the bow e = 2 sqrt((omega_max
+// s_max)^2 + a^2) / 8 = sqrt(.1) / 4 (omega_max 1, s_max .3, a .1): d_eff = sqrt((.3 +
+// e)^2 + (.3 dt)^2) = sqrt(.2336842) = .4834, plus the planning margin.
+const double kDEff2 = std::pow(
+    std::sqrt(std::pow(0.3 + std::sqrt(0.1) / 4, 2) + 0.09) + scenario::kPlanningMargin, 2);
+
+// Robot 5 rests .5 m ahead on the same line, d_eff = .4834 (above). Within reach from step
+// 1 on (.5 <= .4834 + .05): four safety rows, d^2 >= kDEff2. Robot 2 (1 m) only at step 4
+// (1 <= .4834 + .75, not 1 <= .4834 + .45): one more. Speeds .1 .2 .1 0 (u = .05 .2 .35
+// .4) come within .45, .3, .15, .1 of robot 5 at steps 1..4: the worst row is short by
+// kDEff2 - .01.
 TEST(ProblemBuilder, SafetyRowsFromTheStepsANeighbourCanBeReached) {
   Lanes l({5, 2});
   const PlannerOptions options;
@@ -222,7 +228,7 @@ TEST(ProblemBuilder, SafetyRowsFromTheStepsANeighbourCanBeReached) {
   ASSERT_NE(p.resting_gap, nullptr);
   // acceleration 4, goal u(1..3) 3, resting u(4) 1, no cap on a straight lane, safety 5.
   EXPECT_EQ(p.evaluator->rows(), 4 + 3 + 1 + 5);
-  EXPECT_NEAR(p.evaluator->maxViolation({0.1, 0.2, 0.1, 0.0}), 0.2236842, 1e-7);
+  EXPECT_NEAR(p.evaluator->maxViolation({0.1, 0.2, 0.1, 0.0}), kDEff2 - 0.01, 1e-9);
   EXPECT_NEAR(p.evaluator->maxViolation({0.0, 0.0, 0.0, 0.0}), 0.0, 1e-12);
 }
 
@@ -239,7 +245,7 @@ TEST(ProblemBuilder, FixedLinksRideOnSafetyRowsOrGetTheirOwn) {
   e.bounds(xl.data(), xu.data(), gl.data(), gu.data());
   // Rows 8..12: safety of robot 5 at steps 1..4 and of robot 2 at step 4; row 13: the
   // link to robot 2.
-  for (int r = 8; r <= 12; ++r) EXPECT_NEAR(gl[r], 0.2336842, 1e-7) << r;
+  for (int r = 8; r <= 12; ++r) EXPECT_NEAR(gl[r], kDEff2, 1e-12) << r;
   EXPECT_EQ(gu[8], kInf);
   EXPECT_EQ(gu[9], kInf);
   EXPECT_NEAR(gu[10], 2.25, 1e-12);
