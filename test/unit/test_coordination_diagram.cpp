@@ -12,24 +12,27 @@
 #include <sstream>
 
 #include "mvpc_testbed/scenario/coordination_diagram.h"
-#include "mvpc_testbed/scenario/scenario_loader.h"
 #include "mvpc_testbed/scenario/safety_distance.h"
+#include "mvpc_testbed/scenario/scenario_loader.h"
 
 using namespace mvpc::scenario;
 using Eigen::Vector2d;
 
 namespace {
 
-// d_safe 0.3 m, s_max 0.2 m/s for both, dt 1 s, one checked instant per step:
-// D = sqrt(0.3^2 + ((0.2 + 0.2) * 1 / 2)^2) = sqrt(0.13), plus the planning margin.
-const double kD = std::sqrt(0.13) + kPlanningMargin;
+// d_safe 0.3 m, s_max 0.2 m/s, a +-0.1 m/s^2, omega_max 1 rad/s for both, dt 1 s, two
+// checked instants per step (tau = 0.5 s): the bow e = 2 sqrt(0.2^2 + 0.1^2) 0.5^2 / 8 =
+// sqrt(0.05) / 16 and D = sqrt((0.3 + e)^2 + ((0.2 + 0.2) 0.5 / 2)^2) = 0.329516 m
+// (safety_distance.h), plus the planning margin.
+const double kD = std::hypot(0.3 + std::sqrt(0.05) / 16, 0.1) + kPlanningMargin;
 
 // A two-robot scenario on straight paths a -> b and c -> d in a 4 m x 4 m arena.
 std::string twoRobots(Vector2d a, Vector2d b, Vector2d c, Vector2d d) {
   std::ostringstream y;
   y << "name: pair\narena: {width: 4.0, height: 4.0}\n"
        "limits: {s_min: 0.0, s_max: 0.2, a_min: -0.1, a_max: 0.1, omega_max: 1.0}\n"
-       "planner: {dt: 1.0, horizon: 10, d_safe: 0.3, eta_d: 3.0, n_conn: 0}\n"
+       "planner: {dt: 1.0, horizon: 10, d_safe: 0.3, eta_d: 3.0, n_conn: 0, "
+       "safety_subsamples: 2}\n"
        "robots:\n"
     << "  - {id: 1, tag: {id: 0}, waypoints: [[" << a.x() << ", " << a.y() << "], [" << b.x()
     << ", " << b.y() << "]]}\n"
@@ -98,7 +101,7 @@ TEST(CoordinationDiagram, PerpendicularCrossingIsADisc) {
   EXPECT_TRUE(g.blockedAt(1.5 + 0.25, 1.5));
   EXPECT_TRUE(g.blockedAt(1.5 - 0.2, 1.5 + 0.2));  // 0.283 m from the crossing
   EXPECT_FALSE(g.blockedAt(1.5 + 0.45, 1.5));
-  EXPECT_FALSE(g.blockedAt(1.5 + 0.27, 1.5 + 0.27));  // 0.382 m > D = 0.361 m
+  EXPECT_FALSE(g.blockedAt(1.5 + 0.27, 1.5 + 0.27));  // 0.382 m > D = 0.330 m
   EXPECT_FALSE(g.blockedAt(0.0, 0.0));
 
   const PairDiagram d = onlyPair(s);
@@ -135,7 +138,7 @@ TEST(CoordinationDiagram, HeadOnSwapIsRefusedNamingThePair) {
   EXPECT_EQ(d.obstacles.front().forced, Precedence::neither);
   const std::string why = refusal(s);
   EXPECT_TRUE(says(why, "robot 1 and robot 2 cannot pass each other")) << why;
-  EXPECT_TRUE(says(why, "0.361 m")) << why;
+  EXPECT_TRUE(says(why, "0.330 m")) << why;
   // Robot 1's start blocks robot 2 where robot 2 is within D of (1, 1): u_2 in (2 - D, 2] =
   // (1.639, 2], of which the grid keeps all but up to a few cm at the low end.
   EXPECT_TRUE(says(why, "robot 1's start blocks robot 2's path at u in [1.6")) << why;
@@ -330,8 +333,8 @@ TEST(CoordinationDiagram, EveryShippedScenarioIsAccepted) {
     const Scenario s = loadScenario(f.string());
     EXPECT_NO_THROW(requireCoordination(s));
   }
-  // late_braking: robot 2 passes 0.32 m from robot 1's start, inside D = sqrt(0.3^2 + 0.175^2)
-  // = 0.347 m: an obstacle at robot 1's start, so robot 1 must move off first.
+  // late_braking: robot 2 passes 0.32 m from robot 1's start, inside its D = 0.388 m (one
+  // checked instant per step): an obstacle at robot 1's start, so robot 1 must move off first.
   const Scenario late = loadScenario((source / "config/scenarios/late_braking.yaml").string());
   const PairDiagram d = onlyPair(late);
   EXPECT_TRUE(d.passable);
@@ -350,21 +353,21 @@ TEST(CoordinationDiagram, LoopRobotsAreLeftOut) {
 }
 
 // Starts (and goals) farther apart than d_safe but closer than the enforced distance are
-// refused by the loader, naming that distance: D = sqrt(0.13) = 0.360555 m.
+// refused by the loader, naming that distance: D = 0.329516 m (plus the planning margin).
 TEST(CoordinationDiagram, StartsAndGoalsAreCheckedAgainstTheEnforcedDistance) {
   for (const bool goals : {false, true}) {
-    const std::string text = goals ? twoRobots({1, 1}, {1, 3}, {3, 1}, {1.33, 3})
-                                   : twoRobots({1, 1}, {1, 3}, {1.33, 1}, {3, 3});
+    const std::string text = goals ? twoRobots({1, 1}, {1, 3}, {3, 1}, {1.32, 3})
+                                   : twoRobots({1, 1}, {1, 3}, {1.32, 1}, {3, 3});
     try {
       parseScenario(text, "close");
       ADD_FAILURE() << "accepted";
     } catch (const ScenarioError& e) {
       const std::string what = e.what();
       EXPECT_EQ(e.field(), goals ? "robots[id=2].waypoints[1]" : "robots[id=2].waypoints[0]");
-      EXPECT_TRUE(says(what, "0.33 m from robot 1's")) << what;
-      EXPECT_TRUE(says(what, "enforced safety distance 0.360655 m")) << what;
+      EXPECT_TRUE(says(what, "0.32 m from robot 1's")) << what;
+      EXPECT_TRUE(says(what, "enforced safety distance 0.329616 m")) << what;
     }
   }
-  // 0.37 m apart: accepted.
-  EXPECT_NO_THROW(parseScenario(twoRobots({1, 1}, {1, 3}, {1.37, 1}, {3, 3}), "apart"));
+  // 0.34 m apart: accepted.
+  EXPECT_NO_THROW(parseScenario(twoRobots({1, 1}, {1, 3}, {1.34, 1}, {3, 3}), "apart"));
 }

@@ -241,11 +241,12 @@ struct MirroredArcs {
 }  // namespace
 
 // With omega_max = 0 and no acceleration there is no bow: D is the straight-line distance
-// sqrt(d_safe^2 + ((s_a + s_b) dt / (2 m))^2) = sqrt(0.09 + (0.3 / 4)^2) = sqrt(0.095625).
+// sqrt(d_safe^2 + ((s_a + s_b) dt / (2 m))^2) = sqrt(0.09 + (0.3 / 4)^2) = sqrt(0.095625),
+// plus the planning margin (as every D below).
 TEST(SafetyDistance, StraightFormulaWithoutTurnOrAcceleration) {
   const scenario::Limits a = limits(0.2, 0.0, 0.0, 0.0), b = limits(0.1, 0.0, 0.0, 0.0);
-  EXPECT_NEAR(scenario::enforcedSafeDistance(settings(1.0, 0.3, 2), a, b), std::sqrt(0.095625),
-              1e-12);
+  EXPECT_NEAR(scenario::enforcedSafeDistance(settings(1.0, 0.3, 2), a, b),
+              std::sqrt(0.095625) + scenario::kPlanningMargin, 1e-12);
   EXPECT_NEAR(scenario::accelerationBound(a), 0.0, 1e-15);
 }
 
@@ -255,14 +256,16 @@ TEST(SafetyDistance, StraightFormulaWithoutTurnOrAcceleration) {
 TEST(SafetyDistance, CurvedMarginByHand) {
   const scenario::Limits l = limits(0.2, -0.1, 0.1, 1.0);
   EXPECT_NEAR(scenario::accelerationBound(l), std::sqrt(0.05), 1e-15);
-  EXPECT_NEAR(scenario::enforcedSafeDistance(settings(1.0, 0.3, 1), l, l), 0.408248, 1e-6);
+  const double margin = scenario::kPlanningMargin;
+  EXPECT_NEAR(scenario::enforcedSafeDistance(settings(1.0, 0.3, 1), l, l), 0.408248 + margin, 1e-6);
   // tau = 0.5: bow 0.0139754, half chord 0.1: sqrt(0.3139754^2 + 0.01) = 0.329516.
-  EXPECT_NEAR(scenario::enforcedSafeDistance(settings(1.0, 0.3, 2), l, l), 0.329516, 1e-6);
+  EXPECT_NEAR(scenario::enforcedSafeDistance(settings(1.0, 0.3, 2), l, l), 0.329516 + margin, 1e-6);
 }
 
 // The mirrored arcs with their checked instants D_straight = sqrt(0.3^2 + 0.2^2) = 0.36056
 // apart pass 2 (c - 0.2) = 0.2564 m apart half-way: the straight-line margin fails by 4.4 cm.
-// At the curved margin's D = 0.408248 they pass 0.3114 m apart: d_safe = 0.3 holds.
+// At the curved margin's D = 0.408248 (+ the 0.1 mm planning margin) they pass 0.3115 m
+// apart: d_safe = 0.3 holds.
 TEST(SafetyDistance, CurvedPassWhereTheStraightMarginFails) {
   const double d_safe = 0.3;
   const MirroredArcs straight(std::sqrt(0.13));
@@ -274,7 +277,7 @@ TEST(SafetyDistance, CurvedPassWhereTheStraightMarginFails) {
   const scenario::Limits l = limits(0.2, -0.1, 0.1, 1.0);  // 0.2 m/s at kappa 5 is omega_max
   const double d = scenario::enforcedSafeDistance(settings(1.0, d_safe, 1), l, l);
   const MirroredArcs curved(d);
-  EXPECT_NEAR(curved.closest(), 0.31144, 1e-4);
+  EXPECT_NEAR(curved.closest(), 0.31155, 1e-4);
   EXPECT_GE(curved.closest(), d_safe);
 }
 
