@@ -201,12 +201,7 @@ TEST(TurnRateCapSet, SolvedPlanKeepsTheTurnRateOverEveryStep) {
 namespace {
 
 scenario::Limits limits(double s_max, double a_min, double a_max, double omega_max) {
-  scenario::Limits l;
-  l.s_max = s_max;
-  l.a_min = a_min;
-  l.a_max = a_max;
-  l.omega_max = omega_max;
-  return l;
+  return {0.0, s_max, a_min, a_max, omega_max};  // s_min first
 }
 
 scenario::PlannerSettings settings(double dt, double d_safe, int subsamples) {
