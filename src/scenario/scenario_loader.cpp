@@ -219,7 +219,7 @@ void checkFormation(const YamlReader& in, const Scenario& s, bool goals) {
                     std::to_string(s.robots[i].id) +
                     "'s, closer than the enforced safety distance " + formatNumber(enforced) +
                     " m (d_safe = " + formatNumber(s.planner.d_safe) +
-                    " m widened for the pair's top speeds between checked instants, which the "
+                    " m widened for the pair's motion between checked instants, which the "
                     "planner keeps at rest too)");
       }
       if (d <= s.planner.eta_d) ++neighbours;
