@@ -1,17 +1,12 @@
 #include "mvpc_testbed/planner/link_choice.h"
 
 #include <algorithm>
+#include <cmath>
+#include <string>
 #include <tuple>
 #include <utility>
 
 namespace mvpc::planner {
-namespace {
-
-// m beyond the planned range at which a link still counts as kept (well inside the
-// planning margin, scenario/safety_distance.h).
-constexpr double kLinkSlack = 1e-6;
-
-}  // namespace
 
 Links mustLinks(const PlanRequest& rq) {
   const int h = rq.settings->horizon;
@@ -49,8 +44,13 @@ Links declaredLinks(const PlanRequest& rq, const Links& kept, const RobotPlan& p
 }
 
 bool holdsStill(const RobotPlan& plan) {
-  return plan.solve_path == SolvePath::kAtGoal || plan.solve_path == SolvePath::kFrozen ||
-         plan.solve_path == SolvePath::kWaiting;
+  if (plan.solve_path == SolvePath::kAtGoal || plan.solve_path == SolvePath::kFrozen ||
+      plan.solve_path == SolvePath::kWaiting)
+    return true;
+  constexpr double kStill = 1e-6;  // m, m/s
+  return plan.start_s <= kStill &&
+         std::all_of(plan.arc_lengths.begin(), plan.arc_lengths.end(),
+                     [&plan](double u) { return std::abs(u - plan.start_u) <= kStill; });
 }
 
 Links holdingLinks(const std::vector<Neighbour>& others, const RobotPlan& hold,
@@ -154,8 +154,8 @@ RobotPlan warmStartMotion(const PlanRequest& rq, const std::vector<double>& spee
   return guess;
 }
 
-void relaxedBinaries(const PlanRequest& rq, const RequestGeometry& geo, const Links& must,
-                     std::vector<Binary>* binaries, std::vector<LinkCountRow>* rows) {
+std::string relaxedBinaries(const PlanRequest& rq, const RequestGeometry& geo, const Links& must,
+                            std::vector<Binary>* binaries, std::vector<LinkCountRow>* rows) {
   const int h = rq.settings->horizon;
   for (int k = 1; k <= h; ++k) {
     const int need = rq.settings->n_conn - static_cast<int>(must[k - 1].size());
@@ -168,9 +168,15 @@ void relaxedBinaries(const PlanRequest& rq, const RequestGeometry& geo, const Li
       row.binaries.push_back(static_cast<int>(binaries->size()));
       binaries->push_back({k, n, id});
     }
-    row.rhs = std::min<double>(need, row.binaries.size());
-    if (row.rhs > 0) rows->push_back(row);
+    if (static_cast<int>(row.binaries.size()) < need) {
+      return "at step " + std::to_string(k) + " only " +
+             std::to_string(must[k - 1].size() + row.binaries.size()) +
+             " robots can be in range, n_conn is " + std::to_string(rq.settings->n_conn);
+    }
+    row.rhs = need;
+    rows->push_back(row);
   }
+  return "";
 }
 
 }  // namespace mvpc::planner
