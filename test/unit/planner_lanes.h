@@ -39,6 +39,7 @@ struct Lanes {
     settings.d_safe = 0.3;
     settings.eta_d = 1.5;
     settings.n_conn = 1;
+    settings.safety_subsamples = 1;
     robots.emplace(1, lane(1, 0.5, 1.0, 5.5));
     robots.emplace(2, lane(2, 0.5, 2.0, 5.5));
     robots.emplace(3, lane(3, 0.5, 3.0, 5.5));
