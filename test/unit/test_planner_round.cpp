@@ -197,7 +197,8 @@ const char* const kGoalOnTheLane = R"(
 name: goal_on_the_lane
 arena: {width: 5.0, height: 3.5}
 limits: {s_min: 0.0, s_max: 0.3, a_min: -0.1, a_max: 0.1, omega_max: 1.0}
-planner: {dt: 1.0, horizon: 10, d_safe: 0.3, eta_d: 3.0, n_conn: 0, order: [1, 2]}
+planner: {dt: 1.0, horizon: 10, d_safe: 0.3, eta_d: 3.0, n_conn: 0, order: [1, 2],
+          safety_subsamples: 1}
 robots:
   - {id: 1, tag: {id: 0}, waypoints: [[2.5, 3.1], [2.5, 1.1]]}
   - {id: 2, tag: {id: 1}, limits: {s_max: 0.1}, waypoints: [[0.5, 1.0], [4.5, 1.0]]}
@@ -205,18 +206,22 @@ robots:
 
 }  // namespace
 
-// Robot 1 alone reaches its goal in about 9 s; robot 2 needs over 20 s to get past x =
-// 2.5 + sqrt(D^2 - .1^2) = 2.8465 (u = 2.3465), where it leaves the enforced distance of
-// robot 1's goal. Robot 1 at its goal would block robot 2 for good (blocksAtGoal), so it
-// gives way although it comes first: it may not rest where it is within D of robot 2's
-// lane — u > 2.1 - D = 1.7393 — until robot 2 has passed, and arrives only after that.
-// FAILS on 3bbbf12: robot 1 parks at its goal (RightOfWay.NoRestingGapBeyondAZoneThatReaches-
-// TheGoal); with a 1.9 m path it passed, the zone's end then lying 2e-16 m beyond the goal.
+// One checked instant per step: D = sqrt((.3 + e)^2 + ((.3 + .1) / 2)^2) + 1e-4 with the
+// bow e = (sqrt(.3^2 + .1^2) + sqrt(.1^2 + .1^2)) / 8 = .057206 (safety_distance.h), so
+// D = .409485. Robot 1 alone reaches its goal in about 9 s; robot 2 needs over 20 s to get
+// past x = 2.5 + sqrt(D^2 - .1^2) = 2.8971 (u = 2.3971), where it leaves the enforced
+// distance of robot 1's goal. Robot 1 at its goal would block robot 2 for good (blocksAtGoal), so
+// it gives way although it comes first: it may not rest where it is within D of robot 2's lane — u
+// > 2.1 - D = 1.6905 — until robot 2 has passed, and arrives only after that. FAILS on 3bbbf12:
+// robot 1 parks at its goal (RightOfWay.NoRestingGapBeyondAZoneThatReaches- TheGoal); with a 1.9 m
+// path it passed, the zone's end then lying 2e-16 m beyond the goal.
 TEST(GoalRightOfWay, AHigherPriorityRobotWaitsBeforeAGoalOnTheOthersPath) {
   const scenario::Scenario sc = scenario::parseScenario(kGoalOnTheLane, "goal_on_the_lane");
   const double d =
       scenario::enforcedSafeDistance(sc.planner, sc.robot(1).limits, sc.robot(2).limits);
-  ASSERT_NEAR(d, std::sqrt(0.13) + 1e-4, 1e-12);
+  const double bow = (std::sqrt(0.1) + std::sqrt(0.02)) / 8.0;
+  ASSERT_NEAR(d, std::sqrt(std::pow(0.3 + bow, 2) + 0.04) + 1e-4, 1e-12);
+  ASSERT_NEAR(d, 0.409485, 1e-6);
   EXPECT_TRUE(blocksAtGoal(conflictZones(sc.robot(1), sc.robot(2), d), sc.robot(1)));
   EXPECT_FALSE(blocksAtGoal(conflictZones(sc.robot(2), sc.robot(1), d), sc.robot(2)));
 
