@@ -279,8 +279,40 @@ void SequentialPlanner::trackProgress(long step, const std::map<int, RobotState>
     } else if (!p.stuck && step - p.step >= options_.stuck_steps) {
       p.stuck = true;
       ++report->deadlocks_detected;
+      if (promote(id)) last_promotion_ = step;
     }
   }
+}
+
+bool SequentialPlanner::promote(int id) {
+  const auto rank = [this](int robot) {
+    return std::find(priority_.begin(), priority_.end(), robot) - priority_.begin();
+  };
+  const double u = progress_.at(id).u;
+  for (const ConflictZone& z : member(id).zones) {
+    const auto other = plans_.find(z.other);
+    if (rank(z.other) > rank(id) || z.to < u || other == plans_.end() ||
+        other->second.start_u >= z.other_until || !promoted_.insert({id, z.other}).second)
+      continue;
+    // Just above the robot it waits for. Zones are rebuilt for every pair with it.
+    priority_.erase(priority_.begin() + rank(id));
+    priority_.insert(priority_.begin() + rank(z.other), id);
+    Member& me = members_.at(id);
+    for (auto& [other_id, them] : members_) {
+      if (other_id == id) continue;
+      const auto drop = [](std::vector<ConflictZone>* zones, int robot) {
+        zones->erase(std::remove_if(zones->begin(), zones->end(),
+                                    [robot](const ConflictZone& c) { return c.other == robot; }),
+                     zones->end());
+      };
+      drop(&me.zones, other_id);
+      drop(&them.zones, id);
+      giveWay(me, them, rank(other_id) < rank(id));
+      giveWay(them, me, rank(id) < rank(other_id));
+    }
+    return true;
+  }
+  return false;
 }
 
 std::vector<StuckRobot> SequentialPlanner::stuckRobots() const {
@@ -294,6 +326,8 @@ std::vector<StuckRobot> SequentialPlanner::stuckRobots() const {
 }
 
 bool SequentialPlanner::deadlocked(const std::map<int, RobotState>& state) const {
+  // A promotion gets its stuck_steps rounds to take effect.
+  if (last_promotion_ >= 0 && last_step_ - last_promotion_ < options_.stuck_steps) return false;
   bool any = false;
   for (int id : joined_) {
     if (atGoal(id, state.at(id))) continue;
@@ -364,9 +398,10 @@ RoundReport SequentialPlanner::plan(long step, const std::map<int, RobotState>& 
   RoundReport report;
   report.step = step;
   report.order = decisionOrder(step);
+  last_step_ = step;
   trackProgress(step, start, &report);
-  // A stuck robot solves first (the order only: right of way stays fixed), with the
-  // others' plans in force as they stand.
+  // A stuck robot solves first, with the others' plans in force as they stand (and may
+  // have been promoted in right of way: promote).
   std::stable_partition(report.order.begin(), report.order.end(), [this](int id) {
     const auto it = progress_.find(id);
     return it != progress_.end() && it->second.stuck;

@@ -127,32 +127,25 @@ TEST(Scenarios, ACyclicWaitOfThreeCompletes) {
 
 // test/data/mutual_yield.yaml: robot 1 gives way to robot 2 (its goal would block it),
 // robot 2 to robot 1 (priority), and robot 2 is too slow to cross its stretch near robot
-// 1's path within one plan (header comment), while the pair's diagram is passable. Each
-// stuck robot is detected once, none resolved; the run stops unsolvable, naming both
-// robots and whom each gives way to; nobody comes closer than d_safe meanwhile.
-TEST(Scenarios, AMutualYieldStopsUnsolvableWithTheWaitsNamed) {
+// 1's path within one plan (header comment), while the pair's diagram is passable. Both
+// get stuck; robot 2, stuck giving way by priority to a robot that has not passed, is
+// promoted above robot 1 (SequentialPlanner::promote), crosses robot 1's path first, and
+// the run completes: every detection resolved, nobody closer than d_safe.
+TEST(Scenarios, AMutualYieldIsDetectedAndResolved) {
   const scenario::Scenario sc = load("/test/data/mutual_yield.yaml");
-  const planner::OfflineRun run = planner::runOffline(sc, deterministic(), 300);
-  EXPECT_FALSE(run.finished);
-  EXPECT_TRUE(run.unsolvable);
-  EXPECT_LT(run.steps, 300);  // stopped when nothing could move any more
+  const planner::OfflineRun run = planner::runOffline(sc, deterministic(), 400);
+  EXPECT_TRUE(run.finished);
+  EXPECT_FALSE(run.unsolvable);
   int detected = 0, resolved = 0;
   for (const planner::RoundReport& round : run.rounds) {
     detected += round.deadlocks_detected;
     resolved += round.deadlocks_resolved;
   }
-  EXPECT_EQ(detected, 2);
-  EXPECT_EQ(resolved, 0);
-  ASSERT_EQ(run.deadlock.size(), 2u);
-  for (const planner::StuckRobot& r : run.deadlock) {
-    const std::string other = "gives way to robot " + std::to_string(3 - r.robot);
-    bool named = false;
-    for (const std::string& w : r.waits) named = named || w.find(other) == 0;
-    EXPECT_TRUE(named) << "robot " << r.robot << " should say it " << other;
-  }
+  EXPECT_GE(detected, 1);
+  EXPECT_EQ(resolved, detected);
   const eval::AuditResult a = eval::audit(sc, eval::executedTrajectories(run));
   EXPECT_EQ(a.safety_violations, 0);
-  EXPECT_FALSE(a.all_arrived);
+  EXPECT_TRUE(a.all_arrived);  // robot 1 did not park on robot 2's lane before it passed
 }
 
 // config/scenarios/late_braking.yaml: robot 2's lane passes 0.32 m from robot 1's start,

@@ -163,6 +163,12 @@ class SequentialPlanner {
   // Counts deadlocks detected (a robot stuck) and resolved (it moved on again).
   void trackProgress(long step, const std::map<int, RobotState>& start, RoundReport* report);
   std::vector<std::string> waitsOf(int robot_id) const;
+  // A robot found stuck that gives way by priority to a robot that has still to pass its
+  // zone ahead moves just above that robot in priority — once per pair, so promotions
+  // are finite and the fixed-priority argument holds for the priority finally reached
+  // (docs/planner.md). Waits for a goal (blocksAtGoal) are never undone.
+  // Returns whether it moved.
+  bool promote(int robot_id);
 
   struct Progress {
     double u = 0.0;  // where it last moved on
@@ -180,6 +186,8 @@ class SequentialPlanner {
   std::map<int, SolveStats> stats_;  // of plans_, by robot
   std::set<int> frozen_;
   std::map<int, Progress> progress_;
+  std::set<std::pair<int, int>> promoted_;     // (robot, robot it was moved above)
+  long last_promotion_ = -1, last_step_ = -1;  // rounds
   RobotSolver solver_;
 };
 
