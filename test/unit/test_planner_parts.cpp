@@ -1,5 +1,6 @@
 // The parts of one robot's solve, each on its own: right of way (conflict zones, resting
-// gaps), link choice (must links, the heuristic choice, free motion, the binaries) and the
+// gaps, a goal that blocks for good), link choice (must links, the heuristic choice, free
+// motion, the binaries, the links a plan declares and a still plan holds) and the
 // problem builder (which rows each NLP gets). Robots on parallel straight lanes, so every
 // expected value is worked out by hand; no Ipopt solve.
 #include <gtest/gtest.h>
@@ -13,60 +14,13 @@
 #include "mvpc_testbed/planner/problem_builder.h"
 #include "mvpc_testbed/planner/right_of_way.h"
 #include "mvpc_testbed/scenario/safety_distance.h"
+#include "planner_lanes.h"
 
 using namespace mvpc;
 using namespace mvpc::planner;
-
-namespace {
-
-scenario::Robot lane(int id, double x0, double y, double x1) {
-  scenario::Robot r;
-  r.id = id;
-  r.limits.s_max = 0.3;
-  r.limits.a_min = -0.1;
-  r.limits.a_max = 0.1;
-  r.path = path::SplinePath({{x0, y}, {x1, y}}, false);
-  return r;
-}
-
-// Robot 1 on y = 1 from x = .5 (5 m), at rest at its start; H = 4, dt 1, eta_d 1.5,
-// n_conn 1, d_safe .3. Others, each at rest at its own start: 2 on y = 2 (1 m away), 4 on
-// y = .1 (.9 m), 3 on y = 3 (2 m), 5 on robot 1's line at x = 1 (.5 m ahead).
-// Robot 1 flat out from rest: u(k) - u(0) <= .05, .2, .45, .75 (the reach).
-struct Lanes {
-  scenario::PlannerSettings settings;
-  std::map<int, scenario::Robot> robots;
-  std::map<int, RobotPlan> plans;
-  PlanRequest rq;
-
-  explicit Lanes(const std::vector<int>& others) {
-    settings.dt = 1.0;
-    settings.horizon = 4;
-    settings.d_safe = 0.3;
-    settings.eta_d = 1.5;
-    settings.n_conn = 1;
-    robots.emplace(1, lane(1, 0.5, 1.0, 5.5));
-    robots.emplace(2, lane(2, 0.5, 2.0, 5.5));
-    robots.emplace(3, lane(3, 0.5, 3.0, 5.5));
-    robots.emplace(4, lane(4, 0.5, 0.1, 5.5));
-    robots.emplace(5, lane(5, 1.0, 1.0, 5.5));
-    for (const auto& [id, r] : robots)
-      plans.emplace(id, plan::restingPlan(r.path, id, 0, 1.0, 4, 0.0, 0.0, r.limits.a_min));
-    rq.robot = &robots.at(1);
-    rq.settings = &settings;
-    for (int id : others) {
-      Neighbour nb;
-      nb.robot = &robots.at(id);
-      nb.plan = &plans.at(id);
-      nb.counts_on_me.assign(4, 0);
-      rq.others.push_back(nb);
-    }
-  }
-};
-
-constexpr double kInf = kInfinity;
-
-}  // namespace
+using mvpc::planner::test::kInf;
+using mvpc::planner::test::lane;
+using mvpc::planner::test::Lanes;
 
 // ---- right of way -------------------------------------------------------------------------
 
@@ -133,6 +87,25 @@ TEST(RightOfWay, RestingGapsBetweenTheZonesStillToBePassed) {
   // Without zones the plan rests anywhere.
   l.rq.zones = nullptr;
   EXPECT_EQ(restingGaps(l.rq, 2.0), (Gaps{{-kInf, kInf}}));
+}
+
+// FAILS on 3bbbf12 (planner bug, for the lead): a zone that reaches the path's end — the
+// robot's goal in it (blocksAtGoal) — leaves no gap beyond it: u <= U = 5, and at u = 5
+// robot 1 is in the zone. Robot 1 from u = 4.3 at rest (reach .75: u(H) <= 5.05), zone
+// [4.5, 5.0] of robot 2, which has not passed (0 of 2.0); its previous plan rests at 4.3,
+// in a gap. The one place to rest is (-inf, 4.5]. restingGaps also offers (5.0, inf),
+// whose lower end is the goal itself, so the plan may come to rest at its goal in robot
+// 2's way (goals_on_paths.yaml, cyclic_wait_three.yaml: the robot parks there for good).
+TEST(RightOfWay, NoRestingGapBeyondAZoneThatReachesTheGoal) {
+  Lanes l({2});
+  l.rq.start = {4.3, 0.0};
+  const std::vector<ConflictZone> zones = {{2, 4.5, 5.0, 2.0}};
+  l.rq.zones = &zones;
+  RobotPlan previous = l.plans.at(1);
+  previous.arc_lengths.assign(4, 4.3);
+  l.rq.previous = &previous;
+  using Gaps = std::vector<std::pair<double, double>>;
+  EXPECT_EQ(restingGaps(l.rq, 0.75), (Gaps{{-kInf, 4.5}}));
 }
 
 // ---- link choice ----------------------------------------------------------------------------
@@ -219,25 +192,155 @@ TEST(LinkChoice, RelaxedBinariesWhereTheMustLinksFallShort) {
             "at step 1 only 1 robots can be in range, n_conn is 2");
 }
 
+// ---- links a plan declares, links a still plan holds ------------------------------------
+
+namespace {
+
+// A copy of `plan` as a moving robot's (not holding still), with the same points.
+RobotPlan moving(RobotPlan plan) {
+  plan.solve_path = SolvePath::kFixedLinks;
+  plan.fallback = false;
+  return plan;
+}
+
+}  // namespace
+
+TEST(LinkChoice, HoldsStillAtGoalFrozenOrWaitingOnly) {
+  EXPECT_TRUE(holdsStill(plan::restingPlan(lane(1, 0.5, 1.0, 5.5).path, 1, 0, 1.0, 4, 0.0, 0.0,
+                                           -0.1)));  // labelled kAtGoal
+  RobotPlan p;
+  for (SolvePath path : {SolvePath::kAtGoal, SolvePath::kFrozen, SolvePath::kWaiting}) {
+    p.solve_path = path;
+    EXPECT_TRUE(holdsStill(p)) << plan::toString(path);
+  }
+  for (SolvePath path : {SolvePath::kFixedLinks, SolvePath::kNearestLinks,
+                         SolvePath::kBranchAndBound, SolvePath::kFallback}) {
+    p.solve_path = path;
+    EXPECT_FALSE(holdsStill(p)) << plan::toString(path);
+  }
+}
+
+// Robot 1 at rest at (.5, 1); in range (eta_d 1.5): 5 (.5 m), 4 (.9), 2 (1.0); robot 3
+// (2 m) is not. Nothing kept by the solve: every robot in range is a candidate. One link
+// a step (n_conn 1): a robot that holds still first, then one that does not count on
+// robot 1, then the nearest.
+TEST(LinkChoice, DeclaredLinksPreferStillRobotsThenThoseNotCountingOnItThenTheNearest) {
+  Lanes l({2, 3, 4, 5});
+  const RobotPlan& mine = l.plans.at(1);
+  const Links none(4);
+  // All hold still: the nearest, 5.
+  EXPECT_EQ(declaredLinks(l.rq, none, mine), (Links{{5}, {5}, {5}, {5}}));
+  // 5 moves: 4 holds still, so 4 although 5 is nearer.
+  const RobotPlan moving5 = moving(l.plans.at(5)), moving4 = moving(l.plans.at(4)),
+                  moving2 = moving(l.plans.at(2));
+  l.rq.others[3].plan = &moving5;
+  EXPECT_EQ(declaredLinks(l.rq, none, mine), (Links{{4}, {4}, {4}, {4}}));
+  // All move: the nearest, 5, except where it counts on robot 1 (steps 2, 3): then 4,
+  // except where 4 counts on robot 1 too (step 3): then 2.
+  l.rq.others[0].plan = &moving2;
+  l.rq.others[2].plan = &moving4;
+  l.rq.others[3].counts_on_me = {0, 1, 1, 0};
+  l.rq.others[2].counts_on_me = {0, 0, 1, 0};
+  EXPECT_EQ(declaredLinks(l.rq, none, mine), (Links{{5}, {4}, {2}, {5}}));
+  // n_conn 2: exactly two a step, the best two (sorted by id).
+  l.settings.n_conn = 2;
+  EXPECT_EQ(declaredLinks(l.rq, none, mine), (Links{{4, 5}, {2, 4}, {2, 5}, {4, 5}}));
+}
+
+// Candidates are the robots in range of the solved plan (within eta_d, 1e-6 m of solver
+// tolerance allowed), whatever the solve was held to; a kept link is declared even where
+// the plan ends up a hair beyond the range. Robot 3 rests at (.5, 3); robot 1's plan has
+// it 2.0 (step 1), 1.5 + 5e-6 (step 2), 1.5 + 5e-7 (step 3) and 1.4 m (step 4) away.
+TEST(LinkChoice, DeclaredLinksAreAmongTheRobotsInRangeOfTheSolvedPlan) {
+  Lanes l({3});
+  RobotPlan mine = l.plans.at(1);
+  mine.points[1] = {0.5, 1.5 - 5e-6};
+  mine.points[2] = {0.5, 1.5 - 5e-7};
+  mine.points[3] = {0.5, 1.6};
+  EXPECT_EQ(declaredLinks(l.rq, Links(4), mine), (Links{{}, {}, {3}, {3}}));
+  EXPECT_EQ(declaredLinks(l.rq, {{}, {3}, {}, {}}, mine), (Links{{}, {3}, {3}, {3}}));
+}
+
+// A still plan at robot 1's start: robots within eta_d only (3, 2 m away, never), n_conn a
+// step, those that hold still first, then those its previous plan counted on, then the
+// nearest.
+TEST(LinkChoice, HoldingLinksPreferStillRobotsThenTheBoundOnesThenTheNearest) {
+  Lanes l({2, 3, 4, 5});
+  const RobotPlan& hold = l.plans.at(1);
+  EXPECT_EQ(holdingLinks(l.rq.others, hold, nullptr, 1, 1.5), (Links{{5}, {5}, {5}, {5}}));
+  EXPECT_EQ(holdingLinks(l.rq.others, hold, nullptr, 4, 1.5),
+            (Links{{2, 4, 5}, {2, 4, 5}, {2, 4, 5}, {2, 4, 5}}));
+  // 5 and 4 move, 2 holds still: 2.
+  const RobotPlan moving5 = moving(l.plans.at(5)), moving4 = moving(l.plans.at(4)),
+                  moving2 = moving(l.plans.at(2));
+  l.rq.others[2].plan = &moving4;
+  l.rq.others[3].plan = &moving5;
+  EXPECT_EQ(holdingLinks(l.rq.others, hold, nullptr, 1, 1.5), (Links{{2}, {2}, {2}, {2}}));
+  // All move: those the previous plan counted on (4 at steps 1 and 3; 3, out of range, at
+  // step 2), else the nearest (5).
+  l.rq.others[0].plan = &moving2;
+  RobotPlan previous = hold;
+  previous.links = {{4}, {3}, {4}, {}};
+  EXPECT_EQ(holdingLinks(l.rq.others, hold, &previous, 1, 1.5), (Links{{4}, {5}, {4}, {5}}));
+}
+
+// The range's edge: robot 3's plan 1.5 + 5e-7 m away at step 1 (within the 1e-6 allowed
+// for solver tolerance), 1.5 + 5e-6 at step 2, 2 m after.
+TEST(LinkChoice, HoldingLinksOnlyWithinTheRange) {
+  Lanes l({3});
+  RobotPlan three = l.plans.at(3);
+  three.points[0] = {0.5, 2.5 + 5e-7};
+  three.points[1] = {0.5, 2.5 + 5e-6};
+  l.rq.others[0].plan = &three;
+  EXPECT_EQ(holdingLinks(l.rq.others, l.plans.at(1), nullptr, 1, 1.5), (Links{{3}, {}, {}, {}}));
+}
+
+// ---- right of way: a goal that would block another for good -------------------------------
+
+// Robot 1's goal is (5.5, 1). Robot 2 crossing at x = 5.4 (.1 m before it) comes within .3
+// of robot 1's last .4 m, goal included: robot 1 at its goal would block it for good.
+// Crossing at x = 3 it only meets robot 1's path around u = 2.5. Robot 2 ends at y = 2
+// on its vertical lane, 1 m from robot 1's path: its goal blocks nobody.
+TEST(RightOfWay, AGoalInTheZonesBlocksTheOtherForGood) {
+  const scenario::Robot one = lane(1, 0.5, 1.0, 5.5);
+  scenario::Robot near_goal = lane(2, 0.0, 0.0, 1.0), mid_path = lane(2, 0.0, 0.0, 1.0);
+  near_goal.path = path::SplinePath({{5.4, 0.0}, {5.4, 2.0}}, false);
+  mid_path.path = path::SplinePath({{3.0, 0.0}, {3.0, 2.0}}, false);
+  EXPECT_TRUE(blocksAtGoal(conflictZones(one, near_goal, 0.3), one));
+  EXPECT_FALSE(blocksAtGoal(conflictZones(one, mid_path, 0.3), one));
+  EXPECT_FALSE(blocksAtGoal(conflictZones(near_goal, one, 0.3), near_goal));
+  // By hand: a zone reaching the path's end (5 m) blocks; one that ends before does not;
+  // no zones, or a closed path, never.
+  EXPECT_TRUE(blocksAtGoal({{2, 4.6, 5.0, 1.0}}, one));
+  EXPECT_FALSE(blocksAtGoal({{2, 2.2, 2.8, 1.0}}, one));
+  EXPECT_FALSE(blocksAtGoal({}, one));
+  scenario::Robot loop = one;
+  loop.loop = true;
+  EXPECT_FALSE(blocksAtGoal({{2, 4.6, 5.0, 1.0}}, loop));
+}
+
 // ---- problem builder ------------------------------------------------------------------------
 
-// The squared safety distance of the lanes below: (sqrt(.18) + the planning margin)^2.
-const double kDEff2 = std::pow(std::sqrt(0.18) + scenario::kPlanningMargin, 2);
+// The squared safety distance of the lanes below, with the bow e = 2 sqrt((omega_max
+// s_max)^2 + a^2) / 8 = sqrt(.1) / 4 (omega_max 1, s_max .3, a .1): d_eff = sqrt((.3 +
+// e)^2 + (.3 dt)^2) = sqrt(.2336842) = .4834, plus the planning margin.
+const double kDEff2 = std::pow(
+    std::sqrt(std::pow(0.3 + std::sqrt(0.1) / 4, 2) + 0.09) + scenario::kPlanningMargin, 2);
 
-// Robot 5 rests .5 m ahead on the same line. d_eff = sqrt(.3^2 + (.3 dt)^2) = sqrt(.18)
-// (plus the planning margin, which the squared bounds below carry as kDEff2);
-// within reach from step 2 on (.5 <= .4243 + .2): three safety rows, d^2 >= .18. Robot 2
-// (1 m) only at step 4 (1 <= .4243 + .75): one more. Speeds .1 .2 .1 0 (u = .05 .2 .35 .4)
-// come within .3, .15, .1 of robot 5 at steps 2..4: the worst row is short by .18 - .01.
+// Robot 5 rests .5 m ahead on the same line, d_eff = .4834 (above). Within reach from step
+// 1 on (.5 <= .4834 + .05): four safety rows, d^2 >= kDEff2. Robot 2 (1 m) only at step 4
+// (1 <= .4834 + .75, not 1 <= .4834 + .45): one more. Speeds .1 .2 .1 0 (u = .05 .2 .35
+// .4) come within .45, .3, .15, .1 of robot 5 at steps 1..4: the worst row is short by
+// kDEff2 - .01.
 TEST(ProblemBuilder, SafetyRowsFromTheStepsANeighbourCanBeReached) {
   Lanes l({5, 2});
   const PlannerOptions options;
   const ProblemBuilder builder(l.rq, options);
-  EXPECT_EQ(builder.safetyRows().rows(), 3 + 1);
+  EXPECT_EQ(builder.safetyRows().rows(), 4 + 1);
   SpeedProblem p = builder.withLinks(Links(4));
   ASSERT_NE(p.resting_gap, nullptr);
-  // acceleration 4, goal u(1..3) 3, resting u(4) 1, no cap on a straight lane, safety 4.
-  EXPECT_EQ(p.evaluator->rows(), 4 + 3 + 1 + 4);
+  // acceleration 4, goal u(1..3) 3, resting u(4) 1, no cap on a straight lane, safety 5.
+  EXPECT_EQ(p.evaluator->rows(), 4 + 3 + 1 + 5);
   EXPECT_NEAR(p.evaluator->maxViolation({0.1, 0.2, 0.1, 0.0}), kDEff2 - 0.01, 1e-9);
   EXPECT_NEAR(p.evaluator->maxViolation({0.0, 0.0, 0.0, 0.0}), 0.0, 1e-12);
 }
@@ -250,18 +353,19 @@ TEST(ProblemBuilder, FixedLinksRideOnSafetyRowsOrGetTheirOwn) {
   const ProblemBuilder builder(l.rq, PlannerOptions());
   SpeedProblem p = builder.withLinks({{2}, {}, {5}, {}});
   ProblemEvaluator& e = *p.evaluator;
-  ASSERT_EQ(e.rows(), 12 + 1);
-  std::vector<double> xl(4), xu(4), gl(13), gu(13);
+  ASSERT_EQ(e.rows(), 13 + 1);
+  std::vector<double> xl(4), xu(4), gl(14), gu(14);
   e.bounds(xl.data(), xu.data(), gl.data(), gu.data());
-  // Rows 8..11: safety of robot 5 at steps 2, 3, 4 and of robot 2 at step 4; row 12: the
+  // Rows 8..12: safety of robot 5 at steps 1..4 and of robot 2 at step 4; row 13: the
   // link to robot 2.
-  for (int r = 8; r <= 11; ++r) EXPECT_NEAR(gl[r], kDEff2, 1e-12) << r;
+  for (int r = 8; r <= 12; ++r) EXPECT_NEAR(gl[r], kDEff2, 1e-12) << r;
   EXPECT_EQ(gu[8], kInf);
-  EXPECT_NEAR(gu[9], 2.25, 1e-12);
-  EXPECT_EQ(gu[10], kInf);
+  EXPECT_EQ(gu[9], kInf);
+  EXPECT_NEAR(gu[10], 2.25, 1e-12);
   EXPECT_EQ(gu[11], kInf);
-  EXPECT_EQ(gl[12], -kInf);
-  EXPECT_NEAR(gu[12], 2.25, 1e-12);
+  EXPECT_EQ(gu[12], kInf);
+  EXPECT_EQ(gl[13], -kInf);
+  EXPECT_NEAR(gu[13], 2.25, 1e-12);
   // Variable bounds: 0 <= s <= .3, s(4) = 0.
   EXPECT_EQ(xu, (std::vector<double>{0.3, 0.3, 0.3, 0.0}));
 }
