@@ -122,7 +122,7 @@ install(TARGETS mvpc_dense_kkt LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINAT
 
 add_library(mvpc_eval src/eval/audit.cpp src/eval/measured_run.cpp src/eval/safety.cpp
   src/eval/run_report.cpp src/eval/report_json.cpp src/eval/run_summary.cpp
-  src/eval/lower_bound.cpp)
+  src/eval/lower_bound.cpp src/eval/closed_loop_check.cpp)
 target_include_directories(mvpc_eval PUBLIC include)
 target_link_libraries(mvpc_eval PUBLIC mvpc_scenario mvpc_plan nlohmann_json::nlohmann_json)
 mvpc_strict(mvpc_eval)
@@ -373,6 +373,7 @@ if(CATKIN_ENABLE_TESTING)
   mvpc_unit_test(test_run_sim_clocks mvpc_run)
   # --- report tests ---
   mvpc_unit_test(test_run_report mvpc_eval)
+  mvpc_unit_test(test_closed_loop_check mvpc_eval)
   mvpc_unit_test(test_rmse_report_tool mvpc_ros mvpc_eval)
   add_dependencies(test_rmse_report_tool rmse_report)  # runs the tool itself
   mvpc_unit_test(test_report_json mvpc_eval)
@@ -441,6 +442,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/integration/fault_planner_killed.test DEPENDENCIES fault_check)
   add_rostest(test/integration/fault_planner_killed_distributed.test DEPENDENCIES fault_check)
   add_rostest(test/integration/fault_links_degraded.test DEPENDENCIES fault_check link_relay_node)
+  add_rostest(test/integration/distributed_late_plan.test DEPENDENCIES fault_check link_relay_node)
 
   # rostest: the rviz markers against the simulator's truth and the plans.
   mvpc_rostest_checker(visualiser_check mvpc_ros mvpc_localisation)
