@@ -122,7 +122,7 @@ install(TARGETS mvpc_dense_kkt LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINAT
 
 add_library(mvpc_eval src/eval/audit.cpp src/eval/measured_run.cpp src/eval/safety.cpp
   src/eval/run_report.cpp src/eval/report_json.cpp src/eval/run_summary.cpp
-  src/eval/closed_loop_check.cpp)
+  src/eval/lower_bound.cpp src/eval/closed_loop_check.cpp)
 target_include_directories(mvpc_eval PUBLIC include)
 target_link_libraries(mvpc_eval PUBLIC mvpc_scenario mvpc_plan nlohmann_json::nlohmann_json)
 mvpc_strict(mvpc_eval)
@@ -258,6 +258,12 @@ target_compile_definitions(rmse_report PRIVATE
 add_executable(bench_planner bench/planner.cpp)
 target_link_libraries(bench_planner PRIVATE mvpc_offline_summary)
 mvpc_strict(bench_planner)
+# The shared-arena suite, planned and audited against its lower bound (bench_suite --help).
+add_executable(bench_suite bench/suite.cpp)
+target_link_libraries(bench_suite PRIVATE mvpc_offline_summary)
+target_compile_definitions(bench_suite PRIVATE
+  MVPC_SUITE_DIR="${PROJECT_SOURCE_DIR}/config/scenarios/suite")
+mvpc_strict(bench_suite)
 add_executable(bench_follower bench/follower.cpp)
 target_link_libraries(bench_follower PRIVATE mvpc_control mvpc_sim mvpc_planner)
 mvpc_strict(bench_follower)
@@ -267,7 +273,7 @@ mvpc_strict(bench_coordination)
 add_executable(bench_localiser bench/localiser.cpp)
 target_link_libraries(bench_localiser PRIVATE mvpc_sim_camera mvpc_eval)
 mvpc_strict(bench_localiser)
-install(TARGETS bench_planner bench_follower bench_localiser bench_coordination
+install(TARGETS bench_planner bench_suite bench_follower bench_localiser bench_coordination
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(TARGETS mvpc_path mvpc_comm mvpc_scenario mvpc_plan mvpc_planner mvpc_eval mvpc_offline_summary
@@ -322,10 +328,15 @@ if(CATKIN_ENABLE_TESTING)
   mvpc_unit_test(test_planner mvpc_planner mvpc_eval)
   target_link_libraries(test_planner PkgConfig::IPOPT)
   mvpc_unit_test(test_planner_constraint_sets mvpc_planner)
+  mvpc_unit_test(test_whole_step mvpc_planner)
   mvpc_unit_test(test_planner_branch_and_bound mvpc_planner)
   mvpc_unit_test(test_planner_parts mvpc_planner)
   mvpc_unit_test(test_planner_deterministic mvpc_planner)
   mvpc_unit_test(test_planner_fleet mvpc_planner)
+  mvpc_unit_test(test_planner_lower_bound mvpc_offline_summary)
+  mvpc_unit_test(test_lower_bound mvpc_eval)
+  mvpc_unit_test(test_planner_round mvpc_offline_summary)
+  mvpc_unit_test(test_planner_scenarios mvpc_offline_summary)
   mvpc_unit_test(test_dense_kkt mvpc_dense_kkt)
   mvpc_unit_test(test_path_progress mvpc_plan)
   mvpc_unit_test(test_plan mvpc_plan)
