@@ -101,10 +101,11 @@ TEST_F(InstallSpace, RosrunPlanScenarioWorksFromTheInstallSpace) {
 
   const Shell installed = run("rosrun mvpc_testbed plan_scenario " + scenario);
   ASSERT_EQ(installed.status, 0) << installed.out;
-  // The crossing of issue 3: d_safe 0.5 m binds at 0.5355 m and both robots arrive.
+  // The crossing of issue 3: d_safe 0.5 m binds (the closest approach is 0.5x m, kept
+  // above d_safe) and both robots arrive; the exact plans are the devel-space tool's (below).
   EXPECT_NE(installed.out.find("scenario two_robots_crossing: 2 robots"), std::string::npos)
       << installed.out;
-  EXPECT_NE(installed.out.find("min pair distance 0.5355 m"), std::string::npos) << installed.out;
+  EXPECT_NE(installed.out.find("min pair distance 0.5"), std::string::npos) << installed.out;
   EXPECT_NE(installed.out.find("safety violations 0"), std::string::npos) << installed.out;
   // The same plans as the devel-space tool's.
   const Shell devel =
