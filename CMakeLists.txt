@@ -100,7 +100,8 @@ mvpc_strict(mvpc_plan)
 # replacement of Ipopt's clock (ipopt_clock.cpp): it must be loaded ahead of libipopt.
 add_library(mvpc_planner src/planner/turn_rate_cap.cpp
   src/planner/constraint_set.cpp src/planner/constraint_sets.cpp
-  src/planner/problem_evaluator.cpp src/planner/ipopt_adapter.cpp src/planner/ipopt_runner.cpp
+  src/planner/nlp_problem.cpp src/planner/problem_evaluator.cpp src/planner/joint_problem.cpp
+  src/planner/ipopt_adapter.cpp src/planner/ipopt_runner.cpp
   src/planner/planner_options.cpp src/planner/request_geometry.cpp src/planner/link_choice.cpp
   src/planner/right_of_way.cpp src/planner/problem_builder.cpp src/planner/branch_and_bound.cpp
   src/planner/robot_solver.cpp src/planner/planner.cpp src/planner/offline_run.cpp
@@ -333,6 +334,7 @@ if(CATKIN_ENABLE_TESTING)
   mvpc_unit_test(test_planner_parts mvpc_planner)
   mvpc_unit_test(test_planner_deterministic mvpc_planner)
   mvpc_unit_test(test_planner_fleet mvpc_planner)
+  mvpc_unit_test(test_planner_joint mvpc_planner mvpc_eval)
   mvpc_unit_test(test_planner_lower_bound mvpc_offline_summary)
   mvpc_unit_test(test_lower_bound mvpc_eval)
   mvpc_unit_test(test_planner_round mvpc_offline_summary)

@@ -36,8 +36,8 @@ SpeedProfile::SpeedProfile(const path::SplinePath& path, int horizon, double dt,
 ProfilePoint::ProfilePoint(const SpeedProfile& profile)
     : profile_(&profile), sample_u_(profile.sampleCount()), sample_path_(profile.sampleCount()) {}
 
-void ProfilePoint::set(const double* x) {
-  x_ = x;
+void ProfilePoint::set(const double* x, const double* binaries) {
+  rebind(x, binaries);
   for (int i = 0; i < profile_->sampleCount(); ++i) {
     sample_u_[i] = profile_->sampleArc(i).at(x);
     sample_path_[i] = profile_->path().sample(sample_u_[i]);
@@ -48,8 +48,6 @@ double squaredDistance(const path::PathSample& p, const Eigen::Vector2d& q) {
   return (p.position - q).squaredNorm();
 }
 
-namespace {
-
 double squaredDistanceSlope(const path::PathSample& p, const Eigen::Vector2d& q) {
   return 2.0 * (p.position - q).dot(p.first);
 }
@@ -58,12 +56,10 @@ double squaredDistanceCurvature(const path::PathSample& p, const Eigen::Vector2d
   return 2.0 * (p.first.squaredNorm() + (p.position - q).dot(p.second));
 }
 
-}  // namespace
-
 void addSquaredDistancePattern(const SpeedProfile& profile, int row, int sample,
-                               JacobianPattern& out) {
+                               JacobianPattern& out, int first_column) {
   for (std::size_t m = 0; m < profile.sampleArc(sample).w.size(); ++m)
-    out.add(row, static_cast<int>(m));
+    out.add(row, first_column + static_cast<int>(m));
 }
 
 void addSquaredDistanceJacobian(const ProfilePoint& at, int sample, const Eigen::Vector2d& q,

@@ -242,7 +242,7 @@ void BigMLinkSet::bounds(const SpeedProfile&, double* lo, double* hi) const {
 void BigMLinkSet::values(const ProfilePoint& at, double* g) const {
   for (std::size_t r = 0; r < rows_.size(); ++r) {
     const Row& row = rows_[r];
-    const double radius = row.big_m * (1.0 - at.binary(row.binary)) + row.eta;
+    const double radius = bigMRadius(row.big_m, row.eta, at.binary(row.binary));
     g[r] = squaredDistance(at.sample(row.sample), row.target) - radius * radius;
   }
 }
@@ -257,7 +257,7 @@ void BigMLinkSet::jacobianPattern(const SpeedProfile& profile, JacobianPattern& 
 void BigMLinkSet::jacobianValues(const ProfilePoint& at, JacobianValues& out) const {
   for (const Row& row : rows_) {
     addSquaredDistanceJacobian(at, row.sample, row.target, out);
-    const double radius = row.big_m * (1.0 - at.binary(row.binary)) + row.eta;
+    const double radius = bigMRadius(row.big_m, row.eta, at.binary(row.binary));
     out.add(2.0 * row.big_m * radius);
   }
 }

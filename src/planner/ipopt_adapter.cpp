@@ -7,7 +7,7 @@ namespace mvpc::planner {
 using Ipopt::Index;
 using Ipopt::Number;
 
-IpoptAdapter::IpoptAdapter(ProblemEvaluator& problem, const std::vector<double>& start)
+IpoptAdapter::IpoptAdapter(NlpProblem& problem, const std::vector<double>& start)
     : problem_(problem), start_(start) {
   MVPC_CHECK_MSG(static_cast<int>(start.size()) == problem.variables(),
                  "start point of size " + std::to_string(start.size()) + " for " +

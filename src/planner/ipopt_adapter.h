@@ -1,20 +1,21 @@
-// A ProblemEvaluator as Ipopt's TNLP (internal to the planner module). Ipopt's
-// new_x == false means "the same x as the last call to any eval": the evaluator then keeps
+// An NlpProblem as Ipopt's TNLP (internal to the planner module). Ipopt's
+// new_x == false means "the same x as the last call to any eval": the problem then keeps
 // the point it has, else every eval sets the new one first.
 #pragma once
 
 #include <IpTNLP.hpp>
 #include <vector>
 
+#include "mvpc_testbed/check/check.h"
 #include "mvpc_testbed/planner/ipopt_runner.h"
-#include "mvpc_testbed/planner/problem_evaluator.h"
+#include "mvpc_testbed/planner/nlp_problem.h"
 
 namespace mvpc::planner {
 
 class IpoptAdapter : public Ipopt::TNLP {
  public:
   // Both must outlive the adapter.
-  IpoptAdapter(ProblemEvaluator& problem, const std::vector<double>& start);
+  IpoptAdapter(NlpProblem& problem, const std::vector<double>& start);
 
   // x, objective and Ipopt's verdict in words, once finalize_solution has run.
   const NlpResult& result() const { return result_; }
@@ -53,7 +54,7 @@ class IpoptAdapter : public Ipopt::TNLP {
     }
   }
 
-  ProblemEvaluator& problem_;
+  NlpProblem& problem_;
   const std::vector<double>& start_;
   NlpResult result_;
 };

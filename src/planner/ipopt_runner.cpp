@@ -90,7 +90,7 @@ IpoptRunner::IpoptRunner(LinearSolver linear_solver, double tolerance)
 
 IpoptRunner::~IpoptRunner() = default;
 
-NlpResult IpoptRunner::solve(ProblemEvaluator& problem, const std::vector<double>& start,
+NlpResult IpoptRunner::solve(NlpProblem& problem, const std::vector<double>& start,
                              int max_iterations, double max_seconds) {
   Ipopt::IpoptApplication& app = *app_->app;
   app.Options()->SetNumericValue("max_cpu_time", max_seconds);
@@ -110,8 +110,7 @@ NlpResult IpoptRunner::solve(ProblemEvaluator& problem, const std::vector<double
   return result;
 }
 
-std::string IpoptRunner::checkDerivatives(ProblemEvaluator& problem,
-                                          const std::vector<double>& start) {
+std::string IpoptRunner::checkDerivatives(NlpProblem& problem, const std::vector<double>& start) {
   // A fresh application so the checker's options do not leak into real solves.
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   const std::string log = "/tmp/mvpc_derivative_check_" + std::to_string(::getpid()) + ".txt";

@@ -102,17 +102,4 @@ void ProblemEvaluator::hessianValues(const double* lambda, double* values) const
     sets_[i]->addHessian(point_, lambda + row_begin_[i], out);
 }
 
-double ProblemEvaluator::maxViolation(const std::vector<double>& x) {
-  MVPC_CHECK(static_cast<int>(x.size()) == variables());
-  const int n = variables();
-  std::vector<double> xl(n), xu(n), gl(rows_), gu(rows_), g(rows_);
-  bounds(xl.data(), xu.data(), gl.data(), gu.data());
-  setPoint(x.data());
-  constraints(g.data());
-  double worst = 0.0;
-  for (int i = 0; i < n; ++i) worst = std::max({worst, xl[i] - x[i], x[i] - xu[i]});
-  for (int i = 0; i < rows_; ++i) worst = std::max({worst, gl[i] - g[i], g[i] - gu[i]});
-  return worst;
-}
-
 }  // namespace mvpc::planner

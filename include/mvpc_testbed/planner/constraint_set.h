@@ -66,20 +66,28 @@ class ProfilePoint {
  public:
   // x must stay valid while the point is read (it is the solver's current iterate).
   explicit ProfilePoint(const SpeedProfile& profile);
-  void set(const double* x);
+  // The speeds s(1..H) at x and the binaries after them; or, in the joint NLP, where the
+  // binaries of every robot are (`binaries`).
+  void set(const double* x) { set(x, x + profile_->horizon()); }
+  void set(const double* x, const double* binaries);
   // The same values as the last set(), at another address.
-  void rebind(const double* x) { x_ = x; }
+  void rebind(const double* x) { rebind(x, x + profile_->horizon()); }
+  void rebind(const double* x, const double* binaries) {
+    x_ = x;
+    binaries_ = binaries;
+  }
 
   const SpeedProfile& profile() const { return *profile_; }
   const double* x() const { return x_; }
   double speed(int k) const { return x_[k - 1]; }  // s(k), k = 1..H
-  double binary(int b) const { return x_[profile_->horizon() + b]; }
+  double binary(int b) const { return binaries_[b]; }
   double stepU(int k) const { return sample_u_[profile_->instantSample(k)]; }  // u(k)
   const path::PathSample& sample(int i) const { return sample_path_[i]; }
 
  private:
   const SpeedProfile* profile_;
   const double* x_ = nullptr;
+  const double* binaries_ = nullptr;
   std::vector<double> sample_u_;
   std::vector<path::PathSample> sample_path_;
 };
@@ -159,8 +167,13 @@ class HessianAccumulator {
 // rule, with ps' the unit tangent: d/ds_m = 2 (ps - q) . ps' w_m and d2/ds_m ds_n =
 // 2 (|ps'|^2 + (ps - q) . ps'') w_m w_n.
 double squaredDistance(const path::PathSample& p, const Eigen::Vector2d& q);
+// d|ps - q|^2 / du = 2 (ps - q) . ps', and d2/du2 = 2 (|ps'|^2 + (ps - q) . ps'').
+double squaredDistanceSlope(const path::PathSample& p, const Eigen::Vector2d& q);
+double squaredDistanceCurvature(const path::PathSample& p, const Eigen::Vector2d& q);
+// Columns first_column + m for the speeds s(m+1) the sample reads (the joint NLP places
+// each robot's speeds at its own offset).
 void addSquaredDistancePattern(const SpeedProfile& profile, int row, int sample,
-                               JacobianPattern& out);
+                               JacobianPattern& out, int first_column = 0);
 void addSquaredDistanceJacobian(const ProfilePoint& at, int sample, const Eigen::Vector2d& q,
                                 JacobianValues& out);
 void addSquaredDistanceHessian(const ProfilePoint& at, int sample, const Eigen::Vector2d& q,

@@ -148,6 +148,11 @@ class LinkDistanceSet : public DistanceRows {
   void add(int sample, const Eigen::Vector2d& target, double eta);
 };
 
+// The radius M (1 - C) + eta_d of a big-M link row (4.17) at the relaxed binary C: eta_d
+// when the link is chosen, M (a bound of the distance wherever the robots can be) more
+// when not. Its derivative in C is -M.
+inline double bigMRadius(double big_m, double eta, double c) { return big_m * (1.0 - c) + eta; }
+
 class BigMLinkSet : public ConstraintSet {
  public:
   BigMLinkSet() : ConstraintSet("big-M link") {}

@@ -1,5 +1,6 @@
-// Ipopt behind one door: every Ipopt option the planner uses is set here, and a
-// ProblemEvaluator is handed to Ipopt through a thin TNLP adapter (src/planner/
+// Ipopt behind one door: every Ipopt option the planner uses is set here, and an
+// NlpProblem (one robot's ProblemEvaluator, or the joint NLP) is handed to Ipopt through a
+// thin TNLP adapter (src/planner/
 // ipopt_adapter.h, the only other code that includes Ipopt). This header does not.
 #pragma once
 
@@ -7,8 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "mvpc_testbed/planner/nlp_problem.h"
 #include "mvpc_testbed/planner/planner_options.h"
-#include "mvpc_testbed/planner/problem_evaluator.h"
 
 namespace mvpc::planner {
 
@@ -34,11 +35,11 @@ class IpoptRunner {
 
   // Solves from `start` (size problem.variables()) within max_iterations and max_seconds
   // (Ipopt's clock: wall time, src/planner/ipopt_clock.cpp).
-  NlpResult solve(ProblemEvaluator& problem, const std::vector<double>& start, int max_iterations,
+  NlpResult solve(NlpProblem& problem, const std::vector<double>& start, int max_iterations,
                   double max_seconds);
 
   // Ipopt's derivative checker (first and second order) at `start`; its printed output.
-  static std::string checkDerivatives(ProblemEvaluator& problem, const std::vector<double>& start);
+  static std::string checkDerivatives(NlpProblem& problem, const std::vector<double>& start);
 
  private:
   struct Application;

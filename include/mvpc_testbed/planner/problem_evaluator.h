@@ -11,10 +11,11 @@
 
 #include "mvpc_testbed/planner/constraint_set.h"
 #include "mvpc_testbed/planner/constraint_sets.h"
+#include "mvpc_testbed/planner/nlp_problem.h"
 
 namespace mvpc::planner {
 
-class ProblemEvaluator {
+class ProblemEvaluator : public NlpProblem {
  public:
   // goal_u: the path length U (kInfinity on a loop: the objective is then -sum u(k)).
   // `profile` must outlive the evaluator.
@@ -33,30 +34,27 @@ class ProblemEvaluator {
 
   const SpeedProfile& profile() const { return *profile_; }
   const VariableBounds& variableBounds() const { return bounds_; }
-  int variables() const { return profile_->horizon() + bounds_.binaries(); }
-  int rows() const { return rows_; }
-  int jacobianNonZeros() const { return jacobian_nonzeros_; }
-  int hessianNonZeros() const {
+  int variables() const override { return profile_->horizon() + bounds_.binaries(); }
+  int rows() const override { return rows_; }
+  int jacobianNonZeros() const override { return jacobian_nonzeros_; }
+  int hessianNonZeros() const override {
     return HessianAccumulator::entries(profile_->horizon(), bounds_.binaries());
   }
   const std::vector<std::unique_ptr<ConstraintSet>>& sets() const { return sets_; }
   int firstRow(std::size_t set) const { return row_begin_[set]; }
 
-  void bounds(double* x_lo, double* x_hi, double* g_lo, double* g_hi) const;
-  // Every evaluation below reads the point last set (x must stay valid until then).
-  void setPoint(const double* x) { point_.set(x); }
-  void samePoint(const double* x) { point_.rebind(x); }  // the values of the last setPoint
-  double objective() const;
-  void objectiveGradient(double* grad) const;
-  void constraints(double* g) const;
-  void jacobianPattern(int* row, int* column) const;
-  void jacobianValues(double* values) const;
-  void hessianPattern(int* row, int* column) const;
-  // sum_i lambda[i] g_i''(x), lower triangle (the objective is linear).
-  void hessianValues(const double* lambda, double* values) const;
-
-  // Largest violation of any bound or row at x (0 when feasible); sets the point to x.
-  double maxViolation(const std::vector<double>& x);
+  void bounds(double* x_lo, double* x_hi, double* g_lo, double* g_hi) const override;
+  void setPoint(const double* x) override { point_.set(x); }
+  void samePoint(const double* x) override { point_.rebind(x); }
+  // The profile at the point last set (the joint NLP reads its robots' samples here).
+  const ProfilePoint& point() const { return point_; }
+  double objective() const override;
+  void objectiveGradient(double* grad) const override;
+  void constraints(double* g) const override;
+  void jacobianPattern(int* row, int* column) const override;
+  void jacobianValues(double* values) const override;
+  void hessianPattern(int* row, int* column) const override;
+  void hessianValues(const double* lambda, double* values) const override;
 
  private:
   void addSet(std::unique_ptr<ConstraintSet> set);
