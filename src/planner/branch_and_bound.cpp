@@ -45,7 +45,8 @@ Links rounded(int horizon, const Links& must, const std::vector<Binary>& binarie
 BranchAndBoundResult branchAndBound(int horizon, const Links& must,
                                     const std::vector<Binary>& binaries,
                                     const std::vector<LinkCountRow>& rows, std::vector<double> warm,
-                                    int max_nodes, double gap, RelaxationOracle& oracle) {
+                                    int max_nodes, double gap, RelaxationOracle& oracle,
+                                    double incumbent) {
   BranchAndBoundResult result;
   if (binaries.empty()) {  // the fixed links already give n_conn everywhere
     result.links = must;
@@ -60,7 +61,9 @@ BranchAndBoundResult branchAndBound(int horizon, const Links& must,
     NlpResult relaxed;
     if (!oracle.relax(node, warm, &relaxed)) continue;  // infeasible: prune
     if (result.nodes == 1) result.relaxation_bound = relaxed.objective;
-    if (result.found && relaxed.objective >= result.best.objective - 1e-9) continue;  // bound
+    // The best objective known: this search's incumbent, else the one given.
+    const auto best = [&]() { return result.found ? result.best.objective : incumbent; };
+    if (relaxed.objective >= best() - 1e-9) continue;  // bound
     const int branch = mostFractional(horizon, binaries.size(), relaxed);
     // Round and polish with those choices fixed, so every incumbent is exactly feasible.
     // An interior-point relaxation leaves binaries the objective does not care about near
@@ -69,13 +72,12 @@ BranchAndBoundResult branchAndBound(int horizon, const Links& must,
     const Links links = rounded(horizon, must, binaries, rows, relaxed);
     warm.assign(relaxed.x.begin(), relaxed.x.begin() + horizon);
     NlpResult polished;
-    if (oracle.fixLinks(links, warm, &polished) &&
-        (!result.found || polished.objective < result.best.objective)) {
+    if (oracle.fixLinks(links, warm, &polished) && polished.objective < best()) {
       result.best = polished;
       result.links = links;
       result.found = true;
     }
-    if (branch < 0 || (result.found && relaxed.objective >= result.best.objective - gap)) continue;
+    if (branch < 0 || relaxed.objective >= best() - gap) continue;
     Node zero = node, one = node;
     zero[branch] = 0;
     one[branch] = 1;
@@ -84,6 +86,18 @@ BranchAndBoundResult branchAndBound(int horizon, const Links& must,
   }
   result.exhausted = stack.empty();
   return result;
+}
+
+std::vector<double> relaxationStart(const std::vector<double>& speeds,
+                                    const std::vector<Binary>& binaries, const Node& node,
+                                    const Links& heuristic) {
+  std::vector<double> start = speeds;
+  for (std::size_t b = 0; b < binaries.size(); ++b) {
+    const std::vector<int>& pick = heuristic[binaries[b].k - 1];
+    const bool picked = std::find(pick.begin(), pick.end(), binaries[b].id) != pick.end();
+    start.push_back(node[b] >= 0 ? node[b] : picked ? 1.0 : 0.0);
+  }
+  return start;
 }
 
 }  // namespace mvpc::planner

@@ -270,6 +270,7 @@ std::map<int, PlanOutcome> SequentialPlanner::solveRound(long step,
 void SequentialPlanner::trackProgress(long step, const std::map<int, RobotState>& start,
                                       RoundReport* report) {
   constexpr double kMovedOn = 1e-3;  // m along its path
+  last_step_ = step;
   for (int id : joined_) {
     const RobotState& s = start.at(id);
     Progress& p = progress_.try_emplace(id, Progress{s.u, step, false}).first->second;
@@ -398,7 +399,6 @@ RoundReport SequentialPlanner::plan(long step, const std::map<int, RobotState>& 
   RoundReport report;
   report.step = step;
   report.order = decisionOrder(step);
-  last_step_ = step;
   trackProgress(step, start, &report);
   // A stuck robot solves first, with the others' plans in force as they stand (and may
   // have been promoted in right of way: promote).

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "mvpc_testbed/planner/branch_and_bound.h"
 #include "mvpc_testbed/scenario/safety_distance.h"
 
 namespace mvpc::planner {
@@ -102,13 +103,7 @@ std::vector<double> ProblemBuilder::relaxationStart(const std::vector<double>& s
                                                     const std::vector<Binary>& binaries,
                                                     const Node& node,
                                                     const Links& heuristic) const {
-  std::vector<double> start = speeds;
-  for (std::size_t b = 0; b < binaries.size(); ++b) {
-    const std::vector<int>& pick = heuristic[binaries[b].k - 1];
-    const bool picked = std::find(pick.begin(), pick.end(), binaries[b].id) != pick.end();
-    start.push_back(node[b] >= 0 ? node[b] : picked ? 1.0 : 0.0);
-  }
-  return start;
+  return planner::relaxationStart(speeds, binaries, node, heuristic);
 }
 
 }  // namespace mvpc::planner

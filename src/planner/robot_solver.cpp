@@ -14,6 +14,7 @@
 #include "mvpc_testbed/planner/planner.h"
 #include "mvpc_testbed/planner/problem_builder.h"
 #include "mvpc_testbed/planner/right_of_way.h"
+#include "mvpc_testbed/planner/solve_parts.h"
 
 namespace mvpc::planner {
 
@@ -30,70 +31,21 @@ bool staysAt(const RobotPlan& plan, double u) {
                      [u](double a) { return std::abs(a - u) <= kStaySlack; });
 }
 
-// The NLPs of one robot's solve, within its budget and counted in its stats.
-class NlpAttempts {
- public:
-  NlpAttempts(IpoptRunner& runner, const PlannerOptions& options, const Deadline& deadline,
-              SolveStats* stats)
-      : runner_(runner), options_(options), deadline_(deadline), stats_(stats) {}
-
-  const Deadline& deadline() const { return deadline_; }
-
-  // One NLP within what is left of the budget; max_iterations < 0: the options'. The
-  // returned point is re-checked on its own, never trusted.
-  bool run(ProblemEvaluator& problem, const std::vector<double>& start, NlpResult* out,
-           int max_iterations = -1) {
-    double max_seconds = kNoTimeLimit;
-    if (deadline_.limited()) {
-      const double left = deadline_.secondsLeft();
-      if (left <= 1e-3) {
-        stats_->failure = "robot time budget used up";
-        stats_->out_of_time = true;
-        return false;
-      }
-      max_seconds = std::min(options_.max_cpu_time, left);
-    }
-    *out = runner_.solve(
-        problem, start, max_iterations < 0 ? options_.max_iterations : max_iterations, max_seconds);
-    ++stats_->nlp_solves;
-    stats_->ipopt_iterations += out->iterations;
-    if (!out->solved) {
-      stats_->failure = out->status;
-      stats_->out_of_time |= out->out_of_time;
-      return false;
-    }
-    const double violation = problem.maxViolation(out->x);
-    if (violation > options_.feasibility_tolerance) {
-      std::ostringstream why;
-      why << "returned point violates a constraint by " << violation;
-      stats_->failure = why.str();
-      return false;
-    }
-    return true;
+// `links` fixed, resting in each gap in turn (best first).
+bool solveWithLinks(NlpAttempts& nlp, const ProblemBuilder& builder, const Gaps& gaps,
+                    const Links& links, const std::vector<double>& warm, NlpResult* out) {
+  SpeedProblem problem = builder.withLinks(links);
+  for (std::size_t g = 0; g < gaps.size(); ++g) {
+    if (problem.resting_gap != nullptr)
+      problem.resting_gap->setWindow(gaps[g].first, gaps[g].second);
+    // A farther gap that is reachable converges in a handful of iterations from the
+    // warm start; proving one unreachable can take a hundred. Cap the exploratory ones.
+    const bool last = g + 1 == gaps.size();
+    if (nlp.run(*problem.evaluator, warm, out, last ? -1 : nlp.options().exploratory_iterations))
+      return true;
   }
-
-  // `links` fixed, resting in each gap in turn (best first).
-  bool withLinks(const ProblemBuilder& builder, const Gaps& gaps, const Links& links,
-                 const std::vector<double>& warm, NlpResult* out) {
-    SpeedProblem problem = builder.withLinks(links);
-    for (std::size_t g = 0; g < gaps.size(); ++g) {
-      if (problem.resting_gap != nullptr)
-        problem.resting_gap->setWindow(gaps[g].first, gaps[g].second);
-      // A farther gap that is reachable converges in a handful of iterations from the
-      // warm start; proving one unreachable can take a hundred. Cap the exploratory ones.
-      const bool last = g + 1 == gaps.size();
-      if (run(*problem.evaluator, warm, out, last ? -1 : options_.exploratory_iterations))
-        return true;
-    }
-    return false;
-  }
-
- private:
-  IpoptRunner& runner_;
-  const PlannerOptions& options_;
-  const Deadline& deadline_;
-  SolveStats* stats_;
-};
+  return false;
+}
 
 // Branch-and-bound's NLPs, solved by Ipopt within the robot's budget.
 class IpoptOracle : public RelaxationOracle {
@@ -116,7 +68,7 @@ class IpoptOracle : public RelaxationOracle {
                          builder_.relaxationStart(warm, binaries_, node, heuristic_), out);
   }
   bool fixLinks(const Links& links, const std::vector<double>& warm, NlpResult* out) override {
-    return attempts_.withLinks(builder_, gaps_, links, warm, out);
+    return solveWithLinks(attempts_, builder_, gaps_, links, warm, out);
   }
 
  private:
@@ -136,23 +88,9 @@ struct RobotSolver::Impl {
 
   RobotPlan makePlan(const PlanRequest& rq, const NlpResult& result, const Links& links,
                      SolvePath solve_path) const {
-    RobotPlan plan;
-    plan.robot_id = rq.robot->id;
-    plan.step = rq.step;
-    plan.dt = rq.settings->dt;
-    plan.start_u = rq.start.u;
-    plan.start_s = rq.start.s;
-    plan.speeds.assign(result.x.begin(), result.x.begin() + rq.settings->horizon);
-    for (double& s : plan.speeds) s = std::clamp(s, 0.0, rq.robot->limits.s_max);
-    if (options.end_at_rest) plan.speeds.back() = 0.0;
-    plan.fallback = false;
-    plan.solve_path = solve_path;
-    plan::integrate(rq.robot->path, &plan);
+    RobotPlan plan = speedPlan(*rq.robot, rq.step, rq.settings->dt, rq.start, result.x.data(),
+                               rq.settings->horizon, options.end_at_rest, solve_path);
     plan.links = declaredLinks(rq, links, plan);
-    if (!rq.robot->loop) {
-      // Ipopt stops within its tolerance of u <= U; never report a point past the goal.
-      for (double& u : plan.arc_lengths) u = std::min(u, rq.robot->path.length());
-    }
     return plan;
   }
 
@@ -198,7 +136,7 @@ PlanOutcome RobotSolver::Impl::solve(const PlanRequest& rq) {
   bool ok = false;
   if (rq.settings->n_conn == 0) {
     links = must;
-    ok = nlp.withLinks(builder, gaps, links, warm, &result);
+    ok = solveWithLinks(nlp, builder, gaps, links, warm, &result);
   } else if (options.fast_path) {
     // A choice short of n_conn at some step would let the plan drive out of range there:
     // only full choices are solved.
@@ -210,13 +148,13 @@ PlanOutcome RobotSolver::Impl::solve(const PlanRequest& rq) {
     links = chooseLinks(rq, builder.geometry(), must,
                         rq.previous != nullptr ? &rq.previous->links : nullptr,
                         freeMotion(rq, options.end_at_rest));
-    ok = full(links) && nlp.withLinks(builder, gaps, links, warm, &result);
+    ok = full(links) && solveWithLinks(nlp, builder, gaps, links, warm, &result);
     if (!ok) {
       const Links nearest =
           chooseLinks(rq, builder.geometry(), must, nullptr, warmStartMotion(rq, warm));
       if (nearest != links && full(nearest)) {
         links = nearest;
-        ok = nlp.withLinks(builder, gaps, links, warm, &result);
+        ok = solveWithLinks(nlp, builder, gaps, links, warm, &result);
         path = SolvePath::kNearestLinks;
       }
     }

@@ -40,9 +40,20 @@ struct BranchAndBoundResult {
 // `must`: the links fixed in every node; `rows` count over `binaries`; `warm`: the speeds
 // the first relaxation starts from (later ones from the last relaxation rounded). At most
 // max_nodes nodes; a relaxation within `gap` of the incumbent is not branched on.
+// `horizon`: the number of speed variables, before the binaries (H for one robot, N H for
+// the joint round). `incumbent`: an objective already reached another way (the joint
+// round's fast path); only choices better than it are returned.
 BranchAndBoundResult branchAndBound(int horizon, const Links& must,
                                     const std::vector<Binary>& binaries,
                                     const std::vector<LinkCountRow>& rows, std::vector<double> warm,
-                                    int max_nodes, double gap, RelaxationOracle& oracle);
+                                    int max_nodes, double gap, RelaxationOracle& oracle,
+                                    double incumbent = std::numeric_limits<double>::infinity());
+
+// A relaxation's start: `speeds`, then each binary at its node's value or, where free,
+// 1 if `heuristic` links that robot (or pair) then, else 0 (so from a point the
+// fixed-link NLP would accept).
+std::vector<double> relaxationStart(const std::vector<double>& speeds,
+                                    const std::vector<Binary>& binaries, const Node& node,
+                                    const Links& heuristic);
 
 }  // namespace mvpc::planner

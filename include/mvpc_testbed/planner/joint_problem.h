@@ -41,6 +41,7 @@ struct JointRobot {
   const TurnRateCap* cap = nullptr;  // null: no turn-rate rows
   RobotState start;
   bool fixed = false;  // held at rest at start.u (at its goal, frozen): no motion to decide
+  SolvePath held = SolvePath::kAtGoal;  // why, when fixed: kAtGoal or kFrozen
 };
 
 // Robots a < b (indices into the problem's robots) and the distance they must keep.

@@ -131,6 +131,13 @@ class SequentialPlanner {
   // Order to use at `step` (the scenario's, or a seeded random permutation).
   std::vector<int> decisionOrder(long step) const;
 
+  // For a round planner that keeps its robots here (JointRoundPlanner): robot `id` and
+  // its path's turn-rate cap, and the progress tracking of a round at `step` — counts
+  // deadlocks detected (a robot stuck) and resolved (it moved on again).
+  const scenario::Robot& robot(int id) const { return member(id).robot; }
+  const TurnRateCap& turnCap(int id) const { return member(id).cap; }
+  void trackProgress(long step, const std::map<int, RobotState>& start, RoundReport* report);
+
  private:
   // One robot taking part: its path's turn-rate cap (which points into `robot`, so a
   // member never moves: they live in a map) and its conflict zones against robots before
@@ -160,8 +167,6 @@ class SequentialPlanner {
                                         const std::vector<int>& order, const Deadline& deadline,
                                         int* fallbacks);
 
-  // Counts deadlocks detected (a robot stuck) and resolved (it moved on again).
-  void trackProgress(long step, const std::map<int, RobotState>& start, RoundReport* report);
   std::vector<std::string> waitsOf(int robot_id) const;
   // A robot found stuck that gives way by priority to a robot that has still to pass its
   // zone ahead moves just above that robot in priority — once per pair, so promotions

@@ -1,0 +1,145 @@
+#include "mvpc_testbed/planner/joint_round.h"
+
+#include <algorithm>
+#include <limits>
+#include <utility>
+
+#include "mvpc_testbed/planner/branch_and_bound.h"
+#include "mvpc_testbed/planner/solve_parts.h"
+
+namespace mvpc::planner {
+namespace {
+
+// Branch-and-bound's NLPs: the joint relaxations and fixed-link problems, by Ipopt within
+// the round's budget.
+class JointOracle : public RelaxationOracle {
+ public:
+  JointOracle(NlpAttempts& attempts, const JointSetup& setup, const Links& must,
+              const std::vector<Binary>& binaries, const std::vector<LinkCountRow>& rows,
+              const Links& heuristic)
+      : attempts_(attempts),
+        setup_(setup),
+        must_(must),
+        binaries_(binaries),
+        rows_(rows),
+        heuristic_(heuristic) {}
+
+  bool timeLeft() const override { return !attempts_.deadline().passed(); }
+  bool relax(const Node& node, const std::vector<double>& warm, NlpResult* out) override {
+    std::unique_ptr<JointProblem> problem = setup_.relaxation(must_, binaries_, rows_, node);
+    return attempts_.run(*problem, relaxationStart(warm, binaries_, node, heuristic_), out);
+  }
+  bool fixLinks(const Links& links, const std::vector<double>& warm, NlpResult* out) override {
+    // Rounding lists a pair's link once per end that counted it.
+    std::unique_ptr<JointProblem> problem = setup_.withLinks(JointSetup::distinct(links));
+    return attempts_.run(*problem, warm, out);
+  }
+
+ private:
+  NlpAttempts& attempts_;
+  const JointSetup& setup_;
+  const Links& must_;
+  const std::vector<Binary>& binaries_;
+  const std::vector<LinkCountRow>& rows_;
+  const Links& heuristic_;
+};
+
+// The links the plans in force declare, as pairs: jointly feasible with those plans.
+Links linksInForce(const JointSetup& setup, const std::vector<const RobotPlan*>& in_force) {
+  Links links(setup.horizon());
+  for (int r = 0; r < setup.robots(); ++r) {
+    const RobotPlan& plan = *in_force[r];
+    for (int k = 1; k <= setup.horizon() && k <= static_cast<int>(plan.links.size()); ++k) {
+      for (int id : plan.links[k - 1]) {
+        for (int j = 0; j < setup.robots(); ++j) {
+          if (j != r && setup.robot(j).robot->id == id) links[k - 1].push_back(setup.pairOf(r, j));
+        }
+      }
+    }
+  }
+  return JointSetup::distinct(std::move(links));
+}
+
+}  // namespace
+
+std::vector<PlanOutcome> solveJointRound(IpoptRunner& runner, const PlannerOptions& options,
+                                         const scenario::PlannerSettings& settings, long step,
+                                         const std::vector<JointRobot>& robots,
+                                         const std::vector<const RobotPlan*>& in_force,
+                                         const Deadline& deadline) {
+  const Deadline::Clock::time_point t0 = Deadline::Clock::now();
+  MVPC_CHECK(robots.size() == in_force.size() && !robots.empty());
+  const int n = static_cast<int>(robots.size()), h = settings.horizon;
+  const JointSetup setup(robots, settings, options);
+  SolveStats stats;
+  NlpAttempts nlp(runner, options, deadline, &stats);
+  // The plans in force are a feasible point with their own links (the invariant).
+  std::vector<double> warm(setup.speeds(), 0.0);
+  for (int r = 0; r < n; ++r) {
+    if (robots[r].fixed || in_force[r]->horizon() != h) continue;
+    for (int k = 0; k < h; ++k)
+      warm[r * h + k] = std::clamp(in_force[r]->speeds[k], 0.0, robots[r].robot->limits.s_max);
+  }
+  const Links kept = linksInForce(setup, in_force);
+  NlpResult best;
+  Links links = kept;
+  bool found = nlp.run(*setup.withLinks(kept), warm, &best);
+  SolvePath path = SolvePath::kFixedLinks;
+  if (settings.n_conn > 0) {
+    // A better choice of links, searched from where the fast path got.
+    const Links must(h);
+    std::vector<Binary> binaries;
+    std::vector<LinkCountRow> rows;
+    const std::string shortfall = setup.linkBinaries(must, &binaries, &rows);
+    if (shortfall.empty() && !binaries.empty()) {
+      if (found) warm.assign(best.x.begin(), best.x.begin() + setup.speeds());
+      JointOracle oracle(nlp, setup, must, binaries, rows, found ? links : kept);
+      BranchAndBoundResult bb = branchAndBound(
+          setup.speeds(), must, binaries, rows, warm, options.max_bb_nodes, options.bb_gap, oracle,
+          found ? best.objective : std::numeric_limits<double>::infinity());
+      stats.bb_nodes = bb.nodes;
+      stats.bb_relaxation = bb.relaxation_bound;
+      if (bb.found) {
+        best = std::move(bb.best);
+        links = JointSetup::distinct(std::move(bb.links));
+        path = SolvePath::kBranchAndBound;
+        found = true;
+      }
+      if (found) stats.bb_incumbent = best.objective;
+    } else if (!shortfall.empty() && !found) {
+      stats.failure = "connectivity: " + shortfall;
+    }
+  }
+  std::vector<PlanOutcome> outcomes;
+  for (int r = 0; r < n; ++r) {
+    const JointRobot& jr = robots[r];
+    PlanOutcome outcome;
+    if (!found) {
+      // Every robot keeps its plan in force: jointly feasible by the invariant.
+      outcome.plan = *in_force[r];
+      if (!jr.fixed) {
+        outcome.plan.fallback = true;
+        outcome.plan.solve_path = SolvePath::kFallback;
+      }
+    } else {
+      const RobotState start{jr.start.u, jr.fixed ? 0.0 : jr.start.s};
+      outcome.plan = speedPlan(*jr.robot, step, settings.dt, start, best.x.data() + r * h, h,
+                               options.end_at_rest, jr.fixed ? jr.held : path);
+      outcome.plan.links.assign(h, {});
+      for (int k = 1; k <= h; ++k) {
+        for (int p : links[k - 1]) {
+          const RobotPair& pair = setup.pairs()[p];
+          if (pair.a == r || pair.b == r)
+            outcome.plan.links[k - 1].push_back(robots[pair.a == r ? pair.b : pair.a].robot->id);
+        }
+      }
+    }
+    outcome.stats = stats;
+    outcomes.push_back(std::move(outcome));
+  }
+  const double wall_ms = millisecondsSince(t0);
+  for (PlanOutcome& o : outcomes) o.stats.wall_ms = wall_ms;
+  return outcomes;
+}
+
+}  // namespace mvpc::planner
