@@ -103,7 +103,8 @@ add_library(mvpc_planner src/planner/turn_rate_cap.cpp
   src/planner/problem_evaluator.cpp src/planner/ipopt_adapter.cpp src/planner/ipopt_runner.cpp
   src/planner/planner_options.cpp src/planner/request_geometry.cpp src/planner/link_choice.cpp
   src/planner/right_of_way.cpp src/planner/problem_builder.cpp src/planner/branch_and_bound.cpp
-  src/planner/robot_solver.cpp src/planner/planner.cpp src/planner/offline_run.cpp
+  src/planner/robot_solver.cpp src/planner/planner.cpp src/planner/round_planner.cpp
+  src/planner/offline_run.cpp
   src/planner/ipopt_clock.cpp)
 target_include_directories(mvpc_planner PUBLIC include)
 target_link_libraries(mvpc_planner PUBLIC mvpc_plan mvpc_scenario PRIVATE PkgConfig::IPOPT)

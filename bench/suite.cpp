@@ -1,17 +1,17 @@
 // bench_suite [DIR] [--generate COUNT [--seed-base S] [--layouts L,L,...] [--n-conn K,K,...]
 //             [--robots N,N,...] [--horizon H]] [--max-steps N] [--stall-steps N]
-//             [--deterministic]
-// Runs the planner on shared-arena scenarios and audits each run: every *.yaml in DIR
-// (default config/scenarios/suite/), or COUNT scenarios drawn by the generator (instance
-// i: seed S + i, layout and n_conn in turn from the lists, N from --robots or drawn in
-// 4..20 from the seed, a quarter of the robots fast in every other instance). One row per
-// instance: N, status (complete; incomplete after max-steps; unsolvable: the planner
-// found every robot not at its goal stuck, and who waits on whom is printed; stalled:
-// cut short when nothing has moved for --stall-steps steps; refused), completion time, the lower
-// bound (eval/lower_bound.h), their ratio, violations of each kind (eval::audit), fallbacks (for
-// lack of time, for infeasibility), deadlocks detected / resolved, solve median and p99, round p99;
-// then a summary line, and every refusal or failure with its reason. Progress lines on stderr.
-// Built with the project, never run as a test.
+//             [--round KIND] [--deterministic]
+// Runs the planner (the round planner KIND, default sequential: planner_options.h) on shared-arena
+// scenarios and audits each run: every *.yaml in DIR (default config/scenarios/suite/), or COUNT
+// scenarios drawn by the generator (instance i: seed S + i, layout and n_conn in turn from the
+// lists, N from --robots or drawn in 4..20 from the seed, a quarter of the robots fast in every
+// other instance). One row per instance: N, status (complete; incomplete after max-steps;
+// unsolvable: the planner found every robot not at its goal stuck, and who waits on whom is
+// printed; stalled: cut short when nothing has moved for --stall-steps steps; refused), completion
+// time, the lower bound (eval/lower_bound.h), their ratio, violations of each kind (eval::audit),
+// fallbacks (for lack of time, for infeasibility), deadlocks detected / resolved, solve median and
+// p99, round p99; then a summary line, and every refusal or failure with its reason. Progress lines
+// on stderr. Built with the project, never run as a test.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -44,13 +44,14 @@ namespace {
 void usage(std::ostream& out) {
   out << "usage: bench_suite [DIR] [--generate COUNT [--seed-base S] [--layouts L,L,...]\n"
          "                   [--n-conn K,K,...] [--robots N,N,...] [--horizon H]]\n"
-         "                   [--max-steps N] [--stall-steps N] [--deterministic]\n"
+         "                   [--max-steps N] [--stall-steps N] [--round KIND] [--deterministic]\n"
          "Plans and audits every scenario of DIR (default config/scenarios/suite/), or COUNT\n"
          "generated ones (seed S + i; layouts and n_conn taken in turn; N from --robots or\n"
          "drawn in 4..20; defaults: seed-base 1000, every shared layout, n-conn 0,1,2,\n"
          "horizon 10). --max-steps: per instance (default: 4 x the lower bound + 50 steps).\n"
          "--stall-steps N: cut an instance short, as stalled, once the robots' summed progress\n"
          "has not grown by 1 mm in N steps (default 60; 0: never).\n"
+         "--round KIND: the round planner (sequential, the default).\n"
          "--deterministic: iteration and node limits only, no wall-clock budget.\n";
 }
 
@@ -121,7 +122,7 @@ struct RunRecorder {
       run.s.push_back({r.start_speed});
     }
   }
-  void record(const planner::RoundReport& report, const planner::SequentialPlanner& planner) {
+  void record(const planner::RoundReport& report, const planner::RoundPlanner& planner) {
     run.rounds.push_back(report);
     for (std::size_t i = 0; i < sc.robots.size(); ++i) {
       const scenario::Robot& r = sc.robots[i];
@@ -186,7 +187,7 @@ Row runInstance(const Instance& in, const planner::PlannerOptions& options, long
   double progress = 0.0;   // the most summed progress seen so far
   long progressed_at = 0;  // step at which it last grew by a millimetre
   const auto on_round = [&](const planner::RoundReport& report,
-                            const planner::SequentialPlanner& planner) {
+                            const planner::RoundPlanner& planner) {
     recorder.record(report, planner);
     if (recorder.progress() > progress + 1e-3) {
       progress = recorder.progress();
@@ -309,7 +310,7 @@ int main(int argc, char** argv) {
   std::string error;
   const bool parsed = tools::parseCommandLine(argc, argv,
                                               {"--generate", "--seed-base", "--layouts", "--n-conn",
-                                               "--robots", "--horizon", "--max-steps"},
+                                               "--robots", "--horizon", "--max-steps", "--round"},
                                               {"--deterministic"}, &args, &error);
   const int exit_now = tools::commandLineExit(parsed, args, error, usage);
   if (exit_now >= 0) return exit_now;
@@ -326,6 +327,12 @@ int main(int argc, char** argv) {
   }
   planner::PlannerOptions options;
   options.deterministic = args.flag("--deterministic");
+  if (args.has("--round")) {
+    const auto round = planner::roundKindNamed(args.value("--round"));
+    if (!round)
+      return fail("--round '" + args.value("--round") + "': " + planner::expectedRoundKinds());
+    options.round = *round;
+  }
   long max_steps = 0;
   if (args.has("--max-steps") &&
       (!tools::parseLong(args.value("--max-steps"), &max_steps) || max_steps < 1)) {

@@ -1,4 +1,6 @@
 # planner_node settings (private parameters; the problem itself is in the scenario file).
+round: sequential        # the round planner (round_planner.h): sequential, the seed's
+                         # decision-ordered round (the only one with mode: distributed)
 pose_timeout: 0.5        # s: older poses do not arm the run and are warned of
 start_tolerance: 0.10    # m: a robot this close to its path start is ready
 projection_window: 0.3   # m either side of the last progress searched for the next pose

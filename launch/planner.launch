@@ -10,6 +10,7 @@
   <arg name="robot_id" default="-1"/>
   <arg name="auto_start" default="false"/>
   <arg name="settings" default="$(find mvpc_testbed)/config/planner.yaml"/>
+  <arg name="round" default=""/>  <!-- empty: the settings file's -->
   <param name="scenario_file" value="$(arg scenario)"/>
   <group ns="$(eval '/' if mode == 'centralised' else 'robot_' + str(robot_id))">
     <node pkg="mvpc_testbed" type="planner_node" name="planner" required="true" output="screen">
@@ -17,6 +18,7 @@
       <param name="mode" value="$(arg mode)"/>
       <param name="robot_id" value="$(arg robot_id)"/>
       <param name="auto_start" value="$(arg auto_start)"/>
+      <param if="$(eval round != '')" name="round" value="$(arg round)"/>
     </node>
   </group>
 </launch>

@@ -19,6 +19,7 @@
   <arg name="sim_settings" default="$(find mvpc_testbed)/config/sim.yaml"/>
   <arg name="follower_settings" default="$(find mvpc_testbed)/config/follower.yaml"/>
   <arg name="planner_settings" default="$(find mvpc_testbed)/config/planner.yaml"/>
+  <arg name="round" default=""/>  <!-- the round planner; empty: planner_settings' -->
   <arg name="localiser" default="false"/>
   <arg name="cameras" default="$(find mvpc_testbed)/config/sim_cameras.yaml"/>
   <arg name="localiser_settings" default="$(find mvpc_testbed)/config/localiser.yaml"/>
@@ -50,6 +51,7 @@
         respawn_delay="5" output="screen">
     <rosparam file="$(arg planner_settings)" command="load"/>
     <param name="mode" value="centralised"/>
+    <param if="$(eval round != '')" name="round" value="$(arg round)"/>
     <param name="auto_start" value="true"/>
   </node>
   <node pkg="mvpc_testbed" type="safety_monitor_node" name="safety_monitor" output="screen"/>

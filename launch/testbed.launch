@@ -22,6 +22,7 @@
   <arg name="localiser_settings" default="$(find mvpc_testbed)/config/localiser.yaml"/>
   <arg name="follower_settings" default="$(find mvpc_testbed)/config/follower.yaml"/>
   <arg name="planner_settings" default="$(find mvpc_testbed)/config/planner.yaml"/>
+  <arg name="round" default=""/>  <!-- the round planner; empty: planner_settings' -->
   <arg name="machines" default="$(find mvpc_testbed)/config/machines.yaml"/>
   <arg name="camera_pc" default="localhost"/>
   <arg name="camera_pc_user" default=""/>
@@ -50,6 +51,7 @@
         name="planner" required="true" output="screen">
     <rosparam file="$(arg planner_settings)" command="load"/>
     <param name="mode" value="centralised"/>
+    <param if="$(eval round != '')" name="round" value="$(arg round)"/>
   </node>
 
   <node pkg="mvpc_testbed" type="safety_monitor_node" name="safety_monitor" output="screen"/>

@@ -6,8 +6,9 @@ namespace mvpc::planner {
 
 OfflineRun runOffline(
     const scenario::Scenario& sc, const PlannerOptions& options, long max_steps,
-    const std::function<void(const RoundReport&, const SequentialPlanner&)>& on_round) {
-  SequentialPlanner planner(sc, options);
+    const std::function<void(const RoundReport&, const RoundPlanner&)>& on_round) {
+  const std::unique_ptr<RoundPlanner> round = makeRoundPlanner(sc, options);
+  RoundPlanner& planner = *round;
   OfflineRun run;
   std::map<int, RobotState> state;
   for (const scenario::Robot& r : sc.robots) {

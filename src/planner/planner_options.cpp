@@ -1,6 +1,43 @@
 #include "mvpc_testbed/planner/planner_options.h"
 
+#include <utility>
+
+#include "mvpc_testbed/check/check.h"
+
 namespace mvpc::planner {
+
+namespace {
+const std::vector<std::pair<RoundKind, std::string>> kRoundKinds = {
+    {RoundKind::kSequential, "sequential"},
+};
+}  // namespace
+
+std::string roundKindName(RoundKind kind) {
+  for (const auto& [k, name] : kRoundKinds)
+    if (k == kind) return name;
+  MVPC_CHECK_MSG(false, "round kind without a name");
+  return {};
+}
+
+std::vector<std::string> roundKindNames() {
+  std::vector<std::string> names;
+  for (const auto& entry : kRoundKinds) names.push_back(entry.second);
+  return names;
+}
+
+std::string expectedRoundKinds() {
+  std::string text = "expected ";
+  const std::vector<std::string> names = roundKindNames();
+  for (std::size_t i = 0; i < names.size(); ++i)
+    text += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+  return text;
+}
+
+std::optional<RoundKind> roundKindNamed(const std::string& name) {
+  for (const auto& [kind, n] : kRoundKinds)
+    if (n == name) return kind;
+  return std::nullopt;
+}
 
 std::vector<scenario::SettingField<PlannerOptions>> timeBudgetFields() {
   using scenario::settingField;

@@ -66,7 +66,7 @@ std::vector<run::RobotFix> MeasuredFleet::fixes() const {
 }
 
 std::map<int, plan::RobotState> MeasuredFleet::startStates(
-    planner::SequentialPlanner& planner, const ros::Time& at,
+    planner::RoundPlanner& planner, const ros::Time& at,
     const std::function<ros::Time(long step)>& step_stamp) const {
   std::map<int, plan::RobotState> start;
   for (const auto& [id, m] : robots_) {

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "mvpc_testbed/plan/path_progress.h"
-#include "mvpc_testbed/planner/planner.h"
+#include "mvpc_testbed/planner/round_planner.h"
 #include "mvpc_testbed/run/run_coordinator.h"
 #include "mvpc_testbed/scenario/scenario.h"
 #include "node_diagnostics.h"
@@ -40,7 +40,7 @@ class MeasuredFleet {
   // not follow their plans: they are taken at rest where they stand, so that a release
   // resumes from the truth.
   std::map<int, plan::RobotState> startStates(
-      planner::SequentialPlanner& planner, const ros::Time& at,
+      planner::RoundPlanner& planner, const ros::Time& at,
       const std::function<ros::Time(long step)>& step_stamp) const;
   // Whether the emergency stop holds the robots.
   bool estop() const { return estop_; }

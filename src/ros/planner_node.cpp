@@ -1,6 +1,7 @@
 // planner_node: the receding-horizon planner live (DESIGN.md). Every dt from the run's
 // epoch it takes every robot's latest pose, predicts its start state for the instant the
-// next plans take effect, runs the sequential round and publishes each robot's plan.
+// next plans take effect, runs the round (~round: the round planner, round_planner.h) and
+// publishes each robot's plan.
 //
 //   centralised (default): one node plans every robot in decision order.
 //   distributed (~mode:=distributed ~robot_id:=<id>): one node per robot; it waits, up to
@@ -21,12 +22,14 @@
 
 #include <algorithm>
 #include <map>
+#include <memory>
 #include <vector>
 
 #include "live_settings.h"
 #include "measured_fleet.h"
 #include "mvpc_testbed/PlannerConfig.h"
 #include "mvpc_testbed/check/check.h"
+#include "mvpc_testbed/planner/planner.h"
 #include "mvpc_testbed/run/run_coordinator.h"
 #include "node_params.h"
 #include "plan_conversions.h"
@@ -51,13 +54,13 @@ class PlannerNode {
       : scenario_(loadScenarioParam(pnh)),
         settings_(loadPlannerSettings(pnh, scenario_)),
         leader_(isLeader(settings_, scenario_)),
-        planner_(scenario_, settings_.options),
+        planner_(planner::makeRoundPlanner(scenario_, settings_.options)),
         run_(runSettings(settings_, dt())),
         diagnostics_(nh),
         output_(nh, plannedRobots(settings_, scenario_), settings_, dt(), diagnostics_.updater()),
         fleet_(nh, scenario_, settings_, diagnostics_.updater()),
         live_(pnh, planner::timeBudgetFields(), settings_.options, budgetCheck(dt()),
-              [this](const planner::PlannerOptions& o) { planner_.setTimeBudgets(o); }),
+              [this](const planner::PlannerOptions& o) { planner_->setTimeBudgets(o); }),
         nh_(nh),
         start_(
             nh, leader_, run_, [this] { return fleet_.fixes(); },
@@ -69,18 +72,26 @@ class PlannerNode {
             [this, id = r.id](const mvpc_testbed::RobotPlanConstPtr& m) { onPlan(id, *m); }));
     if (leader_) publishScenario(nh, pnh);
     ROS_INFO(
-        "planner_node: %s%s, scenario %s: %zu robots, dt %.3f s, H %d, n_conn %d, "
+        "planner_node: %s%s, %s round, scenario %s: %zu robots, dt %.3f s, H %d, n_conn %d, "
         "eta_d %.3f m; %s",
         settings_.distributed ? "distributed, robot " : "centralised",
         settings_.distributed ? std::to_string(settings_.robot_id).c_str() : "",
-        scenario_.source.c_str(), scenario_.robots.size(), dt(), scenario_.planner.horizon,
-        scenario_.planner.n_conn, scenario_.planner.eta_d,
+        planner::roundKindName(settings_.options.round).c_str(), scenario_.source.c_str(),
+        scenario_.robots.size(), dt(), scenario_.planner.horizon, scenario_.planner.n_conn,
+        scenario_.planner.eta_d,
         leader_ ? (settings_.auto_start ? "starts once armed" : "starts on /start once armed")
                 : "starts on the leader's /run_epoch");
   }
 
  private:
   double dt() const { return scenario_.planner.dt; }
+  // Distributed mode plans its own robot by the sequential round's parts (the loader
+  // refuses another round with it).
+  planner::SequentialPlanner& sequential() {
+    auto* planner = dynamic_cast<planner::SequentialPlanner*>(planner_.get());
+    MVPC_CHECK_MSG(planner != nullptr, "distributed mode without the sequential round");
+    return *planner;
+  }
   ros::Time stepStamp(long step) const { return epoch_ + ros::Duration(step * dt()); }
 
   // The scenario as run and the settings in force, latched on /scenario for every bag to
@@ -104,7 +115,7 @@ class PlannerNode {
       ROS_WARN_THROTTLE(2.0, "planner_node: plan of robot %d rejected: %s", id, error.c_str());
       return;
     }
-    planner_.recordPlan(plan);
+    sequential().recordPlan(plan);
     run_.planReceived(id, plan.step);
     act(run_.poll(now()));
   }
@@ -121,8 +132,8 @@ class PlannerNode {
   std::map<int, plan::RobotState> startStates(long step) {
     // Robots held by the emergency stop follow no plan: everyone plans, and falls back,
     // from rest where they stand (the plans before this step no longer describe them).
-    if (fleet_.estop()) planner_.forgetPlansBefore(step);
-    return fleet_.startStates(planner_, stepStamp(step), [this](long k) { return stepStamp(k); });
+    if (fleet_.estop()) planner_->forgetPlansBefore(step);
+    return fleet_.startStates(*planner_, stepStamp(step), [this](long k) { return stepStamp(k); });
   }
 
   // Plans step `step`, setting the next round's timer for when this step takes effect.
@@ -132,17 +143,17 @@ class PlannerNode {
         until(run_.nextRoundTime()),
         [this](const ros::TimerEvent&) { planStep(run_.stepToPlan(now())); }, true);
     if (settings_.distributed) {
-      act(run_.openWait(step, planner_.decisionOrder(step), now()));  // one still waiting
+      act(run_.openWait(step, sequential().decisionOrder(step), now()));  // one still waiting
       pending_start_ = startStates(step);
       deadline_timer_ = nh_.createTimer(
           until(*run_.deadline()), [this](const ros::TimerEvent&) { act(run_.poll(now())); }, true);
       act(run_.poll(now()));
       return;
     }
-    const planner::RoundReport report = planner_.plan(step, startStates(step));
-    for (const auto& [id, plan] : planner_.plans())
-      output_.publishSolved(plan, planner_.solveStats(id), stepStamp(plan.step));
-    output_.reportRound(report.step, report.wall_ms, report.fallbacks, planner_.plans());
+    const planner::RoundReport report = planner_->plan(step, startStates(step));
+    for (const auto& [id, plan] : planner_->plans())
+      output_.publishSolved(plan, planner_->solveStats(id), stepStamp(plan.step));
+    output_.reportRound(report.step, report.wall_ms, report.fallbacks, planner_->plans());
   }
 
   // Distributed: the wait's decision for the own plan.
@@ -154,30 +165,31 @@ class PlannerNode {
 
   // Solves the own robot against the predecessors' new plans for the step.
   void planOwn(long step) {
+    planner::SequentialPlanner& planner = sequential();
     std::map<int, plan::RobotPlan> fresh;
-    for (int id : planner_.decisionOrder(step)) {
+    for (int id : planner.decisionOrder(step)) {
       if (id == settings_.robot_id) break;
-      MVPC_CHECK_MSG(planner_.plan(id).step == step, "robot " + std::to_string(id) +
-                                                         "'s plan is not for step " +
-                                                         std::to_string(step) + ", the wait's");
-      fresh.emplace(id, planner_.plan(id));
+      MVPC_CHECK_MSG(planner.plan(id).step == step, "robot " + std::to_string(id) +
+                                                        "'s plan is not for step " +
+                                                        std::to_string(step) + ", the wait's");
+      fresh.emplace(id, planner.plan(id));
     }
     const auto t0 = ros::WallTime::now();
-    const auto previous = planner_.shiftedPlans(step, pending_start_);
-    const planner::PlanOutcome own = planner_.planRobot(
+    const auto previous = planner.shiftedPlans(step, pending_start_);
+    const planner::PlanOutcome own = planner.planRobot(
         settings_.robot_id, step, pending_start_.at(settings_.robot_id), fresh, previous);
-    planner_.recordPlan(own.plan, own.stats);
+    planner.recordPlan(own.plan, own.stats);
     output_.publishSolved(own.plan, own.stats, stepStamp(step));
     output_.reportRound(step, (ros::WallTime::now() - t0).toSec() * 1e3, own.plan.fallback ? 1 : 0,
-                        planner_.plans());
+                        planner.plans());
   }
 
   void publishOwnFallback(long step, const std::string& why) {
-    plan::RobotPlan own = planner_.shiftedPlans(step, pending_start_).at(settings_.robot_id);
+    plan::RobotPlan own = sequential().shiftedPlans(step, pending_start_).at(settings_.robot_id);
     own.fallback = true;
     planner::SolveStats stats;
     stats.failure = why;
-    planner_.recordPlan(own, stats);
+    sequential().recordPlan(own, stats);
     output_.publish(own, stats, stepStamp(step));
     ROS_WARN_THROTTLE(2.0, "planner_node: robot %d step %ld: %s; keeping the shifted plan (4.18)",
                       own.robot_id, step, why.c_str());
@@ -185,8 +197,8 @@ class PlannerNode {
 
   scenario::Scenario scenario_;
   PlannerNodeSettings settings_;
-  bool leader_;  // latches /run_epoch and /scenario
-  planner::SequentialPlanner planner_;
+  bool leader_;                                     // latches /run_epoch and /scenario
+  std::unique_ptr<planner::RoundPlanner> planner_;  // settings_.options.round's
   run::RunCoordinator run_;
   NodeDiagnostics diagnostics_;
   PlanOutput output_;

@@ -18,10 +18,10 @@ std::function<std::optional<scenario::SettingProblem>(const planner::PlannerOpti
 
 // Every private parameter loadPlannerSettings reads (an unknown one is refused).
 const std::vector<std::string> kPlannerParams = {
-    "scenario_file",     "mode",           "robot_id",
-    "auto_start",        "pose_timeout",   "start_tolerance",
-    "projection_window", "goal_tolerance", "wait_budget",
-    "plan_lifetime",     "round_warn",     "fallback_warn_rounds"};
+    "scenario_file",       "mode",         "robot_id",        "round",
+    "auto_start",          "pose_timeout", "start_tolerance", "projection_window",
+    "goal_tolerance",      "wait_budget",  "plan_lifetime",   "round_warn",
+    "fallback_warn_rounds"};
 
 PlannerNodeSettings loadPlannerSettings(const ros::NodeHandle& pnh, const scenario::Scenario& sc) {
   scenario::requireCoordination(sc);  // a pair that can never pass each other: refuse to start
@@ -36,6 +36,17 @@ PlannerNodeSettings loadPlannerSettings(const ros::NodeHandle& pnh, const scenar
                          "': expected centralised or distributed");
   s.distributed = mode == "distributed";
   if (s.distributed) s.robot_id = loadRobotIdParam(pnh, sc);
+  const std::string round =
+      pnh.param<std::string>("round", planner::roundKindName(s.options.round));
+  const auto round_kind = planner::roundKindNamed(round);
+  if (!round_kind)
+    throw ParameterError("parameter " + pnh.resolveName("round") + " = '" + round +
+                         "': " + planner::expectedRoundKinds());
+  // One node plans one robot in distributed mode: only the sequential round splits so.
+  if (s.distributed && *round_kind != planner::RoundKind::kSequential)
+    throw ParameterError("parameter " + pnh.resolveName("round") + " = '" + round + "' needs " +
+                         pnh.resolveName("mode") + " = centralised: one node must see every robot");
+  s.options.round = *round_kind;
   s.auto_start = pnh.param("auto_start", s.auto_start);
   s.pose_timeout = loadBoundedParam(pnh, "pose_timeout", s.pose_timeout, 1e-3, 10.0);
   s.start_tolerance = loadBoundedParam(pnh, "start_tolerance", s.start_tolerance, 1e-3, 1.0);

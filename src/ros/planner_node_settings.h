@@ -17,6 +17,7 @@ namespace mvpc::ros_adapters {
 
 struct PlannerNodeSettings {
   bool distributed = false;         // ~mode: centralised | distributed
+                                    // (~round: options.round; distributed: sequential)
   int robot_id = -1;                // ~robot_id: the robot a distributed node plans
   bool auto_start = false;          // start once armed, without waiting for /start
   double pose_timeout = 0.5;        // s: older poses do not arm the run (and are warned of)

@@ -1,5 +1,5 @@
-// plan_scenario SCENARIO.yaml [--n-conn K] [--order 3,1,2,...] [--csv FILE] [--json FILE]
-//               [--max-steps N] [--quiet] [--deterministic]
+// plan_scenario SCENARIO.yaml [--n-conn K] [--order 3,1,2,...] [--round KIND] [--csv FILE]
+//               [--json FILE] [--max-steps N] [--quiet] [--deterministic]
 // Runs the whole scenario offline (every robot executes its first planned step exactly)
 // until every robot is at its goal or the step limit; prints a line per RH step and a
 // summary audited from the executed motion (>= 10 sub-samples per step). --deterministic:
@@ -24,8 +24,10 @@ namespace {
 
 void usage(std::ostream& out) {
   out << "usage: plan_scenario SCENARIO.yaml [--n-conn K] [--order ID,ID,...] [--csv FILE]\n"
-         "                     [--json FILE] [--max-steps N] [--quiet] [--deterministic]\n"
+         "                     [--json FILE] [--max-steps N] [--round KIND] [--quiet]\n"
+         "                     [--deterministic]\n"
          "Solves the scenario offline with the receding-horizon planner and audits the run.\n"
+         "--round KIND: the round planner (sequential, the default).\n"
          "--deterministic: iteration and node limits only, no wall-clock budget (repeatable).\n";
 }
 
@@ -34,9 +36,9 @@ void usage(std::ostream& out) {
 int main(int argc, char** argv) {
   tools::CommandLine args;
   std::string error;
-  const bool parsed =
-      tools::parseCommandLine(argc, argv, {"--n-conn", "--max-steps", "--order", "--csv", "--json"},
-                              {"--quiet", "--deterministic"}, &args, &error);
+  const bool parsed = tools::parseCommandLine(
+      argc, argv, {"--n-conn", "--max-steps", "--order", "--round", "--csv", "--json"},
+      {"--quiet", "--deterministic"}, &args, &error);
   if (const int status = tools::commandLineExit(parsed, args, error, usage); status >= 0)
     return status;
   if (args.positional.size() != 1) {
@@ -101,13 +103,21 @@ int main(int argc, char** argv) {
 
   planner::PlannerOptions options;
   options.deterministic = args.flag("--deterministic");
+  if (args.has("--round")) {
+    const auto round = planner::roundKindNamed(args.value("--round"));
+    if (!round) {
+      std::cerr << "error: --round '" << args.value("--round")
+                << "': " << planner::expectedRoundKinds() << "\n";
+      return 2;
+    }
+    options.round = *round;
+  }
   if (!quiet) {
     std::printf("%-5s %7s %9s %5s %5s %5s  %s\n", "step", "time_s", "round_ms", "fb", "fb_t", "dl",
                 "robots (id:u/s path)");
   }
   const planner::OfflineRun run = planner::runOffline(
-      sc, options, max_steps,
-      [&](const planner::RoundReport& r, const planner::SequentialPlanner& p) {
+      sc, options, max_steps, [&](const planner::RoundReport& r, const planner::RoundPlanner& p) {
         if (quiet) return;
         int out_of_time = 0;
         for (const auto& robot : sc.robots)

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -322,4 +323,35 @@ TEST(StuckDetection, DeadlockedOnlyWhenEveryRobotNotAtItsGoalIsStuck) {
   EXPECT_EQ(planner.plan(5, both).deadlocks_resolved, 1);
   EXPECT_FALSE(planner.deadlocked(both));
   EXPECT_TRUE(planner.stuckRobots().empty());
+}
+
+// ---- the round planner chosen by name -----------------------------------------------------
+
+TEST(RoundKinds, EveryNameRoundTripsAndAnUnknownOneIsRefused) {
+  for (const std::string& name : roundKindNames()) {
+    const auto kind = roundKindNamed(name);
+    ASSERT_TRUE(kind.has_value()) << name;
+    EXPECT_EQ(roundKindName(*kind), name);
+  }
+  EXPECT_EQ(roundKindName(PlannerOptions().round), "sequential");  // the default
+  EXPECT_FALSE(roundKindNamed("chain").has_value());
+  EXPECT_FALSE(roundKindNamed("Sequential").has_value());  // names are exact
+  EXPECT_EQ(expectedRoundKinds().rfind("expected sequential", 0), 0u) << expectedRoundKinds();
+}
+
+TEST(RoundKinds, TheFactoryMakesTheSequentialRoundThatRunOfflineUses) {
+  const scenario::Scenario sc = scenario::parseScenario(kTwoLanes, "two_lanes");
+  PlannerOptions options = deterministic();
+  options.round = RoundKind::kSequential;
+  const std::unique_ptr<RoundPlanner> made = makeRoundPlanner(sc, options);
+  ASSERT_NE(dynamic_cast<SequentialPlanner*>(made.get()), nullptr);
+  // Through the interface, the same plans as the class itself makes.
+  SequentialPlanner direct(sc, options);
+  std::map<int, RobotState> start;
+  for (const scenario::Robot& r : sc.robots) start[r.id] = {0.0, 0.0};
+  made->plan(0, start);
+  direct.plan(0, start);
+  for (const scenario::Robot& r : sc.robots) {
+    EXPECT_EQ(made->plan(r.id).speeds, direct.plan(r.id).speeds) << "robot " << r.id;
+  }
 }

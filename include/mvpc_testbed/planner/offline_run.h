@@ -5,7 +5,7 @@
 #include <functional>
 #include <vector>
 
-#include "mvpc_testbed/planner/planner.h"
+#include "mvpc_testbed/planner/round_planner.h"
 
 namespace mvpc::planner {
 
@@ -28,15 +28,16 @@ struct OfflineRun {
   std::vector<std::vector<double>> u, s;
   bool finished = false;  // every robot reached its goal
   long steps = 0;
-  // Ended early: every robot not at its goal was stuck (SequentialPlanner::deadlocked),
+  // Ended early: every robot not at its goal was stuck (RoundPlanner::deadlocked),
   // each with what holds it.
   bool unsolvable = false;
   std::vector<StuckRobot> deadlock;
 };
 
-// `on_round` (optional) sees each round as it completes: a progress line for long runs.
+// The round planner is options.round's (makeRoundPlanner). `on_round` (optional) sees each
+// round as it completes: a progress line for long runs.
 OfflineRun runOffline(
     const scenario::Scenario& scenario, const PlannerOptions& options, long max_steps,
-    const std::function<void(const RoundReport&, const SequentialPlanner&)>& on_round = nullptr);
+    const std::function<void(const RoundReport&, const RoundPlanner&)>& on_round = nullptr);
 
 }  // namespace mvpc::planner

@@ -17,6 +17,7 @@
 #include "mvpc_testbed/planner/plan_request.h"
 #include "mvpc_testbed/planner/planner_options.h"
 #include "mvpc_testbed/planner/right_of_way.h"
+#include "mvpc_testbed/planner/round_planner.h"
 #include "mvpc_testbed/planner/turn_rate_cap.h"
 #include "mvpc_testbed/scenario/scenario.h"
 
@@ -47,27 +48,9 @@ class RobotSolver {
   std::unique_ptr<Impl> impl_;
 };
 
-// A robot not at its goal that has not moved on for PlannerOptions::stuck_steps rounds,
-// and what holds it (right of way, links others count on it with, robots in its way).
-struct StuckRobot {
-  int robot = -1;
-  long since_step = 0;             // the round it last moved on
-  std::vector<std::string> waits;  // e.g. "gives way to robot 3 (...)"
-};
-
-struct RoundReport {
-  long step = 0;
-  std::vector<int> order;  // decision order used (robot ids)
-  int fallbacks = 0;
-  bool retried = false;        // the round was re-ordered and solved again
-  bool retry_helped = false;   // ... and the retry had fewer fallbacks (and was kept)
-  int deadlocks_detected = 0;  // waits found this round (robots stuck, or a cycle of waits)
-  int deadlocks_resolved = 0;  // ... of which resolved
-  double wall_ms = 0.0;
-};
-
-class SequentialPlanner {
+class SequentialPlanner : public RoundPlanner {
  public:
+  using RoundPlanner::plan;
   // The scenario's robots take part from the start; its planner settings hold throughout.
   SequentialPlanner(const scenario::Scenario& scenario, const PlannerOptions& options);
 
@@ -76,15 +59,15 @@ class SequentialPlanner {
   // order; one removed is forgotten with its plan, and the others' conflict zones against
   // it go. Whether a robot may join or leave (the coordination-diagram checks, links that
   // counted on it) is the caller's to decide before. Ids must be new, resp. present.
-  void addRobot(const scenario::Robot& robot);
-  void removeRobot(int robot_id);
-  bool hasRobot(int robot_id) const { return members_.count(robot_id) > 0; }
+  void addRobot(const scenario::Robot& robot) override;
+  void removeRobot(int robot_id) override;
+  bool hasRobot(int robot_id) const override { return members_.count(robot_id) > 0; }
   // In the order they joined (the scenario's robots first, in its order).
-  const std::vector<int>& robotIds() const { return joined_; }
+  const std::vector<int>& robotIds() const override { return joined_; }
 
   // One RH step: plans for every robot taking effect at `step`, from their start states
   // (predicted for that instant). Plans from the previous round are shifted internally.
-  RoundReport plan(long step, const std::map<int, RobotState>& start);
+  RoundReport plan(long step, const std::map<int, RobotState>& start) override;
 
   // The parts of a round, for a planner that owns one robot (distributed mode): it
   // receives the new plans of robots before it and plans only its own.
@@ -106,28 +89,27 @@ class SequentialPlanner {
   // and as their own fallback (4.18). Without them every robot is taken at rest at its
   // start state (shiftedPlans) and falls back to rest there. Plans for `step` already
   // received (distributed mode) stay.
-  void forgetPlansBefore(long step);
+  void forgetPlansBefore(long step) override;
 
   // A robot whose pose is stale is frozen: it is not solved for but held at rest at its
   // start state's u (where it was last seen), so the others plan around it.
-  void setFrozen(int robot_id, bool frozen);
-  bool frozen(int robot_id) const { return frozen_.count(robot_id) > 0; }
+  void setFrozen(int robot_id, bool frozen) override;
+  bool frozen(int robot_id) const override { return frozen_.count(robot_id) > 0; }
 
-  const std::map<int, RobotPlan>& plans() const { return plans_; }
-  const RobotPlan& plan(int robot_id) const { return plans_.at(robot_id); }
+  const std::map<int, RobotPlan>& plans() const override { return plans_; }
   // How the latest plan of `robot_id` was made (empty for a plan recorded from elsewhere).
-  const SolveStats& solveStats(int robot_id) const { return stats_.at(robot_id); }
-  bool atGoal(int robot_id, const RobotState& state) const;
+  const SolveStats& solveStats(int robot_id) const override { return stats_.at(robot_id); }
+  bool atGoal(int robot_id, const RobotState& state) const override;
   // The time budgets of `options` (valid: checkTimeBudgets) from the next round on; the
   // other options stay as constructed.
-  void setTimeBudgets(const PlannerOptions& options);
-  const PlannerOptions& options() const { return options_; }
+  void setTimeBudgets(const PlannerOptions& options) override;
+  const PlannerOptions& options() const override { return options_; }
 
   // Robots stuck now (StuckRobot), with what holds each, from the latest plans.
-  std::vector<StuckRobot> stuckRobots() const;
+  std::vector<StuckRobot> stuckRobots() const override;
   // Every robot not at its goal is stuck: nothing moves, so nothing will change — the
   // scenario cannot be finished this way (a deadlock the planner could not resolve).
-  bool deadlocked(const std::map<int, RobotState>& state) const;
+  bool deadlocked(const std::map<int, RobotState>& state) const override;
   // Order to use at `step` (the scenario's, or a seeded random permutation).
   std::vector<int> decisionOrder(long step) const;
 

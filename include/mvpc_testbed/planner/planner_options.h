@@ -2,6 +2,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "mvpc_testbed/scenario/setting_fields.h"
@@ -15,8 +16,22 @@ enum class LinearSolver {
   kMumps,  // MUMPS for every system
 };
 
+// Which round planner makes the plans (round_planner.h).
+enum class RoundKind {
+  kSequential,  // the seed's: robots solve one after another in the decision order
+};
+
+// The names of RoundKind as settings spell them ("sequential").
+std::string roundKindName(RoundKind kind);
+std::vector<std::string> roundKindNames();
+// The kind named `name`; nullopt if none is.
+std::optional<RoundKind> roundKindNamed(const std::string& name);
+// "expected sequential or joint": the choices, for a message refusing another name.
+std::string expectedRoundKinds();
+
 // Solver settings (not part of the scenario: how hard to try, not what to solve).
 struct PlannerOptions {
+  RoundKind round = RoundKind::kSequential;  // ~round / --round: which round planner
   LinearSolver linear_solver = LinearSolver::kDense;
   double max_cpu_time = 0.1;            // s, Ipopt budget per NLP
   double robot_time_budget = 0.25;      // s, all NLPs of one robot in one round
