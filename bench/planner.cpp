@@ -1,9 +1,10 @@
 // bench_planner [--robots 2,5,10,...] [--horizons 5,10,...] [--max-steps N] [--seed S]
-//               [--linear-solver dense|mumps] [--deterministic]
+//               [--linear-solver dense|mumps] [--rounds sequential,joint] [--deterministic]
 // Benchmarks the receding-horizon planner on generated scenarios: for every (N, H) it
 // runs the whole scenario offline (runOffline, default PlannerOptions but for
-// --linear-solver, Ipopt's solver of its KKT systems, and --deterministic, which replaces
-// the wall-clock budgets by iteration and node limits) and prints one table row: solves
+// --linear-solver, Ipopt's solver of its KKT systems, --rounds, the round planners to
+// compare (a row each), and --deterministic, which replaces the wall-clock budgets by
+// iteration and node limits) and prints one table row: round planner, solves
 // (of robots not at their goal), steps run, round time (median), Ipopt iterations per
 // solve (median), then the run's summary row (eval/run_summary.h): outcome, completion
 // time and violations of each kind (audited from the executed motion), fallbacks for
@@ -17,6 +18,7 @@
 #include <exception>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -37,9 +39,11 @@ namespace {
 
 void usage(std::ostream& out) {
   out << "usage: bench_planner [--robots N,N,...] [--horizons H,H,...] [--max-steps N] [--seed S]\n"
-         "                     [--linear-solver dense|mumps] [--deterministic]\n"
+         "                     [--linear-solver dense|mumps] [--rounds KIND,KIND,...]\n"
+         "                     [--deterministic]\n"
          "Times the receding-horizon planner on generated scenarios (defaults: robots\n"
-         "2,5,10,20,50; horizons 5,10,20; max-steps 400; seed 1; linear solver dense).\n"
+         "2,5,10,20,50; horizons 5,10,20; max-steps 400; seed 1; linear solver dense;\n"
+         "rounds sequential; a row per round planner, e.g. --rounds sequential,joint).\n"
          "--deterministic: iteration and node limits only, no wall-clock budget.\n";
 }
 
@@ -72,6 +76,7 @@ const char* buildNote() {
 
 struct CaseResult {
   int robots = 0, horizon = 0;
+  planner::RoundKind round = planner::RoundKind::kSequential;
   eval::RunSummary summary;  // audited from the executed motion
   double round_med = 0.0;
   double iter_med = 0.0;
@@ -84,6 +89,7 @@ CaseResult runCase(int robots, int horizon, unsigned seed, long max_steps,
   CaseResult c;
   c.robots = robots;
   c.horizon = horizon;
+  c.round = options.round;
   const auto t0 = std::chrono::steady_clock::now();
   try {
     scenario::GeneratorSettings gen;
@@ -113,23 +119,24 @@ CaseResult runCase(int robots, int horizon, unsigned seed, long max_steps,
   return c;
 }
 
-constexpr const char* kLeadFormat = "%4s %3s %7s %6s %9s %9s ";
+constexpr const char* kLeadFormat = "%-10s %4s %3s %7s %6s %9s %9s ";
 
 void printHeader() {
-  std::printf(kLeadFormat, "N", "H", "solves", "steps", "round_med", "ipopt_it");
+  std::printf(kLeadFormat, "round", "N", "H", "solves", "steps", "round_med", "ipopt_it");
   std::printf("%s\n", eval::summaryRowHeader(0).c_str());
-  std::printf(kLeadFormat, "", "", "", "", "ms", "median");
+  std::printf(kLeadFormat, "", "", "", "", "", "ms", "median");
   std::printf("%s\n", eval::summaryRowHeader(1).c_str());
 }
 
 void printRow(const CaseResult& c) {
   if (!c.error.empty()) {
-    std::printf("%4d %3d  error: %s\n", c.robots, c.horizon, c.error.c_str());
+    std::printf("%-10s %4d %3d  error: %s\n", planner::roundKindName(c.round).c_str(), c.robots,
+                c.horizon, c.error.c_str());
     return;
   }
-  std::printf("%4d %3d %7d %6ld %9.2f %9.1f %s\n", c.robots, c.horizon,
-              c.summary.planner.robot_solves, c.summary.planner.steps, c.round_med, c.iter_med,
-              eval::summaryRow(c.summary).c_str());
+  std::printf("%-10s %4d %3d %7d %6ld %9.2f %9.1f %s\n", planner::roundKindName(c.round).c_str(),
+              c.robots, c.horizon, c.summary.planner.robot_solves, c.summary.planner.steps,
+              c.round_med, c.iter_med, eval::summaryRow(c.summary).c_str());
 }
 
 }  // namespace
@@ -140,6 +147,7 @@ int main(int argc, char** argv) {
   long max_steps = 400;
   long seed = 1;
   planner::PlannerOptions options;
+  std::vector<planner::RoundKind> rounds = {planner::RoundKind::kSequential};
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--help" || arg == "-h") {
@@ -151,7 +159,7 @@ int main(int argc, char** argv) {
       continue;
     }
     if (arg != "--robots" && arg != "--horizons" && arg != "--max-steps" && arg != "--seed" &&
-        arg != "--linear-solver") {
+        arg != "--linear-solver" && arg != "--rounds") {
       std::cerr << "error: unknown argument '" << arg << "'\n";
       usage(std::cerr);
       return 2;
@@ -185,6 +193,23 @@ int main(int argc, char** argv) {
       }
       options.linear_solver =
           value == "dense" ? planner::LinearSolver::kDense : planner::LinearSolver::kMumps;
+    } else if (arg == "--rounds") {
+      rounds.clear();
+      std::stringstream in(value);
+      std::string name;
+      while (std::getline(in, name, ',')) {
+        const std::optional<planner::RoundKind> kind = planner::roundKindNamed(name);
+        if (!kind) {
+          std::cerr << "error: --rounds '" << name << "': " << planner::expectedRoundKinds()
+                    << "\n";
+          return 2;
+        }
+        rounds.push_back(*kind);
+      }
+      if (rounds.empty()) {
+        std::cerr << "error: --rounds needs at least one round planner\n";
+        return 2;
+      }
     } else {  // --seed
       if (!parseLong(value, &seed) || seed < 0 ||
           seed > static_cast<long>(std::numeric_limits<unsigned>::max())) {
@@ -210,22 +235,26 @@ int main(int argc, char** argv) {
   eval::AuditResult total;  // violation counts summed over the cases
   for (const int n : robots) {
     for (const int h : horizons) {
-      std::cerr << "N=" << n << " H=" << h << " ..." << std::endl;
-      const CaseResult c = runCase(n, h, static_cast<unsigned>(seed), max_steps, options);
-      std::fprintf(stderr, "N=%d H=%d done in %.1f s\n", n, h, c.case_s);
-      printRow(c);
-      std::fflush(stdout);
-      failed += c.error.empty() ? 0 : 1;
-      if (!c.error.empty()) continue;
-      const eval::AuditResult& a = c.summary.audit;
-      ++cases;
-      violated += eval::totalViolations(a) > 0;
-      total.safety_violations += a.safety_violations;
-      total.connectivity_violations += a.connectivity_violations;
-      total.speed_violations += a.speed_violations;
-      total.acceleration_violations += a.acceleration_violations;
-      total.turn_rate_violations += a.turn_rate_violations;
-      total.goal_overrun_violations += a.goal_overrun_violations;
+      for (const planner::RoundKind round : rounds) {
+        options.round = round;
+        const std::string kind = planner::roundKindName(round);
+        std::cerr << kind << " N=" << n << " H=" << h << " ..." << std::endl;
+        const CaseResult c = runCase(n, h, static_cast<unsigned>(seed), max_steps, options);
+        std::fprintf(stderr, "%s N=%d H=%d done in %.1f s\n", kind.c_str(), n, h, c.case_s);
+        printRow(c);
+        std::fflush(stdout);
+        failed += c.error.empty() ? 0 : 1;
+        if (!c.error.empty()) continue;
+        const eval::AuditResult& a = c.summary.audit;
+        ++cases;
+        violated += eval::totalViolations(a) > 0;
+        total.safety_violations += a.safety_violations;
+        total.connectivity_violations += a.connectivity_violations;
+        total.speed_violations += a.speed_violations;
+        total.acceleration_violations += a.acceleration_violations;
+        total.turn_rate_violations += a.turn_rate_violations;
+        total.goal_overrun_violations += a.goal_overrun_violations;
+      }
     }
   }
   std::printf(

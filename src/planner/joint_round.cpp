@@ -10,24 +10,27 @@
 namespace mvpc::planner {
 namespace {
 
+// What branch-and-bound decides: the binaries (one per pair and step) and count rows over
+// them, with the links fixed in every node and those a relaxation starts from.
+struct JointChoice {
+  Links must;
+  std::vector<Binary> binaries;
+  std::vector<LinkCountRow> rows;
+  Links start_links;
+};
+
 // Branch-and-bound's NLPs: the joint relaxations and fixed-link problems, by Ipopt within
 // the round's budget.
 class JointOracle : public RelaxationOracle {
  public:
-  JointOracle(NlpAttempts& attempts, const JointSetup& setup, const Links& must,
-              const std::vector<Binary>& binaries, const std::vector<LinkCountRow>& rows,
-              const Links& heuristic)
-      : attempts_(attempts),
-        setup_(setup),
-        must_(must),
-        binaries_(binaries),
-        rows_(rows),
-        heuristic_(heuristic) {}
+  JointOracle(NlpAttempts& attempts, const JointSetup& setup, const JointChoice& choice)
+      : attempts_(attempts), setup_(setup), choice_(choice) {}
 
   bool timeLeft() const override { return !attempts_.deadline().passed(); }
   bool relax(const Node& node, const std::vector<double>& warm, NlpResult* out) override {
-    std::unique_ptr<JointProblem> problem = setup_.relaxation(must_, binaries_, rows_, node);
-    return attempts_.run(*problem, relaxationStart(warm, binaries_, node, heuristic_), out);
+    const JointChoice& c = choice_;
+    std::unique_ptr<JointProblem> problem = setup_.relaxation(c.must, c.binaries, c.rows, node);
+    return attempts_.run(*problem, relaxationStart(warm, c.binaries, node, c.start_links), out);
   }
   bool fixLinks(const Links& links, const std::vector<double>& warm, NlpResult* out) override {
     // Rounding lists a pair's link once per end that counted it.
@@ -38,10 +41,7 @@ class JointOracle : public RelaxationOracle {
  private:
   NlpAttempts& attempts_;
   const JointSetup& setup_;
-  const Links& must_;
-  const std::vector<Binary>& binaries_;
-  const std::vector<LinkCountRow>& rows_;
-  const Links& heuristic_;
+  const JointChoice& choice_;
 };
 
 // The links the plans in force declare, as pairs: jointly feasible with those plans.
@@ -87,16 +87,16 @@ std::vector<PlanOutcome> solveJointRound(IpoptRunner& runner, const PlannerOptio
   SolvePath path = SolvePath::kFixedLinks;
   if (settings.n_conn > 0) {
     // A better choice of links, searched from where the fast path got.
-    const Links must(h);
-    std::vector<Binary> binaries;
-    std::vector<LinkCountRow> rows;
-    const std::string shortfall = setup.linkBinaries(must, &binaries, &rows);
-    if (shortfall.empty() && !binaries.empty()) {
+    JointChoice choice;
+    choice.must.assign(h, {});
+    choice.start_links = links;
+    const std::string shortfall = setup.linkBinaries(choice.must, &choice.binaries, &choice.rows);
+    if (shortfall.empty() && !choice.binaries.empty()) {
       if (found) warm.assign(best.x.begin(), best.x.begin() + setup.speeds());
-      JointOracle oracle(nlp, setup, must, binaries, rows, found ? links : kept);
+      JointOracle oracle(nlp, setup, choice);
       BranchAndBoundResult bb = branchAndBound(
-          setup.speeds(), must, binaries, rows, warm, options.max_bb_nodes, options.bb_gap, oracle,
-          found ? best.objective : std::numeric_limits<double>::infinity());
+          setup.speeds(), choice.must, choice.binaries, choice.rows, warm, options.max_bb_nodes,
+          options.bb_gap, oracle, found ? best.objective : std::numeric_limits<double>::infinity());
       stats.bb_nodes = bb.nodes;
       stats.bb_relaxation = bb.relaxation_bound;
       if (bb.found) {

@@ -9,6 +9,7 @@
 #include "derivative_check.h"
 #include "mvpc_testbed/eval/audit.h"
 #include "mvpc_testbed/eval/offline_summary.h"
+#include "mvpc_testbed/eval/run_summary.h"
 #include "mvpc_testbed/planner/ipopt_runner.h"
 #include "mvpc_testbed/planner/joint_problem.h"
 #include "mvpc_testbed/planner/offline_run.h"
@@ -190,12 +191,8 @@ TEST(JointRound, TwoCrossingRobotsBothPassWithoutAViolation) {
   ASSERT_TRUE(run.finished);
   const eval::AuditResult audit = eval::audit(sc, eval::executedTrajectories(run));
   EXPECT_TRUE(audit.all_arrived);
-  EXPECT_EQ(audit.safety_violations, 0);
-  EXPECT_EQ(audit.connectivity_violations, 0);
-  EXPECT_EQ(audit.speed_violations, 0);
-  EXPECT_EQ(audit.acceleration_violations, 0);
-  EXPECT_EQ(audit.turn_rate_violations, 0);
-  EXPECT_EQ(audit.goal_overrun_violations, 0);
+  EXPECT_EQ(eval::totalViolations(audit), 0)
+      << eval::summaryRow(eval::summarizeOfflineRun(sc, run));
   const double d =
       scenario::enforcedSafeDistance(sc.planner, sc.robot(1).limits, sc.robot(2).limits);
   EXPECT_GE(audit.min_pair_distance, sc.planner.d_safe);
@@ -216,12 +213,8 @@ TEST(JointRound, FiveRobotsPassTheAudit) {
   EXPECT_FALSE(run.unsolvable);
   const eval::AuditResult audit = eval::audit(sc, eval::executedTrajectories(run));
   EXPECT_TRUE(audit.all_arrived);
-  EXPECT_EQ(audit.safety_violations, 0);
-  EXPECT_EQ(audit.connectivity_violations, 0);
-  EXPECT_EQ(audit.speed_violations, 0);
-  EXPECT_EQ(audit.acceleration_violations, 0);
-  EXPECT_EQ(audit.turn_rate_violations, 0);
-  EXPECT_EQ(audit.goal_overrun_violations, 0);
+  EXPECT_EQ(eval::totalViolations(audit), 0)
+      << eval::summaryRow(eval::summarizeOfflineRun(sc, run));
 }
 
 // Nothing solves (no Ipopt iteration allowed): every robot keeps its plan in force — at
