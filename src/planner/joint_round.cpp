@@ -72,7 +72,11 @@ std::vector<PlanOutcome> solveJointRound(IpoptRunner& runner, const PlannerOptio
   const int n = static_cast<int>(robots.size()), h = settings.horizon;
   const JointSetup setup(robots, settings, options);
   SolveStats stats;
-  NlpAttempts nlp(runner, options, deadline, &stats);
+  // max_cpu_time bounds one robot's NLP; the joint NLP stands for every robot's at once,
+  // so only the round's deadline bounds it.
+  PlannerOptions nlp_options = options;
+  nlp_options.max_cpu_time = kNoTimeLimit;
+  NlpAttempts nlp(runner, nlp_options, deadline, &stats);
   // The plans in force are a feasible point with their own links (the invariant).
   std::vector<double> warm(setup.speeds(), 0.0);
   for (int r = 0; r < n; ++r) {
