@@ -45,8 +45,7 @@ Links rounded(int horizon, const Links& must, const std::vector<Binary>& binarie
 BranchAndBoundResult branchAndBound(int horizon, const Links& must,
                                     const std::vector<Binary>& binaries,
                                     const std::vector<LinkCountRow>& rows, std::vector<double> warm,
-                                    int max_nodes, double gap, RelaxationOracle& oracle,
-                                    double incumbent) {
+                                    int max_nodes, double gap, RelaxationOracle& oracle) {
   BranchAndBoundResult result;
   if (binaries.empty()) {  // the fixed links already give n_conn everywhere
     result.links = must;
@@ -61,9 +60,7 @@ BranchAndBoundResult branchAndBound(int horizon, const Links& must,
     NlpResult relaxed;
     if (!oracle.relax(node, warm, &relaxed)) continue;  // infeasible: prune
     if (result.nodes == 1) result.relaxation_bound = relaxed.objective;
-    // The best objective known: this search's incumbent, else the one given.
-    const auto best = [&]() { return result.found ? result.best.objective : incumbent; };
-    if (relaxed.objective >= best() - 1e-9) continue;  // bound
+    if (result.found && relaxed.objective >= result.best.objective - 1e-9) continue;  // bound
     const int branch = mostFractional(horizon, binaries.size(), relaxed);
     // Round and polish with those choices fixed, so every incumbent is exactly feasible.
     // An interior-point relaxation leaves binaries the objective does not care about near
@@ -72,12 +69,13 @@ BranchAndBoundResult branchAndBound(int horizon, const Links& must,
     const Links links = rounded(horizon, must, binaries, rows, relaxed);
     warm.assign(relaxed.x.begin(), relaxed.x.begin() + horizon);
     NlpResult polished;
-    if (oracle.fixLinks(links, warm, &polished) && polished.objective < best()) {
+    if (oracle.fixLinks(links, warm, &polished) &&
+        (!result.found || polished.objective < result.best.objective)) {
       result.best = polished;
       result.links = links;
       result.found = true;
     }
-    if (branch < 0 || relaxed.objective >= best() - gap) continue;
+    if (branch < 0 || (result.found && relaxed.objective >= result.best.objective - gap)) continue;
     Node zero = node, one = node;
     zero[branch] = 0;
     one[branch] = 1;

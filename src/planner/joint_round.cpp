@@ -1,10 +1,11 @@
 #include "mvpc_testbed/planner/joint_round.h"
 
 #include <algorithm>
-#include <limits>
+#include <tuple>
 #include <utility>
 
 #include "mvpc_testbed/planner/branch_and_bound.h"
+#include "mvpc_testbed/planner/link_choice.h"
 #include "mvpc_testbed/planner/solve_parts.h"
 
 namespace mvpc::planner {
@@ -60,6 +61,50 @@ Links linksInForce(const JointSetup& setup, const std::vector<const RobotPlan*>&
   return JointSetup::distinct(std::move(links));
 }
 
+// Links that let the robots make progress: at each step, every robot topped up to n_conn
+// with the robots nearest it in their free motions (flat out along their paths, at rest
+// at the end; a fixed robot where it rests), within eta_d there, the links in force
+// first. A link counts for both ends, so later robots may need fewer.
+Links linksNearFreeMotion(const JointSetup& setup, const Links& in_force) {
+  const int n = setup.robots(), h = setup.horizon(), n_conn = setup.settings().n_conn;
+  const double eta = setup.settings().eta_d;
+  std::vector<std::vector<Eigen::Vector2d>> at(n);
+  for (int r = 0; r < n; ++r) {
+    if (setup.robot(r).fixed) {
+      at[r].assign(h, setup.robot(r).robot->path.position(setup.robot(r).start.u));
+    } else {
+      at[r] = freeMotion(setup.request(r), setup.options().end_at_rest).points;
+    }
+  }
+  Links links(h);
+  for (int k = 1; k <= h; ++k) {
+    std::vector<int>& chosen = links[k - 1];
+    const std::vector<int>& kept = in_force[k - 1];
+    for (int r = 0; r < n; ++r) {
+      const auto has = [&chosen, &setup, r](int j) {
+        return std::find(chosen.begin(), chosen.end(), setup.pairOf(r, j)) != chosen.end();
+      };
+      int count = 0;
+      std::vector<std::tuple<bool, double, int>> candidates;  // (not kept, distance, robot)
+      for (int j = 0; j < n; ++j) {
+        if (j == r) continue;
+        if (has(j)) {
+          ++count;
+          continue;
+        }
+        const double d = (at[r][k - 1] - at[j][k - 1]).norm();
+        const int p = setup.pairOf(r, j);
+        if (d <= eta)
+          candidates.emplace_back(std::find(kept.begin(), kept.end(), p) == kept.end(), d, j);
+      }
+      std::sort(candidates.begin(), candidates.end());
+      for (std::size_t c = 0; c < candidates.size() && count < n_conn; ++c, ++count)
+        chosen.push_back(setup.pairOf(r, std::get<2>(candidates[c])));
+    }
+  }
+  return JointSetup::distinct(std::move(links));
+}
+
 }  // namespace
 
 std::vector<PlanOutcome> solveJointRound(IpoptRunner& runner, const PlannerOptions& options,
@@ -84,23 +129,31 @@ std::vector<PlanOutcome> solveJointRound(IpoptRunner& runner, const PlannerOptio
     for (int k = 0; k < h; ++k)
       warm[r * h + k] = std::clamp(in_force[r]->speeds[k], 0.0, robots[r].robot->limits.s_max);
   }
+  // Fast path: links near the robots' free motions; else those in force, from which the
+  // plans in force are a feasible start; branch-and-bound only when both fail.
   const Links kept = linksInForce(setup, in_force);
+  const Links nearest = linksNearFreeMotion(setup, kept);
   NlpResult best;
-  Links links = kept;
-  bool found = nlp.run(*setup.withLinks(kept), warm, &best);
-  SolvePath path = SolvePath::kFixedLinks;
-  if (settings.n_conn > 0) {
-    // A better choice of links, searched from where the fast path got.
+  Links links = nearest;
+  bool found = nlp.run(*setup.withLinks(nearest), warm, &best);
+  SolvePath path = SolvePath::kNearestLinks;
+  if (!found && nearest != kept) {
+    links = kept;
+    found = nlp.run(*setup.withLinks(kept), warm, &best);
+    path = SolvePath::kFixedLinks;
+  }
+  if (!found && settings.n_conn > 0) {
     JointChoice choice;
     choice.must.assign(h, {});
-    choice.start_links = links;
+    choice.start_links = kept;
     const std::string shortfall = setup.linkBinaries(choice.must, &choice.binaries, &choice.rows);
-    if (shortfall.empty() && !choice.binaries.empty()) {
-      if (found) warm.assign(best.x.begin(), best.x.begin() + setup.speeds());
+    if (!shortfall.empty()) {
+      stats.failure = "connectivity: " + shortfall;
+    } else if (!choice.binaries.empty()) {
       JointOracle oracle(nlp, setup, choice);
-      BranchAndBoundResult bb = branchAndBound(
-          setup.speeds(), choice.must, choice.binaries, choice.rows, warm, options.max_bb_nodes,
-          options.bb_gap, oracle, found ? best.objective : std::numeric_limits<double>::infinity());
+      BranchAndBoundResult bb =
+          branchAndBound(setup.speeds(), choice.must, choice.binaries, choice.rows, warm,
+                         options.max_bb_nodes, options.bb_gap, oracle);
       stats.bb_nodes = bb.nodes;
       stats.bb_relaxation = bb.relaxation_bound;
       if (bb.found) {
@@ -108,10 +161,8 @@ std::vector<PlanOutcome> solveJointRound(IpoptRunner& runner, const PlannerOptio
         links = JointSetup::distinct(std::move(bb.links));
         path = SolvePath::kBranchAndBound;
         found = true;
+        stats.bb_incumbent = best.objective;
       }
-      if (found) stats.bb_incumbent = best.objective;
-    } else if (!shortfall.empty() && !found) {
-      stats.failure = "connectivity: " + shortfall;
     }
   }
   std::vector<PlanOutcome> outcomes;

@@ -41,13 +41,11 @@ struct BranchAndBoundResult {
 // the first relaxation starts from (later ones from the last relaxation rounded). At most
 // max_nodes nodes; a relaxation within `gap` of the incumbent is not branched on.
 // `horizon`: the number of speed variables, before the binaries (H for one robot, N H for
-// the joint round). `incumbent`: an objective already reached another way (the joint
-// round's fast path); only choices better than it are returned.
+// the joint round, whose Binary::id is a pair of robots).
 BranchAndBoundResult branchAndBound(int horizon, const Links& must,
                                     const std::vector<Binary>& binaries,
                                     const std::vector<LinkCountRow>& rows, std::vector<double> warm,
-                                    int max_nodes, double gap, RelaxationOracle& oracle,
-                                    double incumbent = std::numeric_limits<double>::infinity());
+                                    int max_nodes, double gap, RelaxationOracle& oracle);
 
 // A relaxation's start: `speeds`, then each binary at its node's value or, where free,
 // 1 if `heuristic` links that robot (or pair) then, else 0 (so from a point the

@@ -75,6 +75,8 @@ class JointSetup {
   const PlannerOptions& options() const { return *options_; }
   const SpeedProfile& profile(int r) const { return profiles_[r]; }
   const std::vector<RobotPair>& pairs() const { return pairs_; }
+  // Robot r alone (no neighbours): for what link_choice.h computes of one robot.
+  const PlanRequest& request(int r) const { return requests_[r]; }
   int pairOf(int a, int b) const;  // robot indices, either order
 
   // Can the pair's robots be within `range` of each other at step k? (Conservative: arc
