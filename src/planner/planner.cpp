@@ -279,9 +279,12 @@ void SequentialPlanner::trackProgress(long step, const std::map<int, RobotState>
     } else if (!p.stuck && step - p.step >= options_.stuck_steps) {
       p.stuck = true;
       ++report->deadlocks_detected;
-      if (promote(id)) last_promotion_ = step;
     }
   }
+  // Once every robot's progress is known: a robot waiting on one that is still moving
+  // on is not promoted (that one will pass); one waiting on a robot stuck too may be.
+  for (int id : joined_)
+    if (progress_.at(id).stuck && promote(id)) last_promotion_ = step;
 }
 
 bool SequentialPlanner::promote(int id) {
@@ -291,8 +294,10 @@ bool SequentialPlanner::promote(int id) {
   const double u = progress_.at(id).u;
   for (const ConflictZone& z : member(id).zones) {
     const auto other = plans_.find(z.other);
+    const auto other_progress = progress_.find(z.other);
     if (rank(z.other) > rank(id) || z.to < u || other == plans_.end() ||
-        other->second.start_u >= z.other_until || !promoted_.insert({id, z.other}).second)
+        other->second.start_u >= z.other_until || other_progress == progress_.end() ||
+        !other_progress->second.stuck || !promoted_.insert({id, z.other}).second)
       continue;
     // Just above the robot it waits for. Zones are rebuilt for every pair with it.
     priority_.erase(priority_.begin() + rank(id));

@@ -145,8 +145,8 @@ class SequentialPlanner : public RoundPlanner {
   // Counts deadlocks detected (a robot stuck) and resolved (it moved on again).
   void trackProgress(long step, const std::map<int, RobotState>& start, RoundReport* report);
   std::vector<std::string> waitsOf(int robot_id) const;
-  // A robot found stuck that gives way by priority to a robot that has still to pass its
-  // zone ahead moves just above that robot in priority — once per pair, so promotions
+  // A robot stuck that gives way by priority to a robot that has still to pass its zone
+  // ahead, and is stuck too, moves just above that robot in priority — once per pair, so promotions
   // are finite and the fixed-priority argument holds for the priority finally reached
   // (docs/planner.md). Waits for a goal (blocksAtGoal) are never undone.
   // Returns whether it moved.
