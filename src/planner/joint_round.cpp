@@ -105,6 +105,22 @@ Links linksNearFreeMotion(const JointSetup& setup, const Links& in_force) {
   return JointSetup::distinct(std::move(links));
 }
 
+// Every robot has n_conn links at every step: a choice short of it would let a robot
+// drive out of range there (the fast path solves only full choices).
+bool full(const JointSetup& setup, const Links& links) {
+  for (const std::vector<int>& at : links) {
+    std::vector<int> count(setup.robots(), 0);
+    for (int p : at) {
+      ++count[setup.pairs()[p].a];
+      ++count[setup.pairs()[p].b];
+    }
+    if (std::any_of(count.begin(), count.end(),
+                    [&setup](int c) { return c < setup.settings().n_conn; }))
+      return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 std::vector<PlanOutcome> solveJointRound(IpoptRunner& runner, const PlannerOptions& options,
@@ -135,9 +151,9 @@ std::vector<PlanOutcome> solveJointRound(IpoptRunner& runner, const PlannerOptio
   const Links nearest = linksNearFreeMotion(setup, kept);
   NlpResult best;
   Links links = nearest;
-  bool found = nlp.run(*setup.withLinks(nearest), warm, &best);
+  bool found = full(setup, nearest) && nlp.run(*setup.withLinks(nearest), warm, &best);
   SolvePath path = SolvePath::kNearestLinks;
-  if (!found && nearest != kept) {
+  if (!found && nearest != kept && full(setup, kept)) {
     links = kept;
     found = nlp.run(*setup.withLinks(kept), warm, &best);
     path = SolvePath::kFixedLinks;
