@@ -15,6 +15,7 @@
 #include "mvpc_testbed/planner/offline_run.h"
 #include "mvpc_testbed/planner/turn_rate_cap.h"
 #include "mvpc_testbed/scenario/safety_distance.h"
+#include "mvpc_testbed/scenario/scenario_generator.h"
 #include "mvpc_testbed/scenario/scenario_loader.h"
 
 using namespace mvpc;
@@ -238,4 +239,32 @@ TEST(JointRound, WhenNothingSolvesEveryRobotKeepsItsPlanInForce) {
   const eval::AuditResult audit = eval::audit(sc, eval::executedTrajectories(run));
   EXPECT_EQ(audit.connectivity_violations, 0);
   EXPECT_EQ(audit.safety_violations, 0);
+}
+
+// Generated instances of the classes the planner is judged on (tiles, a shared arena's
+// circle and lane grid; n_conn 0, 1, 2; seeded): the joint round's runs pass the audit.
+// Not that they finish: the lane grid's ends with the four robots resting in each other's
+// way for good (the joint round has no right of way; docs/planner.md "The joint round").
+TEST(JointRound, GeneratedInstancesPassTheAudit) {
+  struct Case {
+    scenario::GeneratorLayout layout;
+    int robots, n_conn;
+    unsigned seed;
+  };
+  const std::vector<Case> cases = {{scenario::GeneratorLayout::kTiles, 5, 2, 1},
+                                   {scenario::GeneratorLayout::kCircle, 4, 1, 7},
+                                   {scenario::GeneratorLayout::kLaneGrid, 4, 0, 3}};
+  for (const Case& c : cases) {
+    scenario::GeneratorSettings gen;
+    gen.layout = c.layout;
+    gen.robots = c.robots;
+    gen.n_conn = c.n_conn;
+    gen.seed = c.seed;
+    const scenario::Scenario sc = scenario::parseScenario(scenario::generateScenarioYaml(gen),
+                                                          scenario::generatorCommand(gen));
+    const OfflineRun run = runOffline(sc, jointRound(), 300);
+    const eval::AuditResult audit = eval::audit(sc, eval::executedTrajectories(run));
+    EXPECT_EQ(eval::totalViolations(audit), 0)
+        << sc.source << ": " << eval::summaryRow(eval::summarizeOfflineRun(sc, run));
+  }
 }
