@@ -151,14 +151,26 @@ std::vector<PlanOutcome> solveJointRound(IpoptRunner& runner, const PlannerOptio
   const Links nearest = linksNearFreeMotion(setup, kept);
   NlpResult best;
   Links links = nearest;
-  bool found = full(setup, nearest) && nlp.run(*setup.withLinks(nearest), warm, &best);
   SolvePath path = SolvePath::kNearestLinks;
-  if (!found && nearest != kept && full(setup, kept)) {
+  // Whether Ipopt failed from the plans in force with their own links, a feasible start:
+  // branch-and-bound's relaxations would start from the same point (and take up to a
+  // minute a round at N = 8, deterministic), so the plans in force are kept then.
+  bool start_feasible = false;
+  const auto attempt = [&](const Links& choice) {
+    if (!full(setup, choice)) return false;
+    std::unique_ptr<JointProblem> problem = setup.withLinks(choice);
+    if (nlp.run(*problem, warm, &best)) return true;
+    start_feasible |=
+        choice == kept && problem->maxViolation(warm) <= options.feasibility_tolerance;
+    return false;
+  };
+  bool found = attempt(nearest);
+  if (!found && nearest != kept) {
     links = kept;
-    found = nlp.run(*setup.withLinks(kept), warm, &best);
     path = SolvePath::kFixedLinks;
+    found = attempt(kept);
   }
-  if (!found && settings.n_conn > 0) {
+  if (!found && !start_feasible && settings.n_conn > 0) {
     JointChoice choice;
     choice.must.assign(h, {});
     choice.start_links = kept;
