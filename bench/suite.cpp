@@ -1,6 +1,6 @@
 // bench_suite [DIR] [--generate COUNT [--seed-base S] [--layouts L,L,...] [--n-conn K,K,...]
 //             [--robots N,N,...] [--horizon H]] [--max-steps N] [--stall-steps N]
-//             [--round KIND] [--deterministic]
+//             [--round KIND] [--order POLICY] [--deterministic]
 // Runs the planner (the round planner KIND, default sequential: planner_options.h) on shared-arena
 // scenarios and audits each run: every *.yaml in DIR (default config/scenarios/suite/), or COUNT
 // scenarios drawn by the generator (instance i: seed S + i, layout and n_conn in turn from the
@@ -44,7 +44,8 @@ namespace {
 void usage(std::ostream& out) {
   out << "usage: bench_suite [DIR] [--generate COUNT [--seed-base S] [--layouts L,L,...]\n"
          "                   [--n-conn K,K,...] [--robots N,N,...] [--horizon H]]\n"
-         "                   [--max-steps N] [--stall-steps N] [--round KIND] [--deterministic]\n"
+         "                   [--max-steps N] [--stall-steps N] [--round KIND] [--order POLICY]\n"
+         "                   [--deterministic]\n"
          "Plans and audits every scenario of DIR (default config/scenarios/suite/), or COUNT\n"
          "generated ones (seed S + i; layouts and n_conn taken in turn; N from --robots or\n"
          "drawn in 4..20; defaults: seed-base 1000, every shared layout, n-conn 0,1,2,\n"
@@ -52,6 +53,8 @@ void usage(std::ostream& out) {
          "--stall-steps N: cut an instance short, as stalled, once the robots' summed progress\n"
          "has not grown by 1 mm in N steps (default 60; 0: never).\n"
          "--round KIND: the round planner (sequential, the default).\n"
+         "--order POLICY: every instance's decision-order policy (given, random,\n"
+         "distance_to_go, least_slack, reorder_after_fallback) over its right of way.\n"
          "--deterministic: iteration and node limits only, no wall-clock budget.\n";
 }
 
@@ -152,7 +155,9 @@ struct RunRecorder {
   }
 };
 
-Row runInstance(const Instance& in, const planner::PlannerOptions& options, long max_steps,
+// order: the decision-order policy for every instance (none: each scenario's own).
+Row runInstance(const Instance& in, const planner::PlannerOptions& options,
+                const std::optional<scenario::OrderPolicy>& order, long max_steps,
                 long stall_steps) {
   Row row;
   row.name = in.name;
@@ -166,8 +171,9 @@ Row runInstance(const Instance& in, const planner::PlannerOptions& options, long
                                                scenario::generatorCommand(*in.settings))
                      : scenario::loadScenario(in.file);
     scenario::requireCoordination(sc);  // a pair that can never pass each other
-  } catch (const std::exception& e) {   // ScenarioError (load or coordination), or settings
-                                        // the generator refuses
+    if (order) sc.planner.order.policy = *order;
+  } catch (const std::exception& e) {  // ScenarioError (load or coordination), or settings
+                                       // the generator refuses
     row.status = "refused";
     row.reason = e.what();
     if (in.settings) row.robots = in.settings->robots;
@@ -308,10 +314,11 @@ const char* buildNote() {
 int main(int argc, char** argv) {
   tools::CommandLine args;
   std::string error;
-  const bool parsed = tools::parseCommandLine(argc, argv,
-                                              {"--generate", "--seed-base", "--layouts", "--n-conn",
-                                               "--robots", "--horizon", "--max-steps", "--round"},
-                                              {"--deterministic"}, &args, &error);
+  const bool parsed =
+      tools::parseCommandLine(argc, argv,
+                              {"--generate", "--seed-base", "--layouts", "--n-conn", "--robots",
+                               "--horizon", "--max-steps", "--round", "--order"},
+                              {"--deterministic"}, &args, &error);
   const int exit_now = tools::commandLineExit(parsed, args, error, usage);
   if (exit_now >= 0) return exit_now;
   const auto fail = [](const std::string& message) {
@@ -332,6 +339,14 @@ int main(int argc, char** argv) {
     if (!round)
       return fail("--round '" + args.value("--round") + "': " + planner::expectedRoundKinds());
     options.round = *round;
+  }
+  std::optional<scenario::OrderPolicy> order;
+  if (args.has("--order")) {
+    order = scenario::orderPolicyNamed(args.value("--order"));
+    if (!order)
+      return fail("--order '" + args.value("--order") +
+                  "': expected given, random, distance_to_go, least_slack or "
+                  "reorder_after_fallback");
   }
   long max_steps = 0;
   if (args.has("--max-steps") &&
@@ -431,8 +446,10 @@ int main(int argc, char** argv) {
               std::thread::hardware_concurrency(), buildNote(),
               options.deterministic ? "deterministic (no wall-clock budget)"
                                     : "default PlannerOptions (wall-clock budgets)");
-  std::printf("scenarios: %s; max-steps %s\n", source.c_str(),
-              max_steps > 0 ? std::to_string(max_steps).c_str() : "4 x bound + 50");
+  std::printf("scenarios: %s; max-steps %s; round %s; decision order %s\n", source.c_str(),
+              max_steps > 0 ? std::to_string(max_steps).c_str() : "4 x bound + 50",
+              planner::roundKindName(options.round).c_str(),
+              order ? scenario::orderPolicyName(*order).c_str() : "each scenario's");
   std::printf(
       "bound: largest solo minimum (eval/lower_bound.h); ratio: completion / bound; "
       "violations in robot-steps; fb_time / fb_inf: fallbacks for time / infeasibility; dl / "
@@ -442,7 +459,7 @@ int main(int argc, char** argv) {
   std::vector<Row> rows;
   for (std::size_t i = 0; i < instances.size(); ++i) {
     std::fprintf(stderr, "[%zu/%zu] %s ...\n", i + 1, instances.size(), instances[i].name.c_str());
-    rows.push_back(runInstance(instances[i], options, max_steps, stall_steps));
+    rows.push_back(runInstance(instances[i], options, order, max_steps, stall_steps));
     const Row& r = rows.back();
     std::fprintf(stderr, "[%zu/%zu] %s: %s in %.1f s\n", i + 1, instances.size(), r.name.c_str(),
                  r.status.c_str(), r.wall_s);

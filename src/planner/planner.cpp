@@ -25,7 +25,7 @@ SequentialPlanner::SequentialPlanner(const scenario::Scenario& scenario,
   // priority (the given decision order; robot ids when the order is random), and any robot
   // its goal would block for good. Resting robots then never block the first robot, so
   // it progresses; once it is done the next one is first, and so on (docs/planner.md).
-  priority_ = settings_.order.random ? scenario.robotIds() : settings_.order.ids;
+  priority_ = settings_.order.ids;
   const auto rank = [this](int id) {
     return std::find(priority_.begin(), priority_.end(), id) - priority_.begin();
   };
@@ -136,12 +136,47 @@ std::vector<Neighbour> SequentialPlanner::neighboursOf(
   return others;
 }
 
-std::vector<int> SequentialPlanner::decisionOrder(long step) const {
+std::vector<int> SequentialPlanner::decisionOrder(long step,
+                                                  const std::map<int, RobotState>& start) const {
   const scenario::DecisionOrder& order = settings_.order;
-  if (!order.random) return priority_;
-  std::vector<int> ids = joined_;
-  std::mt19937 rng(order.seed * 1000003u + static_cast<unsigned>(step));
-  std::shuffle(ids.begin(), ids.end(), rng);
+  std::vector<int> ids = priority_;
+  // Ties keep the priority order (stable): so does a loop robot, which has no goal and
+  // counts as having nothing left to drive.
+  const auto most_first = [&](const auto& key) {
+    std::map<int, double> value;
+    for (int id : ids) {
+      const auto s = start.find(id);
+      MVPC_CHECK_MSG(s != start.end(), "no start state for robot " + std::to_string(id));
+      const scenario::Robot& r = member(id).robot;
+      value[id] = r.loop ? 0.0 : key(r, std::max(0.0, r.path.length() - s->second.u));
+    }
+    std::stable_sort(ids.begin(), ids.end(), [&](int a, int b) { return value[a] > value[b]; });
+  };
+  switch (order.policy) {
+    case scenario::OrderPolicy::kGiven:
+      break;
+    case scenario::OrderPolicy::kRandom: {
+      ids = joined_;
+      std::mt19937 rng(order.seed * 1000003u + static_cast<unsigned>(step));
+      std::shuffle(ids.begin(), ids.end(), rng);
+      break;
+    }
+    case scenario::OrderPolicy::kDistanceToGo:
+      most_first([](const scenario::Robot&, double to_go) { return to_go; });
+      break;
+    case scenario::OrderPolicy::kLeastSlack:
+      // The robot with the longest time still to go sets the completion time: it has no
+      // slack, the others as much as they would finish before it.
+      most_first([](const scenario::Robot& r, double to_go) { return to_go / r.limits.s_max; });
+      break;
+    case scenario::OrderPolicy::kReorderAfterFallback:
+      std::stable_partition(ids.begin(), ids.end(), [this](int id) {
+        const auto p = plans_.find(id);
+        return p != plans_.end() && p->second.fallback &&
+               p->second.solve_path == SolvePath::kFallback;
+      });
+      break;
+  }
   return ids;
 }
 
@@ -402,7 +437,7 @@ RoundReport SequentialPlanner::plan(long step, const std::map<int, RobotState>& 
   const Deadline::Clock::time_point t0 = Deadline::Clock::now();
   RoundReport report;
   report.step = step;
-  report.order = decisionOrder(step);
+  report.order = decisionOrder(step, start);
   last_step_ = step;
   trackProgress(step, start, &report);
   // A stuck robot solves first, with the others' plans in force as they stand (and may

@@ -143,8 +143,9 @@ class PlannerNode {
         until(run_.nextRoundTime()),
         [this](const ros::TimerEvent&) { planStep(run_.stepToPlan(now())); }, true);
     if (settings_.distributed) {
-      act(run_.openWait(step, sequential().decisionOrder(step), now()));  // one still waiting
       pending_start_ = startStates(step);
+      // One still waiting is answered (fallback) by openWait.
+      act(run_.openWait(step, sequential().decisionOrder(step, pending_start_), now()));
       deadline_timer_ = nh_.createTimer(
           until(*run_.deadline()), [this](const ros::TimerEvent&) { act(run_.poll(now())); }, true);
       act(run_.poll(now()));
@@ -167,7 +168,7 @@ class PlannerNode {
   void planOwn(long step) {
     planner::SequentialPlanner& planner = sequential();
     std::map<int, plan::RobotPlan> fresh;
-    for (int id : planner.decisionOrder(step)) {
+    for (int id : planner.decisionOrder(step, pending_start_)) {
       if (id == settings_.robot_id) break;
       MVPC_CHECK_MSG(planner.plan(id).step == step, "robot " + std::to_string(id) +
                                                         "'s plan is not for step " +

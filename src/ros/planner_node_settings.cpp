@@ -47,6 +47,13 @@ PlannerNodeSettings loadPlannerSettings(const ros::NodeHandle& pnh, const scenar
     throw ParameterError("parameter " + pnh.resolveName("round") + " = '" + round + "' needs " +
                          pnh.resolveName("mode") + " = centralised: one node must see every robot");
   s.options.round = *round_kind;
+  // Distributed nodes must agree on the order from what each of them knows for sure.
+  const scenario::OrderPolicy policy = sc.planner.order.policy;
+  if (s.distributed && policy != scenario::OrderPolicy::kGiven &&
+      policy != scenario::OrderPolicy::kRandom)
+    throw ParameterError("scenario " + sc.source + ": planner.order '" +
+                         scenario::orderPolicyName(policy) + "' needs " + pnh.resolveName("mode") +
+                         " = centralised (distributed nodes take given or random)");
   s.auto_start = pnh.param("auto_start", s.auto_start);
   s.pose_timeout = loadBoundedParam(pnh, "pose_timeout", s.pose_timeout, 1e-3, 10.0);
   s.start_tolerance = loadBoundedParam(pnh, "start_tolerance", s.start_tolerance, 1e-3, 1.0);
@@ -70,9 +77,7 @@ PlannerNodeSettings loadPlannerSettings(const ros::NodeHandle& pnh, const scenar
 }
 
 bool isLeader(const PlannerNodeSettings& settings, const scenario::Scenario& scenario) {
-  const std::vector<int> priority =
-      scenario.planner.order.random ? scenario.robotIds() : scenario.planner.order.ids;
-  return !settings.distributed || settings.robot_id == priority.front();
+  return !settings.distributed || settings.robot_id == scenario.planner.order.ids.front();
 }
 
 std::vector<int> plannedRobots(const PlannerNodeSettings& settings,

@@ -2,8 +2,37 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace mvpc::scenario {
+
+namespace {
+const std::vector<std::pair<OrderPolicy, std::string>> kOrderPolicies = {
+    {OrderPolicy::kGiven, "given"},
+    {OrderPolicy::kRandom, "random"},
+    {OrderPolicy::kDistanceToGo, "distance_to_go"},
+    {OrderPolicy::kLeastSlack, "least_slack"},
+    {OrderPolicy::kReorderAfterFallback, "reorder_after_fallback"},
+};
+}  // namespace
+
+std::string orderPolicyName(OrderPolicy policy) {
+  for (const auto& [p, name] : kOrderPolicies)
+    if (p == policy) return name;
+  throw std::logic_error("order policy without a name");
+}
+
+std::vector<std::string> orderPolicyNames() {
+  std::vector<std::string> names;
+  for (const auto& entry : kOrderPolicies) names.push_back(entry.second);
+  return names;
+}
+
+std::optional<OrderPolicy> orderPolicyNamed(const std::string& name) {
+  for (const auto& [policy, n] : kOrderPolicies)
+    if (n == name) return policy;
+  return std::nullopt;
+}
 
 const Robot& Scenario::robot(int id) const {
   for (const Robot& r : robots) {

@@ -165,18 +165,20 @@ DecisionOrder readOrder(const YamlReader& in, const YAML::Node& planner, const s
   const YAML::Node node = planner["order"];
   const std::string field = YamlReader::join(path, "order");
   order.seed = static_cast<unsigned>(in.integer(planner, "order_seed", path, 0));
-  if (!node) {
-    order.ids = ids;  // default: the order robots are listed in
-    return order;
-  }
+  order.ids = ids;  // right of way, and the given order: the order robots are listed in
+  if (!node) return order;
+  std::string expected = "expected a list of robot ids or a policy (";
+  for (const std::string& name : orderPolicyNames())
+    expected += (name == orderPolicyNames().front() ? "" : ", ") + name;
+  expected += ")";
   if (node.IsScalar()) {
-    if (node.Scalar() != "random") {
-      in.fail(field, "expected a list of robot ids or 'random', got '" + node.Scalar() + "'");
-    }
-    order.random = true;
+    const auto policy = orderPolicyNamed(node.Scalar());
+    if (!policy) in.fail(field, expected + ", got '" + node.Scalar() + "'");
+    order.policy = *policy;
     return order;
   }
-  if (!node.IsSequence()) in.fail(field, "expected a list of robot ids or 'random'");
+  if (!node.IsSequence()) in.fail(field, expected);
+  order.ids.clear();
   std::set<int> seen;
   for (std::size_t i = 0; i < node.size(); ++i) {
     const int id = static_cast<int>(in.scalarInteger(node[i], field));

@@ -92,7 +92,7 @@ int main(int argc, char** argv) {
   std::printf("arena %.2f m x %.2f m, %zu robots\n", s.arena.width, s.arena.height,
               s.robots.size());
   std::printf("planner: dt %.3g s, horizon %d steps, d_safe %.3g m, n_conn %d, order %s\n", p.dt,
-              p.horizon, p.d_safe, p.n_conn, p.order.random ? "random" : "given");
+              p.horizon, p.d_safe, p.n_conn, orderPolicyName(p.order.policy).c_str());
   if (p.radio) {
     std::printf(
         "comm range eta_d %.3f m (derived: robust range at outage <= %.3g, path-loss "

@@ -1,4 +1,4 @@
-// plan_scenario SCENARIO.yaml [--n-conn K] [--order 3,1,2,...] [--round KIND] [--csv FILE]
+// plan_scenario SCENARIO.yaml [--n-conn K] [--order 3,1,2,...|POLICY] [--round KIND] [--csv FILE]
 //               [--json FILE] [--max-steps N] [--quiet] [--deterministic]
 // Runs the whole scenario offline (every robot executes its first planned step exactly)
 // until every robot is at its goal or the step limit; prints a line per RH step and a
@@ -23,10 +23,12 @@ using mvpc::tools::parseLong;
 namespace {
 
 void usage(std::ostream& out) {
-  out << "usage: plan_scenario SCENARIO.yaml [--n-conn K] [--order ID,ID,...] [--csv FILE]\n"
+  out << "usage: plan_scenario SCENARIO.yaml [--n-conn K] [--order ID,ID,...|POLICY] [--csv FILE]\n"
          "                     [--json FILE] [--max-steps N] [--round KIND] [--quiet]\n"
          "                     [--deterministic]\n"
          "Solves the scenario offline with the receding-horizon planner and audits the run.\n"
+         "--order: a decision order (every robot id once) or a policy over the scenario's\n"
+         "right of way: given, random, distance_to_go, least_slack, reorder_after_fallback.\n"
          "--round KIND: the round planner (sequential, the default).\n"
          "--deterministic: iteration and node limits only, no wall-clock budget (repeatable).\n";
 }
@@ -78,7 +80,9 @@ int main(int argc, char** argv) {
     }
     sc.planner.n_conn = static_cast<int>(n_conn);
   }
-  if (!order_text.empty()) {
+  if (const auto policy = scenario::orderPolicyNamed(order_text)) {
+    sc.planner.order.policy = *policy;  // over the right of way the file gives
+  } else if (!order_text.empty()) {
     std::vector<int> ids;
     std::stringstream in(order_text);
     std::string item;
@@ -87,7 +91,9 @@ int main(int argc, char** argv) {
       // Within int first: a larger number must not wrap round to a robot's id.
       if (!parseLong(item, &id) || id != static_cast<int>(id) ||
           !sc.hasRobot(static_cast<int>(id))) {
-        std::cerr << "error: --order: '" << item << "' is not a robot id of the scenario\n";
+        std::cerr << "error: --order: '" << item
+                  << "' is not a robot id of the scenario (nor is the whole a policy: given, "
+                     "random, distance_to_go, least_slack, reorder_after_fallback)\n";
         return 2;
       }
       ids.push_back(static_cast<int>(id));
@@ -97,7 +103,7 @@ int main(int argc, char** argv) {
       std::cerr << "error: --order must list every robot id exactly once\n";
       return 2;
     }
-    sc.planner.order.random = false;
+    sc.planner.order.policy = scenario::OrderPolicy::kGiven;
     sc.planner.order.ids = ids;
   }
 

@@ -345,7 +345,7 @@ class Crossing : public ::testing::TestWithParam<std::vector<int>> {};
 TEST_P(Crossing, SafetyBindsAndHolds) {
   scenario::Scenario sc =
       scenario::loadScenario(kSource + "/config/scenarios/two_robots_crossing.yaml");
-  sc.planner.order.random = false;
+  sc.planner.order.policy = scenario::OrderPolicy::kGiven;
   sc.planner.order.ids = GetParam();
   ASSERT_EQ(sc.robots.size(), 2u);
   const double d_safe = sc.planner.d_safe, dt = sc.planner.dt;

@@ -68,7 +68,8 @@ TEST(PlannerFleet, ARobotThatJoinsPlansAsIfItHadBeenThereFromTheStart) {
   EXPECT_FALSE(growing.hasRobot(2));
   growing.addRobot(sc.robot(2));
   EXPECT_EQ(growing.robotIds(), (std::vector<int>{1, 2}));
-  EXPECT_EQ(growing.decisionOrder(0), whole.decisionOrder(0));
+  const std::map<int, plan::RobotState> at_start = {{1, {0.0, 0.0}}, {2, {0.0, 0.0}}};
+  EXPECT_EQ(growing.decisionOrder(0, at_start), whole.decisionOrder(0, at_start));
   std::map<int, plan::RobotState> s1, s2;
   const auto expected = run(&whole, {1, 2}, 0, 12, &s1);
   const auto actual = run(&growing, {1, 2}, 0, 12, &s2);
@@ -88,7 +89,7 @@ TEST(PlannerFleet, OnceARobotLeavesTheOthersPlanAsIfItHadNeverBeenThere) {
   shrinking.removeRobot(2);
   EXPECT_FALSE(shrinking.hasRobot(2));
   EXPECT_EQ(shrinking.plans().count(2), 0u);
-  EXPECT_EQ(shrinking.decisionOrder(3), (std::vector<int>{1}));
+  EXPECT_EQ(shrinking.decisionOrder(3, state), (std::vector<int>{1}));
   // The reference: robot 1 alone from the same state and its same previous plan.
   planner::SequentialPlanner alone(without(sc, 2), deterministic());
   alone.recordPlan(shrinking.plan(1));

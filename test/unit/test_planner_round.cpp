@@ -355,3 +355,65 @@ TEST(RoundKinds, TheFactoryMakesTheSequentialRoundThatRunOfflineUses) {
     EXPECT_EQ(made->plan(r.id).speeds, direct.plan(r.id).speeds) << "robot " << r.id;
   }
 }
+
+// ---- decision-order policies ---------------------------------------------------------------
+
+// Three 5 m lanes, right of way 2, 3, 1 (the file's list order is irrelevant to a policy:
+// `ids` is the right of way). Robot 1 at u = 1 (4 m to go at 0.3 m/s: 13.3 s), robot 2 at
+// u = 3 (2 m at 0.3: 6.7 s), robot 3 at u = 2 (3 m to go at 0.1 m/s: 30 s).
+//   distance_to_go: 1 (4 m), 3 (3 m), 2 (2 m)
+//   least_slack:    3 (30 s), 1 (13.3 s), 2 (6.7 s)
+//   given:          the right of way, 2 3 1
+TEST(OrderPolicies, EachPolicyOrdersTheRobotsByItsOwnKey) {
+  std::string text = kThreeLanes;
+  text.replace(text.find("order: [1, 2, 3]"), 16, "order: [2, 3, 1]");
+  text.replace(text.find("waypoints: [[0.5, 1.0], [5.5, 1.0]]}"), 36,
+               "waypoints: [[0.5, 1.0], [5.5, 1.0]], limits: {s_max: 0.1}}");
+  scenario::Scenario sc = scenario::parseScenario(text, "three_lanes");
+  const std::map<int, RobotState> start = {{1, {1.0, 0.0}}, {2, {3.0, 0.0}}, {3, {2.0, 0.0}}};
+  const auto order_with = [&](scenario::OrderPolicy policy) {
+    sc.planner.order.policy = policy;
+    return SequentialPlanner(sc, deterministic()).decisionOrder(0, start);
+  };
+  EXPECT_EQ(order_with(scenario::OrderPolicy::kGiven), (std::vector<int>{2, 3, 1}));
+  EXPECT_EQ(order_with(scenario::OrderPolicy::kDistanceToGo), (std::vector<int>{1, 3, 2}));
+  EXPECT_EQ(order_with(scenario::OrderPolicy::kLeastSlack), (std::vector<int>{3, 1, 2}));
+  // Without fallbacks, reorder_after_fallback is the given order; random is a permutation.
+  EXPECT_EQ(order_with(scenario::OrderPolicy::kReorderAfterFallback), (std::vector<int>{2, 3, 1}));
+  std::vector<int> shuffled = order_with(scenario::OrderPolicy::kRandom);
+  std::sort(shuffled.begin(), shuffled.end());
+  EXPECT_EQ(shuffled, (std::vector<int>{1, 2, 3}));
+}
+
+// reorder_after_fallback: a robot whose latest plan is a fallback solves first next round.
+TEST(OrderPolicies, ARobotThatFellBackSolvesFirstNextRound) {
+  scenario::Scenario sc = scenario::parseScenario(kThreeLanes, "three_lanes");
+  sc.planner.order.policy = scenario::OrderPolicy::kReorderAfterFallback;
+  SequentialPlanner planner(sc, deterministic());
+  const std::map<int, RobotState> start = {{1, {0.0, 0.0}}, {2, {0.0, 0.0}}, {3, {0.0, 0.0}}};
+  RobotPlan fallen = plan::restingPlan(sc.robot(3).path, 3, 0, 1.0, 10, 0.0, 0.0, -0.1);
+  fallen.fallback = true;
+  fallen.solve_path = SolvePath::kFallback;
+  planner.recordPlan(fallen);
+  EXPECT_EQ(planner.decisionOrder(1, start), (std::vector<int>{3, 1, 2}));
+}
+
+// A policy name in the file, and the refusal of a name that is none.
+TEST(OrderPolicies, TheScenarioFileNamesAPolicyOrRefusesAnUnknownOne) {
+  std::string text = kThreeLanes;
+  text.replace(text.find("order: [1, 2, 3]"), 16, "order: least_slack");
+  const scenario::Scenario sc = scenario::parseScenario(text, "three_lanes");
+  EXPECT_EQ(sc.planner.order.policy, scenario::OrderPolicy::kLeastSlack);
+  EXPECT_EQ(sc.planner.order.ids, (std::vector<int>{1, 2, 3}));  // right of way: as listed
+  text.replace(text.find("order: least_slack"), 18, "order: fastest");
+  try {
+    scenario::parseScenario(text, "three_lanes");
+    FAIL() << "an unknown policy was accepted";
+  } catch (const scenario::ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("planner.order: expected a list of robot ids or a policy "
+                                         "(given, random, distance_to_go, least_slack, "
+                                         "reorder_after_fallback), got 'fastest'"),
+              std::string::npos)
+        << e.what();
+  }
+}

@@ -66,7 +66,8 @@ TEST(Scenario, RandomOrderAndLoop) {
   text.replace(text.find("    waypoints: [[1.5, 0.5], [1.0, 3.5]]"), 39,
                "    waypoints: [[1.5, 0.5], [2.0, 2.0], [1.2, 3.0], [1.5, 0.5]]\n    loop: true");
   const Scenario s = parseScenario(text, "inline");
-  EXPECT_TRUE(s.planner.order.random);
+  EXPECT_EQ(s.planner.order.policy, OrderPolicy::kRandom);
+  EXPECT_EQ(s.planner.order.ids, (std::vector<int>{1, 2, 3}));  // right of way: as listed
   EXPECT_EQ(s.planner.order.seed, 7u);
   EXPECT_TRUE(s.robot(2).loop);
   EXPECT_TRUE(s.robot(2).path.closed());

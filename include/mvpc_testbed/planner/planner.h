@@ -110,8 +110,9 @@ class SequentialPlanner : public RoundPlanner {
   // Every robot not at its goal is stuck: nothing moves, so nothing will change — the
   // scenario cannot be finished this way (a deadlock the planner could not resolve).
   bool deadlocked(const std::map<int, RobotState>& state) const override;
-  // Order to use at `step` (the scenario's, or a seeded random permutation).
-  std::vector<int> decisionOrder(long step) const;
+  // Order to solve in at `step`, robots starting from `start`: the scenario's policy
+  // (scenario::OrderPolicy) over the right-of-way priority.
+  std::vector<int> decisionOrder(long step, const std::map<int, RobotState>& start) const;
 
  private:
   // One robot taking part: its path's turn-rate cap (which points into `robot`, so a

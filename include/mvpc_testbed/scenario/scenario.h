@@ -49,10 +49,26 @@ struct Robot {
   Eigen::Vector2d goal() const { return loop ? start() : path.position(path.length()); }
 };
 
+// How the decision order (who solves first in a sequential round) is chosen each step.
+// Only the solve order: right of way stays `ids` whatever the policy (docs/planner.md).
+enum class OrderPolicy {
+  kGiven,                 // `ids`, every step (an explicit list in the file is binding)
+  kRandom,                // a fresh random permutation each step, from `seed`
+  kDistanceToGo,          // most path left to drive first
+  kLeastSlack,            // least slack first: the longest time still to go at s_max
+  kReorderAfterFallback,  // `ids`, with the robots whose latest plan is a fallback first
+};
+
+// The names the scenario's `order:` (and the tools' --order) spell the policies with.
+std::string orderPolicyName(OrderPolicy policy);
+std::vector<std::string> orderPolicyNames();
+std::optional<OrderPolicy> orderPolicyNamed(const std::string& name);
+
 struct DecisionOrder {
-  bool random = false;  // true: a fresh random order each RH step, from `seed`
-  unsigned seed = 0;
-  std::vector<int> ids;  // given order (robot ids); empty when random
+  OrderPolicy policy = OrderPolicy::kGiven;
+  unsigned seed = 0;     // kRandom's
+  std::vector<int> ids;  // right of way, and the given order (robot ids): the file's list,
+                         // else the robots in the order they are listed
 };
 
 struct PlannerSettings {
