@@ -347,6 +347,7 @@ if(CATKIN_ENABLE_TESTING)
   mvpc_unit_test(test_measured_run mvpc_eval)
   # --- localisation tests ---
   mvpc_unit_test(test_localiser_tracking mvpc_localisation PkgConfig::APRILTAG)
+  mvpc_unit_test(test_localiser_reacquisition mvpc_sim_camera)
   mvpc_unit_test(test_camera_model mvpc_localisation)
   mvpc_unit_test(test_floor_pose mvpc_localisation PkgConfig::APRILTAG)
   mvpc_unit_test(test_fusion mvpc_localisation)

@@ -5,11 +5,14 @@ detector:               # AprilTag 3 (apriltag_detector_t)
   family: tag36h11
   decimation: 1.0       # quad_decimate: full resolution (tracking windows make it cheap)
   blur: 0.0             # quad_sigma, px
-  threads: 2            # nthreads of the full-frame scan
+  threads: 2            # nthreads of a whole-frame detection (the localiser's scan runs
+                        # as tiles on the tracking threads)
   refine_edges: true
   max_hamming: 0        # corrected bits accepted
 tracking:
-  full_scan_interval: 1.0   # s between full-frame scans (and at once when a tag is missed)
+  scan_sweep_frames: 6      # frames a sweep of the scan for lost and new tags takes (each
+                            # frame scans `threads` tiles beside its windows)
+  scan_min_contrast: 40     # grey levels: the scan skips parts of lower local contrast
   window_margin: 10.0       # px around each tag's predicted box (a window's cost grows
                             # with its area; 10 px covers the white border, one 4 px
                             # threshold tile and the prediction error)

@@ -4,6 +4,8 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -23,46 +25,109 @@ struct Localiser::Track {
 
 struct Localiser::CameraState {
   std::optional<double> last_stamp;
-  std::optional<double> last_full_scan;
+  long frames = 0;              // frames since the first (or the stamp went back): sweep position
   std::map<int, Track> tracks;  // by tag id
 };
 
-// One AprilTag detector per thread (a detector is not thread-safe); the windows of a frame
-// are shared out as they come, the calling thread working too.
+// Threads started once and kept: the calling thread and threads - 1 helpers, each with its
+// own AprilTag detectors (a detector is not thread-safe), share out a frame's jobs (tracking
+// windows and scan tiles) as they come.
 class Localiser::WindowPool {
  public:
-  WindowPool(const DetectorSettings& settings, int threads) {
+  enum class Kind { window, scan_tile };
+  struct Job {
+    Kind kind = Kind::window;
+    cv::Rect region;
+  };
+
+  WindowPool(const DetectorSettings& settings, const TrackingSettings& tracking) {
     DetectorSettings window_settings = settings;
-    window_settings.threads = 1;  // parallel across windows, not inside one
-    for (int i = 0; i < threads; ++i)
-      detectors_.push_back(std::make_unique<TagDetector>(window_settings));
+    window_settings.threads = 1;  // parallel across jobs, not inside one
+    DetectorSettings scan_settings = window_settings;
+    scan_settings.min_contrast = tracking.scan_min_contrast;
+    for (int i = 0; i < tracking.threads; ++i)
+      detectors_.push_back({std::make_unique<TagDetector>(window_settings),
+                            std::make_unique<TagDetector>(scan_settings)});
+    for (int i = 1; i < tracking.threads; ++i) helpers_.emplace_back([this, i] { serve(i); });
   }
 
-  std::vector<std::vector<TagDetection>> run(const cv::Mat& grey,
-                                             const std::vector<cv::Rect>& windows) {
-    std::vector<std::vector<TagDetection>> found(windows.size());
-    std::atomic<size_t> next{0};
-    const auto work = [&](TagDetector& detector) {
-      for (size_t i = next++; i < windows.size(); i = next++)
-        found[i] = detector.detectInWindow(grey, windows[i]);
-    };
-    const size_t helpers = std::min(detectors_.size(), windows.size());
-    std::vector<std::thread> threads;
-    for (size_t i = 1; i < helpers; ++i) threads.emplace_back(work, std::ref(*detectors_[i]));
-    work(*detectors_[0]);
-    for (std::thread& t : threads) t.join();
+  ~WindowPool() {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      stopping_ = true;
+    }
+    wake_.notify_all();
+    for (std::thread& t : helpers_) t.join();
+  }
+
+  // One result per job, in the jobs' order.
+  std::vector<std::vector<TagDetection>> run(const cv::Mat& grey, const std::vector<Job>& jobs) {
+    std::vector<std::vector<TagDetection>> found(jobs.size());
+    if (jobs.empty()) return found;
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      grey_ = &grey;
+      jobs_ = &jobs;
+      found_ = &found;
+      next_ = 0;
+      busy_ = helpers_.size();
+      ++generation_;
+    }
+    wake_.notify_all();
+    work(detectors_[0]);
+    std::unique_lock<std::mutex> lock(mutex_);
+    done_.wait(lock, [this] { return busy_ == 0; });
     return found;
   }
 
  private:
-  std::vector<std::unique_ptr<TagDetector>> detectors_;
+  struct Detectors {
+    std::unique_ptr<TagDetector> window, scan;
+  };
+
+  void work(Detectors& detectors) {
+    for (size_t i = next_++; i < jobs_->size(); i = next_++) {
+      const Job& job = (*jobs_)[i];
+      (*found_)[i] = job.kind == Kind::window ? detectors.window->detectInWindow(*grey_, job.region)
+                                              : detectors.scan->detectInRegion(*grey_, job.region);
+    }
+  }
+
+  void serve(int index) {
+    uint64_t served = 0;
+    for (;;) {
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        wake_.wait(lock, [&] { return stopping_ || generation_ != served; });
+        if (stopping_) return;
+        served = generation_;
+      }
+      work(detectors_[index]);
+      const std::lock_guard<std::mutex> lock(mutex_);
+      if (--busy_ == 0) done_.notify_one();
+    }
+  }
+
+  std::vector<Detectors> detectors_;  // [0]: the calling thread's
+  std::vector<std::thread> helpers_;
+  std::mutex mutex_;
+  std::condition_variable wake_, done_;
+  uint64_t generation_ = 0;  // one per run: wakes the helpers
+  size_t busy_ = 0;          // helpers still working on this run
+  bool stopping_ = false;
+  // The current run's input and output, set under the mutex before the helpers wake.
+  const cv::Mat* grey_ = nullptr;
+  const std::vector<Job>* jobs_ = nullptr;
+  std::vector<std::vector<TagDetection>>* found_ = nullptr;
+  std::atomic<size_t> next_{0};
 };
 
 namespace {
 
 void validate(const TrackingSettings& s) {
-  if (!(s.full_scan_interval >= 0.0))
-    throw std::invalid_argument("full_scan_interval: must be >= 0 s");
+  if (s.scan_sweep_frames < 1) throw std::invalid_argument("scan_sweep_frames: must be >= 1");
+  if (s.scan_min_contrast < 0 || s.scan_min_contrast > 255)
+    throw std::invalid_argument("scan_min_contrast: must be 0..255 grey levels");
   if (!(s.window_margin >= 0.0)) throw std::invalid_argument("window_margin: must be >= 0 px");
   if (!(s.max_velocity_gap >= 0.0)) throw std::invalid_argument("max_velocity_gap: must be >= 0 s");
   if (!(s.max_speed >= 0.0)) throw std::invalid_argument("max_speed: must be >= 0 m/s");
@@ -111,10 +176,12 @@ void Localiser::setSettings(const DetectorSettings& detector, const TrackingSett
   validate(tracking);
   // Detectors take their settings when made: new ones, made before anything is replaced so
   // that bad settings (an exception) leave the localiser as it was.
-  auto full_detector = std::make_unique<TagDetector>(detector);
-  auto windows = std::make_unique<WindowPool>(detector, tracking.threads);
-  full_detector_ = std::move(full_detector);
-  windows_ = std::move(windows);
+  auto pool = std::make_unique<WindowPool>(detector, tracking);
+  std::vector<std::vector<cv::Rect>> tiles;
+  for (const CameraModel& camera : cameras_) tiles.push_back(scanTiles(camera, tracking));
+  pool_ = std::move(pool);
+  scan_tiles_ = std::move(tiles);
+  detector_ = detector;
   tracking_ = tracking;
 }
 
@@ -151,28 +218,57 @@ cv::Rect Localiser::predictedWindow(int camera, const Track& track, double stamp
   return boxAround(corners, tracking_.window_margin) & image;
 }
 
-std::vector<TagDetection> Localiser::fullScan(const cv::Mat& grey, FrameStats& stats) {
-  stats.full_scan = true;
-  std::vector<TagDetection> found = full_detector_->detect(grey);
-  if (full_detector_->settings().decimation <= 1.0) return found;
-  // Decimation only finds the tags: their corners come from full-resolution windows, so every
-  // frame has decimation-1 accuracy.
-  std::vector<TagDetection> kept;
-  std::vector<cv::Rect> windows;
-  for (const TagDetection& d : found) {
-    if (mounts_.count(d.id))
-      windows.push_back(boxAround(d.corners, tracking_.window_margin));
-    else
-      kept.push_back(d);  // to be reported as unknown; no pose is made from it
+// Tiles whose cores cut the image into a grid of scan_sweep_frames x threads cells, as
+// near square as that count allows, each widened on every side by half the largest window
+// a tag anywhere in the image needs: a tag whose window fits in the image lies wholly in the
+// tile of the core holding its centre.
+std::vector<cv::Rect> Localiser::scanTiles(const CameraModel& camera,
+                                           const TrackingSettings& tracking) const {
+  const int width = camera.intrinsics().width, height = camera.intrinsics().height;
+  // The largest pixel extent of a tag, any heading, over a grid of image points.
+  double tag_extent = 0.0;
+  constexpr int kSamples = 9;
+  for (const auto& [id, mount] : mounts_) {
+    for (int i = 0; i < kSamples; ++i) {
+      for (int j = 0; j < kSamples; ++j) {
+        const Eigen::Vector2d pixel((width - 1) * i / (kSamples - 1.0),
+                                    (height - 1) * j / (kSamples - 1.0));
+        const std::optional<Eigen::Vector3d> middle = camera.intersectPlane(pixel, mount.height);
+        if (!middle) continue;
+        Eigen::Vector2d lo = Eigen::Vector2d::Constant(INFINITY), hi = -lo;
+        constexpr int kAngles = 16;
+        for (int a = 0; a < kAngles; ++a) {
+          const double angle = 2.0 * M_PI * a / kAngles, radius = mount.size * M_SQRT1_2;
+          const std::optional<Eigen::Vector2d> p = camera.project(
+              *middle + radius * Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.0));
+          if (!p) continue;
+          lo = lo.cwiseMin(*p), hi = hi.cwiseMax(*p);
+        }
+        if ((hi - lo).allFinite()) tag_extent = std::max(tag_extent, (hi - lo).maxCoeff());
+      }
+    }
   }
-  stats.windows += static_cast<int>(windows.size());
-  const std::vector<std::vector<TagDetection>> refined = windows_->run(grey, windows);
-  size_t w = 0;
-  for (const TagDetection& d : found) {
-    if (!mounts_.count(d.id)) continue;
-    if (std::optional<TagDetection> r = pick(refined[w++], d.id, d.centre)) kept.push_back(*r);
+  const int overlap = static_cast<int>(std::ceil((tag_extent + 2.0 * tracking.window_margin) / 2));
+  const int count = tracking.scan_sweep_frames * tracking.threads;
+  int columns = count, rows = 1;
+  for (int c = 1; c <= count; ++c) {
+    if (count % c) continue;
+    const auto squareness = [&](int cols) {
+      return std::abs(std::log((double(width) / cols) / (double(height) * cols / count)));
+    };
+    if (squareness(c) < squareness(columns)) columns = c, rows = count / c;
   }
-  return kept;
+  std::vector<cv::Rect> tiles;
+  const cv::Rect image(0, 0, width, height);
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < columns; ++c) {
+      const cv::Point top_left(width * c / columns - overlap, height * r / rows - overlap);
+      const cv::Point bottom_right(width * (c + 1) / columns + overlap,
+                                   height * (r + 1) / rows + overlap);
+      tiles.push_back(cv::Rect(top_left, bottom_right) & image);
+    }
+  }
+  return tiles;
 }
 
 LocalisedFrame Localiser::processFrame(int camera, const cv::Mat& grey, double stamp) {
@@ -194,44 +290,58 @@ LocalisedFrame Localiser::processFrame(int camera, const cv::Mat& grey, double s
 
   LocalisedFrame result;
   FrameStats& stats = result.stats;
-  std::map<int, TagDetection> seen;  // by tag id
-  std::set<int> missed;              // tracked tags their windows did not find
-  bool scan =
-      !state.last_full_scan || stamp - *state.last_full_scan >= tracking_.full_scan_interval;
-  if (!scan && !state.tracks.empty()) {
-    std::vector<int> ids;
-    std::vector<cv::Rect> windows;
-    for (const auto& [id, track] : state.tracks) {
-      ids.push_back(id);
-      windows.push_back(predictedWindow(camera, track, stamp));
-    }
-    stats.windows = static_cast<int>(windows.size());
-    const std::vector<std::vector<TagDetection>> found = windows_->run(grey, windows);
-    for (size_t i = 0; i < ids.size(); ++i) {
-      const Eigen::Vector2d middle(windows[i].x + windows[i].width / 2.0,
-                                   windows[i].y + windows[i].height / 2.0);
-      if (std::optional<TagDetection> d = pick(found[i], ids[i], middle))
-        seen[ids[i]] = *d;
-      else
-        missed.insert(ids[i]);
-    }
-    scan = scan || !missed.empty();  // a tracked tag was missed: look for it everywhere, now
+  // One run of the pool: a window per tracked tag, then this frame's scan tiles.
+  using Job = WindowPool::Job;
+  std::vector<Job> jobs;
+  std::vector<int> window_ids;
+  for (const auto& [id, track] : state.tracks) {
+    window_ids.push_back(id);
+    jobs.push_back({WindowPool::Kind::window, predictedWindow(camera, track, stamp)});
   }
-  if (scan) {
-    seen.clear();
-    std::set<int> unknown;
-    for (const TagDetection& d : fullScan(grey, stats)) {
+  const std::vector<cv::Rect>& tiles = scan_tiles_[camera];
+  const size_t per_frame = tiles.size() / tracking_.scan_sweep_frames;
+  const size_t first_tile =
+      state.frames == 0 ? 0 : state.frames % tracking_.scan_sweep_frames * per_frame;
+  const size_t end_tile = state.frames == 0 ? tiles.size() : first_tile + per_frame;
+  for (size_t t = first_tile; t < end_tile; ++t)
+    jobs.push_back({WindowPool::Kind::scan_tile, tiles[t]});
+  stats.full_scan = end_tile - first_tile == tiles.size();
+  stats.scan_tiles = static_cast<int>(end_tile - first_tile);
+  ++state.frames;
+  const std::vector<std::vector<TagDetection>> found = pool_->run(grey, jobs);
+
+  std::map<int, TagDetection> seen;  // by tag id
+  for (size_t i = 0; i < window_ids.size(); ++i) {
+    const cv::Rect& window = jobs[i].region;
+    const Eigen::Vector2d middle(window.x + window.width / 2.0, window.y + window.height / 2.0);
+    if (std::optional<TagDetection> d = pick(found[i], window_ids[i], middle))
+      seen[window_ids[i]] = *d;
+  }
+  // The scan's finds of tags no window saw (tiles overlap: the same tag twice, or a
+  // reflection, a misread: the clearer decode is kept), then refined in full-resolution
+  // windows so that every pose comes from a window detection.
+  std::map<int, TagDetection> finds;  // by tag id
+  std::set<int> unknown;
+  for (size_t i = window_ids.size(); i < jobs.size(); ++i) {
+    for (const TagDetection& d : found[i]) {
       if (!mounts_.count(d.id)) {
         unknown.insert(d.id);
         continue;
       }
-      // The same id twice (a reflection, a misread): keep the clearer decode.
-      auto [it, inserted] = seen.emplace(d.id, d);
+      if (seen.count(d.id)) continue;
+      auto [it, inserted] = finds.emplace(d.id, d);
       if (!inserted && d.decision_margin > it->second.decision_margin) it->second = d;
     }
-    stats.unknown.assign(unknown.begin(), unknown.end());
-    state.last_full_scan = stamp;
   }
+  stats.unknown.assign(unknown.begin(), unknown.end());
+  std::vector<Job> refine;
+  for (const auto& [id, d] : finds)
+    refine.push_back({WindowPool::Kind::window, boxAround(d.corners, tracking_.window_margin)});
+  const std::vector<std::vector<TagDetection>> refined = pool_->run(grey, refine);
+  size_t r = 0;
+  for (const auto& [id, d] : finds)
+    if (std::optional<TagDetection> window = pick(refined[r++], id, d.centre)) seen[id] = *window;
+  stats.windows = static_cast<int>(window_ids.size() + refine.size());
 
   std::map<int, Track> tracks;
   for (const auto& [id, detection] : seen) {
@@ -250,6 +360,8 @@ LocalisedFrame Localiser::processFrame(int camera, const cv::Mat& grey, double s
     track.last = {stamp, pose->base_link};
     if (auto old = state.tracks.find(id); old != state.tracks.end())
       track.previous = old->second.last;
+    else
+      stats.found.push_back(id);
     tracks[id] = track;
   }
   for (const auto& [id, track] : state.tracks)

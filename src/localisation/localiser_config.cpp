@@ -97,8 +97,11 @@ std::vector<scenario::SettingField<LocaliserConfig>> localiserSettingFields() {
       settingField<C>(
           "detector.max_hamming", 0, 2, [](auto& c) -> auto& { return c.detector.max_hamming; }),
       settingField<C>(
-          "tracking.full_scan_interval", 0, 3600,
-          [](auto& c) -> auto& { return c.tracking.full_scan_interval; }),
+          "tracking.scan_sweep_frames", 1, 3600,
+          [](auto& c) -> auto& { return c.tracking.scan_sweep_frames; }),
+      settingField<C>(
+          "tracking.scan_min_contrast", 0, 255,
+          [](auto& c) -> auto& { return c.tracking.scan_min_contrast; }),
       settingField<C>(
           "tracking.window_margin", 1, 500,
           [](auto& c) -> auto& { return c.tracking.window_margin; }),
@@ -145,11 +148,13 @@ LocaliserConfig loadLocaliserConfig(const std::string& file) {
   }
   const YAML::Node trk = in.map(root, "tracking", "", false);
   if (trk) {
-    in.onlyKeys(
-        trk, "tracking",
-        {"full_scan_interval", "window_margin", "max_velocity_gap", "max_speed", "threads"});
-    c.tracking.full_scan_interval =
-        in.number(trk, "full_scan_interval", "tracking", c.tracking.full_scan_interval);
+    in.onlyKeys(trk, "tracking",
+                {"scan_sweep_frames", "scan_min_contrast", "window_margin", "max_velocity_gap",
+                 "max_speed", "threads"});
+    c.tracking.scan_sweep_frames =
+        count(in, trk, "scan_sweep_frames", "tracking", c.tracking.scan_sweep_frames);
+    c.tracking.scan_min_contrast =
+        count(in, trk, "scan_min_contrast", "tracking", c.tracking.scan_min_contrast);
     c.tracking.window_margin =
         in.number(trk, "window_margin", "tracking", c.tracking.window_margin);
     c.tracking.max_velocity_gap =

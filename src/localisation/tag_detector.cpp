@@ -17,6 +17,9 @@ void validate(const DetectorSettings& s) {
   if (s.max_hamming < 0 || s.max_hamming > 2)
     throw std::invalid_argument("max_hamming: must be 0, 1 or 2, got " +
                                 std::to_string(s.max_hamming));
+  if (s.min_contrast < 0 || s.min_contrast > 255)
+    throw std::invalid_argument("min_contrast: must be 0..255 grey levels, got " +
+                                std::to_string(s.min_contrast));
 }
 
 // AprilTag's threshold works on 4x4 px tiles counted from the image origin (and takes the
@@ -85,6 +88,7 @@ TagDetector::TagDetector(const DetectorSettings& settings) : impl_(std::make_uni
   impl_->detector->quad_sigma = static_cast<float>(settings.blur);
   impl_->detector->nthreads = settings.threads;
   impl_->detector->refine_edges = settings.refine_edges;
+  impl_->detector->qtp.min_white_black_diff = settings.min_contrast;
   apriltag_detector_add_family_bits(impl_->detector, impl_->family->get(), settings.max_hamming);
 }
 
@@ -103,6 +107,13 @@ std::vector<TagDetection> TagDetector::detectInWindow(const cv::Mat& grey, const
   std::vector<TagDetection> detections = impl_->run(grey(roi), Eigen::Vector2d(roi.x, roi.y));
   impl_->detector->quad_decimate = static_cast<float>(impl_->settings.decimation);
   return detections;
+}
+
+std::vector<TagDetection> TagDetector::detectInRegion(const cv::Mat& grey, const cv::Rect& region) {
+  requireGrey(grey);
+  const cv::Rect roi = alignToTileGrid(region, grey.size());
+  if (roi.empty()) return {};
+  return impl_->run(grey(roi), Eigen::Vector2d(roi.x, roi.y));
 }
 
 const DetectorSettings& TagDetector::settings() const { return impl_->settings; }

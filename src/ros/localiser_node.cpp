@@ -146,10 +146,9 @@ class LocaliserNode {
     setUpDiagnostics();
     lost_timer_ = nh.createWallTimer(ros::WallDuration(0.5),
                                      [this](const ros::WallTimerEvent&) { checkLost(); });
-    ROS_INFO(
-        "localiser_node: %zu camera(s), %zu robots, %s decimation %.1f, full scan every %.1f s",
-        cameras_.size(), scenario_.robots.size(), config_.detector.family.c_str(),
-        config_.detector.decimation, config_.tracking.full_scan_interval);
+    ROS_INFO("localiser_node: %zu camera(s), %zu robots, %s decimation %.1f, scan sweep %d frames",
+             cameras_.size(), scenario_.robots.size(), config_.detector.family.c_str(),
+             config_.detector.decimation, config_.tracking.scan_sweep_frames);
   }
 
  private:

@@ -1,6 +1,7 @@
 // Localiser's window tracking on synthetic frames: tags warped with OpenCV onto a grey floor
 // at poses projected through a straight-down camera. What is checked is the tracking logic
-// (windows vs full scans, misses, unknown ids), not the pose accuracy (the renderer tests).
+// (windows vs scan tiles, misses, unknown ids), not the pose accuracy (the renderer tests);
+// re-acquisition on rendered frames: test_localiser_reacquisition.
 #include "mvpc_testbed/localisation/localiser.h"
 
 #include <gtest/gtest.h>
@@ -89,7 +90,13 @@ std::vector<DrawnTag> fiveRobots(const mvpc::scenario::Scenario& scenario) {
 
 loc::TrackingSettings slowScans() {
   loc::TrackingSettings s;
-  s.full_scan_interval = 100.0;  // only the first frame and misses scan
+  s.scan_sweep_frames = 1000;  // after the first frame, tiny tiles (about 25x18 px cores)
+  return s;
+}
+
+loc::TrackingSettings scanEveryFrame() {
+  loc::TrackingSettings s;
+  s.scan_sweep_frames = 1;  // every frame's tiles cover the whole image
   return s;
 }
 
@@ -156,46 +163,66 @@ TEST(LocaliserTracking, TagMovedByAFewPixelsIsFoundInItsWindow) {
 TEST(LocaliserTracking, ConstantVelocityPredictionKeepsAFastTagInItsWindow) {
   const auto scenario = robotsWithTags({7});
   const loc::CameraModel camera = downwardCamera();
-  loc::Localiser localiser(scenario, {camera}, loc::DetectorSettings{}, slowScans());
+  loc::Localiser localiser(scenario, {camera}, loc::DetectorSettings{}, scanEveryFrame());
   // 0.15 m per frame at the tag plane is about 25 px: more than the 10 px margin, so a
   // window at the last position misses, one at the extrapolated position does not.
   const auto at = [&](int k) {
     return std::vector<DrawnTag>{{7, {1.0 + 0.15 * k, 2.0, 0.4}, scenario.robots[0].tag}};
   };
   EXPECT_TRUE(localiser.processFrame(0, frame(camera, at(0)), 0.0).stats.full_scan);
-  // One observation only: no velocity yet, the window misses and the frame is scanned.
+  // One observation only: no velocity yet, the window misses and the scan finds the tag,
+  // refined in a second window.
   const loc::LocalisedFrame second = localiser.processFrame(0, frame(camera, at(1)), 0.1);
-  EXPECT_TRUE(second.stats.full_scan);
+  EXPECT_EQ(second.stats.windows, 2);
   ASSERT_EQ(second.observations.size(), 1u);
+  EXPECT_NEAR(second.observations[0].pose.base_link.x, 1.15, 0.005);
+  EXPECT_TRUE(second.stats.lost.empty());
+  EXPECT_TRUE(second.stats.found.empty());  // tracked before: not a new find
   for (int k = 2; k < 6; ++k) {
     const loc::LocalisedFrame f = localiser.processFrame(0, frame(camera, at(k)), 0.1 * k);
-    EXPECT_FALSE(f.stats.full_scan) << "frame " << k;
+    EXPECT_EQ(f.stats.windows, 1) << "frame " << k;  // its window found it
     ASSERT_EQ(f.observations.size(), 1u);
     EXPECT_NEAR(f.observations[0].pose.base_link.x, 1.0 + 0.15 * k, 0.005);
   }
 }
 
-TEST(LocaliserTracking, MissedTagTriggersAFullScanAndIsReportedLost) {
+// A tag that leaves its window is reported lost in that very frame unless the frame's own
+// tiles see it; it is never given its old pose, and the sweep finds it again within
+// scan_sweep_frames frames wherever it went.
+TEST(LocaliserTracking, MissedTagIsLostAtOnceAndFoundAgainBySweep) {
   const auto scenario = robotsWithTags({0, 1, 2, 3, 4});
   const loc::CameraModel camera = downwardCamera();
-  loc::Localiser localiser(scenario, {camera}, loc::DetectorSettings{}, slowScans());
+  loc::TrackingSettings settings;
+  settings.scan_sweep_frames = 6;
+  loc::Localiser localiser(scenario, {camera}, loc::DetectorSettings{}, settings);
   std::vector<DrawnTag> tags = fiveRobots(scenario);
   localiser.processFrame(0, frame(camera, tags), 0.0);
   // Robot 4 (tag 3) leaves the picture; robot 2 (tag 1) jumps 1 m, far out of its window.
   tags.erase(tags.begin() + 3);
   tags[1].base_link.x += 1.0;
   const loc::LocalisedFrame missed = localiser.processFrame(0, frame(camera, tags), 0.1);
-  EXPECT_TRUE(missed.stats.full_scan);
-  EXPECT_EQ(missed.stats.lost, std::vector<int>{3});
-  ASSERT_EQ(missed.observations.size(), 4u);
-  EXPECT_EQ(missed.observations[1].robot_id, 2);
-  EXPECT_NEAR(missed.observations[1].pose.base_link.x, tags[1].base_link.x, 0.005);
+  EXPECT_FALSE(missed.stats.full_scan);
+  EXPECT_EQ(missed.stats.scan_tiles, 2);
+  const auto robot2 = [](const loc::LocalisedFrame& f) {
+    return std::find_if(f.observations.begin(), f.observations.end(),
+                        [](const loc::RobotObservation& o) { return o.robot_id == 2; });
+  };
+  bool found_again = robot2(missed) != missed.observations.end();
+  EXPECT_EQ(missed.stats.lost, found_again ? std::vector<int>{3} : (std::vector<int>{1, 3}));
+  for (int k = 2; k <= 6 && !found_again; ++k) {
+    const loc::LocalisedFrame f = localiser.processFrame(0, frame(camera, tags, k), 0.1 * k);
+    EXPECT_FALSE(f.stats.full_scan);
+    EXPECT_TRUE(f.stats.lost.empty());
+    found_again = robot2(f) != f.observations.end();
+    if (found_again) {
+      EXPECT_EQ(f.stats.found, std::vector<int>{1});
+      EXPECT_NEAR(robot2(f)->pose.base_link.x, tags[1].base_link.x, 0.005);
+    } else {
+      EXPECT_EQ(f.observations.size(), 3u);  // never the old pose
+    }
+  }
+  EXPECT_TRUE(found_again) << "not found again within 6 frames";
   EXPECT_EQ(localiser.trackedTags(0), (std::vector<int>{0, 1, 2, 4}));
-  // The lost tag is not looked for again before the next interval scan.
-  const loc::LocalisedFrame next = localiser.processFrame(0, frame(camera, tags), 0.2);
-  EXPECT_FALSE(next.stats.full_scan);
-  EXPECT_EQ(next.stats.windows, 4);
-  EXPECT_TRUE(next.stats.lost.empty());
 }
 
 TEST(LocaliserTracking, UnknownTagIdIsReportedNotUsed) {
@@ -213,20 +240,31 @@ TEST(LocaliserTracking, UnknownTagIdIsReportedNotUsed) {
   EXPECT_EQ(f.observations[1].robot_id, 2);
 }
 
-TEST(LocaliserTracking, FullScanAtTheIntervalAndAfterTimeGoesBack) {
+TEST(LocaliserTracking, ScanSweepsTilesAndStartsAgainWhenTimeGoesBack) {
   const auto scenario = robotsWithTags({0, 1, 2, 3, 4});
   const loc::CameraModel camera = downwardCamera();
   loc::TrackingSettings settings;
-  settings.full_scan_interval = 1.0;
+  settings.scan_sweep_frames = 3;
+  settings.threads = 2;
   loc::Localiser localiser(scenario, {camera}, loc::DetectorSettings{}, settings);
   const cv::Mat image = frame(camera, fiveRobots(scenario));
-  EXPECT_TRUE(localiser.processFrame(0, image, 10.0).stats.full_scan);
-  EXPECT_FALSE(localiser.processFrame(0, image, 10.5).stats.full_scan);
-  EXPECT_FALSE(localiser.processFrame(0, image, 10.99).stats.full_scan);
-  EXPECT_TRUE(localiser.processFrame(0, image, 11.0).stats.full_scan);
-  EXPECT_FALSE(localiser.processFrame(0, image, 11.2).stats.full_scan);
-  // A replay restarting: the stamp goes back, the tracks are dropped, the frame is scanned.
-  EXPECT_TRUE(localiser.processFrame(0, image, 3.0).stats.full_scan);
+  const loc::LocalisedFrame first = localiser.processFrame(0, image, 10.0);
+  EXPECT_TRUE(first.stats.full_scan);
+  EXPECT_EQ(first.stats.scan_tiles, 6);  // 3 frames x 2 threads
+  EXPECT_EQ(first.stats.found, (std::vector<int>{0, 1, 2, 3, 4}));
+  for (double t : {10.5, 10.6, 10.7}) {
+    const loc::LocalisedFrame f = localiser.processFrame(0, image, t);
+    EXPECT_FALSE(f.stats.full_scan);
+    EXPECT_EQ(f.stats.scan_tiles, 2);
+    EXPECT_EQ(f.stats.windows, 5);  // the tiles' finds are tracked already: no refinement
+    EXPECT_TRUE(f.stats.found.empty());
+    EXPECT_EQ(f.observations.size(), 5u);
+  }
+  // A replay restarting: the stamp goes back, the tracks are dropped, every tile is scanned.
+  const loc::LocalisedFrame restarted = localiser.processFrame(0, image, 3.0);
+  EXPECT_TRUE(restarted.stats.full_scan);
+  EXPECT_EQ(restarted.stats.windows, 5);  // no tracks: the 5 are the scan's refinements
+  EXPECT_EQ(restarted.stats.found, (std::vector<int>{0, 1, 2, 3, 4}));
 }
 
 TEST(LocaliserTracking, DecimatedAcquisitionStillGivesFullResolutionCorners) {
@@ -260,6 +298,10 @@ TEST(LocaliserTracking, BadInputIsRefused) {
   no_threads.threads = 0;
   EXPECT_THROW(loc::Localiser(robotsWithTags({1}), {camera}, loc::DetectorSettings{}, no_threads),
                std::invalid_argument);
+  loc::TrackingSettings no_sweep;
+  no_sweep.scan_sweep_frames = 0;
+  EXPECT_THROW(loc::Localiser(robotsWithTags({1}), {camera}, loc::DetectorSettings{}, no_sweep),
+               std::invalid_argument);
   loc::Localiser localiser(robotsWithTags({1}), {camera}, loc::DetectorSettings{},
                            loc::TrackingSettings{});
   EXPECT_THROW(localiser.processFrame(1, cv::Mat(720, 1280, CV_8UC1), 0.0), std::out_of_range);
@@ -269,34 +311,31 @@ TEST(LocaliserTracking, BadInputIsRefused) {
 
 }  // namespace
 
-// Live tuning: full scans every 1 s; at 10.5 s a window frame. New settings scan every 0.2 s:
-// the frame at 10.6 s, 0.6 s after the last scan, is a full scan (with 1 s it would not
-// be); then every 100 s, and the tracks were kept: 10.7 s is a window frame again.
+// Live tuning: a sweep of 6 frames, 2 tiles a frame; new settings sweep in one frame, so
+// the next frame scans every tile, and the tracks were kept (their windows still run).
 TEST(LocaliserTracking, NewSettingsApplyFromTheNextFrameAndKeepTheTracks) {
   const auto scenario = robotsWithTags({0, 1, 2, 3, 4});
   const loc::CameraModel camera = downwardCamera();
   loc::TrackingSettings tracking;
-  tracking.full_scan_interval = 1.0;
+  tracking.scan_sweep_frames = 6;
   loc::Localiser localiser(scenario, {camera}, loc::DetectorSettings{}, tracking);
   const cv::Mat image = frame(camera, fiveRobots(scenario));
   EXPECT_TRUE(localiser.processFrame(0, image, 10.0).stats.full_scan);
   EXPECT_FALSE(localiser.processFrame(0, image, 10.5).stats.full_scan);
-  tracking.full_scan_interval = 0.2;
+  tracking.scan_sweep_frames = 1;
   loc::DetectorSettings detector;
   detector.blur = 0.8;
   localiser.setSettings(detector, tracking);
   EXPECT_EQ(localiser.detectorSettings().blur, 0.8);
-  EXPECT_EQ(localiser.trackingSettings().full_scan_interval, 0.2);
-  const loc::LocalisedFrame scanned = localiser.processFrame(0, image, 10.6);
-  EXPECT_TRUE(scanned.stats.full_scan);
-  EXPECT_EQ(scanned.observations.size(), 5u);
-  tracking.full_scan_interval = 100.0;
-  localiser.setSettings(detector, tracking);
-  const loc::LocalisedFrame windowed = localiser.processFrame(0, image, 10.7);
-  EXPECT_FALSE(windowed.stats.full_scan);
-  EXPECT_EQ(windowed.observations.size(), 5u);
+  EXPECT_EQ(localiser.trackingSettings().scan_sweep_frames, 1);
+  const loc::LocalisedFrame swept = localiser.processFrame(0, image, 10.6);
+  EXPECT_TRUE(swept.stats.full_scan);
+  EXPECT_EQ(swept.stats.scan_tiles, 2);
+  EXPECT_EQ(swept.stats.windows, 5);
+  EXPECT_TRUE(swept.stats.found.empty());  // tracked across the change
+  EXPECT_EQ(swept.observations.size(), 5u);
   // Bad settings are refused and change nothing.
   tracking.threads = 0;
   EXPECT_THROW(localiser.setSettings(detector, tracking), std::invalid_argument);
-  EXPECT_EQ(localiser.trackingSettings().full_scan_interval, 100.0);
+  EXPECT_EQ(localiser.trackingSettings().scan_sweep_frames, 1);
 }

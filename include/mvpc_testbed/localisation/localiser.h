@@ -1,9 +1,13 @@
-// Window tracking of the robots' tags, per camera: after an acquisition (a full-frame scan),
-// each tracked tag is detected only in a small window around its predicted image position,
-// at full resolution, windows spread over threads; the full frame is scanned again at a
-// fixed interval (for lost and new tags) and at once whenever a tracked tag is missed.
+// Window tracking of the robots' tags, per camera: each tracked tag is detected only in a
+// small window around its predicted image position, at full resolution. Lost and new tags
+// are looked for by a scan spread over frames: the image is cut into overlapping tiles
+// (every tag lies wholly inside one) and each frame scans a few of them beside its windows,
+// on the same threads, so no frame waits for a whole-frame scan and the result depends on
+// the frames only, not on timing. The scan's finds are merged with the window detections
+// (a tag seen in its window keeps that detection), refined in full-resolution windows. A
+// tracked tag its window and the frame's tiles miss is reported lost in that frame.
 // Poses come from robotPoseFromTag; fusing cameras is left to fusion. Not thread-safe: one
-// frame at a time (it runs its own window threads).
+// frame at a time (it runs its own threads, started once and kept across frames).
 #pragma once
 
 #include <map>
@@ -18,7 +22,18 @@
 namespace mvpc::localisation {
 
 struct TrackingSettings {
-  double full_scan_interval = 1.0;  // s of image time between full-frame scans
+  // The scan for lost and new tags: the image is cut into scan_sweep_frames x threads tiles
+  // and every frame scans `threads` of them (one per thread), so a sweep of the whole image
+  // takes this many frames and a tag that comes into view is found at most this many frames
+  // later. A camera's first frame (and one after its stamp went back) scans every tile.
+  int scan_sweep_frames = 6;
+  // Grey levels: the scan does not segment image parts whose local contrast (a 4x4 px
+  // tile's 12x12 px neighbourhood, AprilTag's min_white_black_diff) stays below this. A
+  // printed tag spans about 200 levels (ink 25, paper 235) in full light, so 40 keeps tags
+  // lit at a fifth of that while a floor's fine texture and sensor noise are skipped, which
+  // is most of a scan's time (a rendered 1280x720 frame on one thread: 141 ms at 5, 12.5 ms
+  // at 40). Window detections keep AprilTag's own 5.
+  int scan_min_contrast = 40;
   // px added on every side of the predicted black square's box: the tag's white ring (one
   // cell, <= 4 px for tags up to 32 px), one 4 px AprilTag threshold tile of context (so the
   // window thresholds as the full frame does) and the prediction's error.
@@ -29,15 +44,17 @@ struct TrackingSettings {
   // m/s: a faster apparent motion (a tag re-acquired after a jump, a misread) is not
   // extrapolated; the last pose is held instead.
   double max_speed = 2.0;
-  int threads = 2;  // window detection threads, each with its own AprilTag detector
+  int threads = 2;  // window and scan-tile threads, each with its own AprilTag detectors
 };
 
 struct FrameStats {
-  bool full_scan = false;    // the full frame was scanned (interval, miss, or first frame)
-  int windows = 0;           // window detections run
+  bool full_scan = false;    // every scan tile was scanned (a camera's first frame)
+  int scan_tiles = 0;        // scan tiles scanned in this frame
+  int windows = 0;           // window detections run (tracked tags and the scan's finds)
   int tags_seen = 0;         // known tags observed in this frame
+  std::vector<int> found;    // tag ids not tracked before this frame, found by its scan
   std::vector<int> lost;     // tag ids tracked before this frame and not seen in it
-  std::vector<int> unknown;  // tag ids seen in a full scan that belong to no robot
+  std::vector<int> unknown;  // tag ids seen by this frame's scan that belong to no robot
   double seconds = 0.0;      // wall-clock time of processFrame
 };
 
@@ -63,7 +80,7 @@ class Localiser {
   // New settings from the next frame on; the tracks are kept. Throws std::invalid_argument
   // on bad settings, changing nothing.
   void setSettings(const DetectorSettings& detector, const TrackingSettings& tracking);
-  const DetectorSettings& detectorSettings() const { return full_detector_->settings(); }
+  const DetectorSettings& detectorSettings() const { return detector_; }
   const TrackingSettings& trackingSettings() const { return tracking_; }
 
   const std::vector<CameraModel>& cameras() const { return cameras_; }
@@ -75,15 +92,17 @@ class Localiser {
   struct CameraState;
   class WindowPool;
 
-  std::vector<TagDetection> fullScan(const cv::Mat& grey, FrameStats& stats);
   cv::Rect predictedWindow(int camera, const Track& track, double stamp) const;
+  std::vector<cv::Rect> scanTiles(const CameraModel& camera,
+                                  const TrackingSettings& tracking) const;
 
   std::vector<CameraModel> cameras_;
+  DetectorSettings detector_;
   TrackingSettings tracking_;
   std::map<int, scenario::TagMount> mounts_;  // by tag id
   std::map<int, int> robot_of_tag_;           // tag id -> robot id
-  std::unique_ptr<TagDetector> full_detector_;
-  std::unique_ptr<WindowPool> windows_;
+  std::unique_ptr<WindowPool> pool_;
+  std::vector<std::vector<cv::Rect>> scan_tiles_;  // per camera, in sweep order
   std::vector<CameraState> states_;
 };
 

@@ -18,6 +18,10 @@ struct DetectorSettings {
   int threads = 2;                  // nthreads
   bool refine_edges = true;         // refine_edges
   int max_hamming = 0;              // corrected bits accepted (0..2)
+  // qtp.min_white_black_diff, grey levels: a 4x4 px threshold tile whose 12x12 px
+  // neighbourhood spans less is not segmented. AprilTag's default; not in the settings file
+  // (the localiser raises it for its scans, TrackingSettings::scan_min_contrast).
+  int min_contrast = 5;
 };
 
 struct TagDetection {
@@ -53,6 +57,9 @@ class TagDetector {
   // tiles so that a tag well inside it gives the full frame's corners), at full resolution
   // whatever the decimation setting; corners in the full image's pixels.
   std::vector<TagDetection> detectInWindow(const cv::Mat& grey, const cv::Rect& window);
+  // Only inside `region` (clipped and widened to the tile grid as above), at the settings'
+  // decimation: a part of a full-frame scan.
+  std::vector<TagDetection> detectInRegion(const cv::Mat& grey, const cv::Rect& region);
   const DetectorSettings& settings() const;
 
  private:
