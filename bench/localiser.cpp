@@ -3,19 +3,30 @@
 // camera 3 m above the centre of the 4.5 m x 4.5 m arena looking straight down, 160 px/m on
 // the floor at 1280x720 (focal 480 px; 720 px at 1920x1080), tag36h11 12 cm tags at 0.15 m,
 // robots at random poses (>= 0.4 m apart) driving to and fro at up to 0.25 m/s, 60 Hz
-// frames with blur 0.5 px and sensor noise 2 grey levels. For 5 and 50 robots at both sizes
-// it prints, as median and p99 per frame: full-frame AprilTag at decimation 1 and 2 (2
-// threads, on every 10th frame), the localiser's tracking frames and its full-scan frames
-// (interval 1 s, decimation 1), each with the share of robots found and the position RMS
-// against the renderer's truth; and how closely a tracking frame's window corners match
-// full-frame decimation 1 on the same frame. Built with the project, never run as a test.
+// frames with blur 0.5 px and sensor noise 2 grey levels. Robot 1's tag is hidden for 20
+// frames in every 61 (from frame 30 on), so that the run has losses and re-acquisitions at
+// every phase of the scan's sweep.
+// First the machine: cores and load average (before and after: other processes on the
+// cores show in every timing). For 5 and 50 robots at both sizes it prints, as median, p99
+// and max per frame: full-frame AprilTag at decimation 1 and 2 (2 threads, every 10th
+// frame); the localiser over ALL frames (its scan tiles beside the windows, the first frame
+// scanning every tile, re-acquisitions included), its frames with a re-acquisition, and the
+// same frames through a localiser whose scan is all but off (tracking only); each with the
+// share of robots found and the position RMS against the renderer's truth, and the
+// localiser's CPU time per frame (all its threads). Then the re-acquisition delay (frames
+// from the tag's first visible frame to its first pose, 1 = at once) and how closely a
+// tracking window's corners match full-frame decimation 1 on the same frame. Built with the
+// project, never run as a test.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <ctime>
 #include <exception>
 #include <map>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "mvpc_testbed/eval/statistics.h"
@@ -95,6 +106,7 @@ void moveTo(std::vector<Robot>& robots, double t) {
 
 struct Sample {
   std::vector<double> ms;
+  double cpu_ms = 0.0;  // summed over the frames
   double sum_sq = 0.0;
   long poses = 0, expected = 0;
   void addPose(const path::PlanarPose& estimate, const path::PlanarPose& truth) {
@@ -105,17 +117,38 @@ struct Sample {
 
 void printRow(const std::string& label, const Sample& s) {
   if (s.ms.empty()) {
-    std::printf("  %-28s %8s\n", label.c_str(), "(none)");
+    std::printf("  %-32s %8s\n", label.c_str(), "(none)");
     return;
   }
-  std::printf("  %-28s %8.2f %8.2f %6zu %9.1f %9.2f\n", label.c_str(), percentile(s.ms, 0.5),
-              percentile(s.ms, 0.99), s.ms.size(), s.expected ? 100.0 * s.poses / s.expected : 0.0,
+  std::printf("  %-32s %8.2f %8.2f %8.2f %6zu %9.1f %9.2f", label.c_str(), percentile(s.ms, 0.5),
+              percentile(s.ms, 0.99), *std::max_element(s.ms.begin(), s.ms.end()), s.ms.size(),
+              s.expected ? 100.0 * s.poses / s.expected : 0.0,
               s.poses ? 1e3 * std::sqrt(s.sum_sq / s.poses) : -1.0);
+  if (s.cpu_ms > 0.0) std::printf(" %9.2f", s.cpu_ms / s.ms.size());
+  std::printf("\n");
 }
 
 double millisecondsSince(Clock::time_point begin) {
   return std::chrono::duration<double, std::milli>(Clock::now() - begin).count();
 }
+
+// CPU time of the whole process (every thread), ms.
+double processCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return 1e3 * t.tv_sec + 1e-6 * t.tv_nsec;
+}
+
+std::string loadAverage() {
+  double load[3] = {0, 0, 0};
+  if (getloadavg(load, 3) != 3) return "unknown";
+  char text[64];
+  std::snprintf(text, sizeof text, "%.2f %.2f %.2f", load[0], load[1], load[2]);
+  return text;
+}
+
+// Robot 1's tag: hidden on frames 30 + 61 k .. 49 + 61 k.
+bool tagHidden(int frame) { return frame >= 30 && (frame - 30) % 61 < 20; }
 
 void runCase(int width, int height, int robot_count, int frames, double margin) {
   const Camera camera = downwardCamera(width, height);
@@ -143,8 +176,13 @@ void runCase(int width, int height, int robot_count, int frames, double margin) 
   localisation::TrackingSettings tracking;
   tracking.window_margin = margin;
   localisation::Localiser localiser(sc, {model}, decimation1, tracking);
+  localisation::TrackingSettings tracking_only = tracking;
+  tracking_only.scan_sweep_frames = 100000;  // after the first frame, tiles of a few pixels
+  localisation::Localiser tracker(sc, {model}, decimation1, tracking_only);
 
-  Sample raw_1, raw_2, tracked, scanned;
+  Sample raw_1, raw_2, all, reacquiring, tracked;
+  std::vector<double> delays;  // frames from the hidden tag's return to its first pose
+  int returned = -1;           // frame the hidden tag came back, while not yet found
   double worst_window_px = 0.0;
   long compared = 0, within = 0;  // tags compared, and with all corners within 0.05 px
   constexpr int kRawEvery = 10;   // full-frame raw detection on every 10th frame (slow)
@@ -152,23 +190,48 @@ void runCase(int width, int height, int robot_count, int frames, double margin) 
     moveTo(robots, k / kFrameRate);
     std::vector<sim::RobotView> views;
     for (const Robot& r : robots) views.push_back(r.view);
+    views[0].tag_visible = !tagHidden(k);
     const cv::Mat image = renderer.render(views, static_cast<unsigned>(k));
     std::map<int, path::PlanarPose> truth;  // by robot id
     for (const Robot& r : robots) truth[r.view.robot_id] = r.view.pose;
+    const long expected = robot_count - (views[0].tag_visible ? 0 : 1);
 
+    const double cpu_before = processCpuMs();
     const localisation::LocalisedFrame out = localiser.processFrame(0, image, k / kFrameRate);
-    Sample& s = out.stats.full_scan ? scanned : tracked;
-    s.ms.push_back(1e3 * out.stats.seconds);
-    s.expected += robot_count;
+    const double cpu = processCpuMs() - cpu_before;
+    bool robot1_seen = false;
+    for (Sample* s : {&all, out.stats.found.empty() || k == 0 ? nullptr : &reacquiring}) {
+      if (s == nullptr) continue;
+      s->ms.push_back(1e3 * out.stats.seconds);
+      s->cpu_ms += cpu;
+      s->expected += expected;
+      for (const localisation::RobotObservation& o : out.observations)
+        s->addPose(o.pose.base_link, truth.at(o.robot_id));
+    }
     for (const localisation::RobotObservation& o : out.observations)
-      s.addPose(o.pose.base_link, truth.at(o.robot_id));
+      robot1_seen = robot1_seen || o.robot_id == 1;
+    if (k > 0 && !tagHidden(k) && tagHidden(k - 1)) returned = k;
+    if (returned >= 0 && robot1_seen) {
+      delays.push_back(k - returned + 1);
+      returned = -1;
+    }
+
+    const double cpu_tracker = processCpuMs();
+    const localisation::LocalisedFrame only = tracker.processFrame(0, image, k / kFrameRate);
+    if (k > 0) {
+      tracked.ms.push_back(1e3 * only.stats.seconds);
+      tracked.cpu_ms += processCpuMs() - cpu_tracker;
+      tracked.expected += expected;
+      for (const localisation::RobotObservation& o : only.observations)
+        tracked.addPose(o.pose.base_link, truth.at(o.robot_id));
+    }
 
     if (k % kRawEvery == 0) {
       for (auto [detector, sample] : {std::pair{&raw1, &raw_1}, std::pair{&raw2, &raw_2}}) {
         const Clock::time_point begin = Clock::now();
         const std::vector<localisation::TagDetection> found = detector->detect(image);
         sample->ms.push_back(millisecondsSince(begin));
-        sample->expected += robot_count;
+        sample->expected += expected;
         for (const localisation::TagDetection& d : found) {
           const auto mount = mount_of_tag.find(d.id);
           if (mount == mount_of_tag.end()) continue;
@@ -188,15 +251,25 @@ void runCase(int width, int height, int robot_count, int frames, double margin) 
       }
     }
   }
-  std::printf("\n%dx%d, %d robots, %d frames at %.0f Hz, window margin %.0f px\n", width, height,
-              robot_count, frames, kFrameRate, margin);
-  std::printf("  %-28s %8s %8s %6s %9s %9s\n", "per frame", "median", "p99", "frames", "found %",
-              "pos RMS");
-  std::printf("  %-28s %8s %8s %6s %9s %9s\n", "", "ms", "ms", "", "", "mm");
+  std::printf(
+      "\n%dx%d, %d robots, %d frames at %.0f Hz, window margin %.0f px, scan sweep %d frames"
+      " (%d tiles a frame)\n",
+      width, height, robot_count, frames, kFrameRate, margin, tracking.scan_sweep_frames,
+      tracking.threads);
+  std::printf("  %-32s %8s %8s %8s %6s %9s %9s %9s\n", "per frame", "median", "p99", "max",
+              "frames", "found %", "pos RMS", "CPU");
+  std::printf("  %-32s %8s %8s %8s %6s %9s %9s %9s\n", "", "ms", "ms", "ms", "", "", "mm", "ms");
   printRow("full frame, decimation 1", raw_1);
   printRow("full frame, decimation 2", raw_2);
-  printRow("localiser, tracking", tracked);
-  printRow("localiser, full-scan frame", scanned);
+  printRow("localiser, ALL frames", all);
+  printRow("localiser, re-acquisition frames", reacquiring);
+  printRow("tracking only (scan all but off)", tracked);
+  if (delays.empty())
+    std::printf("  re-acquisition: none\n");
+  else
+    std::printf("  re-acquisition of the hidden tag: %zu times, median %.0f, max %.0f frames\n",
+                delays.size(), percentile(delays, 0.5),
+                *std::max_element(delays.begin(), delays.end()));
   std::printf("  windows vs full frame (dec 1): %ld of %ld tags within 0.05 px, largest %.4f px\n",
               within, compared, worst_window_px);
 }
@@ -204,7 +277,7 @@ void runCase(int width, int height, int robot_count, int frames, double margin) 
 }  // namespace
 
 int main(int argc, char** argv) {
-  int frames = 120;
+  int frames = 300;
   double margin = localisation::TrackingSettings{}.window_margin;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -217,6 +290,8 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  std::printf("machine: %u cores, load average %s (1, 5, 15 min)\n",
+              std::thread::hardware_concurrency(), loadAverage().c_str());
   try {
     for (const auto& [w, h] : {std::pair{1280, 720}, std::pair{1920, 1080}})
       for (int robots : {5, 50}) runCase(w, h, robots, frames, margin);
@@ -224,5 +299,6 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench_localiser: %s\n", e.what());
     return 1;
   }
+  std::printf("\nload average at the end: %s\n", loadAverage().c_str());
   return 0;
 }
