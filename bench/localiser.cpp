@@ -1,4 +1,4 @@
-// bench_localiser [--frames N] [--margin PX]
+// bench_localiser [--frames N] [--margin PX] [--degraded-frames M]
 // Times the AprilTag localiser on frames of the synthetic overhead camera (sim module): one
 // camera 3 m above the centre of the 4.5 m x 4.5 m arena looking straight down, 160 px/m on
 // the floor at 1280x720 (focal 480 px; 720 px at 1920x1080), tag36h11 12 cm tags at 0.15 m,
@@ -15,19 +15,29 @@
 // share of robots found and the position RMS against the renderer's truth, and the
 // localiser's CPU time per frame (all its threads). Then the re-acquisition delay (frames
 // from the tag's first visible frame to its first pose, 1 = at once) and how closely a
-// tracking window's corners match full-frame decimation 1 on the same frame. Built with the
-// project, never run as a test.
+// tracking window's corners match full-frame decimation 1 on the same frame. Last, single
+// frames with no prior (a new localiser per frame) under degradations applied with plain
+// OpenCV to rendered 1280x720 frames (20 robots each): motion blur along a random direction,
+// a bar across one side of every tag, a 2:1 lighting gradient, vignetting, and a lens with
+// k1 = -0.3 rendered and calibrated; the localiser beside AprilTag's own full-frame
+// detection (decimation 1): share of robots found, position and heading RMS, false
+// detections (a pose over 5 cm off, or a tag id on no robot). Built with the project, never
+// run as a test.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <exception>
+#include <functional>
 #include <map>
 #include <random>
+#include <set>
 #include <string>
 #include <thread>
 #include <vector>
+
+#include <opencv2/imgproc.hpp>
 
 #include "mvpc_testbed/eval/statistics.h"
 #include "mvpc_testbed/localisation/localiser.h"
@@ -274,10 +284,201 @@ void runCase(int width, int height, int robot_count, int frames, double margin) 
               within, compared, worst_window_px);
 }
 
+// A uniform motion blur of `length_px` along a random direction: the kernel is the segment,
+// splatted bilinearly from 64 points per pixel of length.
+void motionBlur(cv::Mat& image, double length_px, std::mt19937& rng) {
+  const double angle = std::uniform_real_distribution<double>(0.0, M_PI)(rng);
+  const int size = 2 * static_cast<int>(std::ceil(length_px / 2)) + 3;
+  cv::Mat kernel = cv::Mat::zeros(size, size, CV_64F);
+  const int points = 64 * static_cast<int>(std::ceil(length_px));
+  for (int i = 0; i < points; ++i) {
+    const double along = length_px * ((i + 0.5) / points - 0.5);
+    const double x = size / 2 + along * std::cos(angle), y = size / 2 + along * std::sin(angle);
+    const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
+    const double fx = x - x0, fy = y - y0;
+    kernel.at<double>(y0, x0) += (1 - fx) * (1 - fy);
+    kernel.at<double>(y0, x0 + 1) += fx * (1 - fy);
+    kernel.at<double>(y0 + 1, x0) += (1 - fx) * fy;
+    kernel.at<double>(y0 + 1, x0 + 1) += fx * fy;
+  }
+  kernel /= cv::sum(kernel)[0];
+  cv::filter2D(image, image, -1, kernel);
+}
+
+// A dark bar (a cable, an arm) 20 % of a side wide, across the middle of one side of every
+// tag, from outside its white ring to 30 % of the way in.
+void occlusionBar(cv::Mat& image, const std::vector<sim::TagTruth>& tags, std::mt19937&) {
+  for (const sim::TagTruth& t : tags) {
+    const Eigen::Vector2d a = t.corners[0], b = t.corners[1];
+    const Eigen::Vector2d middle = (a + b) / 2, along = (b - a) / 2 * 0.2,
+                          inward = (t.centre - middle) * 0.6, outward = -(t.centre - middle) * 0.4;
+    std::vector<cv::Point> bar;
+    for (const Eigen::Vector2d& p :
+         std::array<Eigen::Vector2d, 4>{middle - along + outward, middle + along + outward,
+                                        middle + along + inward, middle - along + inward})
+      bar.emplace_back(cvRound(p.x()), cvRound(p.y()));
+    cv::fillConvexPoly(image, bar, cv::Scalar(45), cv::LINE_AA);
+  }
+}
+
+// Light falling linearly from full at the left edge to half at the right.
+void lightingGradient(cv::Mat& image, const std::vector<sim::TagTruth>&, std::mt19937&) {
+  cv::Mat gain(image.size(), CV_32F);
+  for (int c = 0; c < image.cols; ++c) gain.col(c).setTo(1.0 - 0.5 * c / (image.cols - 1.0));
+  cv::Mat lit;
+  image.convertTo(lit, CV_32F);
+  cv::multiply(lit, gain, lit);
+  lit.convertTo(image, CV_8U);
+}
+
+// cos^4 falloff of a lens whose half-diagonal is seen at 40 degrees: 0.34 in the corners.
+void vignetting(cv::Mat& image, const std::vector<sim::TagTruth>&, std::mt19937&) {
+  const double half_diagonal = std::hypot(image.cols, image.rows) / 2;
+  const double f = half_diagonal / std::tan(40.0 * M_PI / 180.0);
+  cv::Mat gain(image.size(), CV_32F);
+  for (int r = 0; r < image.rows; ++r)
+    for (int c = 0; c < image.cols; ++c)
+      gain.at<float>(r, c) = static_cast<float>(std::pow(
+          std::cos(std::atan(std::hypot(c - image.cols / 2.0, r - image.rows / 2.0) / f)), 4));
+  cv::Mat lit;
+  image.convertTo(lit, CV_32F);
+  cv::multiply(lit, gain, lit);
+  lit.convertTo(image, CV_8U);
+}
+
+struct Accuracy {
+  long found = 0, expected = 0, false_detections = 0;
+  double sum_sq_position = 0.0, sum_sq_heading = 0.0;
+  // `truth`: every robot's pose; `counted`: the robots whose tag is to be found.
+  void add(int robot_id, const path::PlanarPose& estimate,
+           const std::map<int, path::PlanarPose>& truth, const std::set<int>& counted) {
+    const auto t = truth.find(robot_id);
+    const double off = t == truth.end()
+                           ? INFINITY
+                           : std::hypot(estimate.x - t->second.x, estimate.y - t->second.y);
+    if (off > 0.05) {
+      ++false_detections;
+      return;
+    }
+    if (!counted.count(robot_id)) return;  // right, but not asked for
+    ++found;
+    sum_sq_position += off * off;
+    sum_sq_heading += std::pow(std::remainder(estimate.yaw - t->second.yaw, 2 * M_PI), 2);
+  }
+  void print(const char* who) const {
+    std::printf(" %-9s %6.1f %7.3f %7.3f %5ld", who, expected ? 100.0 * found / expected : 0.0,
+                found ? 1e3 * std::sqrt(sum_sq_position / found) : -1.0,
+                found ? std::sqrt(sum_sq_heading / found) * 180 / M_PI : -1.0, false_detections);
+  }
+};
+
+void runDegradations(int frames) {
+  constexpr int kRobots = 20;
+  struct Row {
+    std::string label;
+    double k1;  // rendered and calibrated
+    std::function<void(cv::Mat&, const std::vector<sim::TagTruth>&, std::mt19937&)> degrade;
+  };
+  const auto blur = [](double px) {
+    return [px](cv::Mat& image, const std::vector<sim::TagTruth>&, std::mt19937& rng) {
+      motionBlur(image, px, rng);
+    };
+  };
+  // Degradations applied with OpenCV to the rendered frame; `tags` are its truth.
+  const std::vector<Row> rows = {
+      {"clean", 0.0, nullptr},
+      {"motion blur 2 px", 0.0, blur(2)},
+      {"motion blur 4 px (1.6 cells)", 0.0, blur(4)},
+      {"motion blur 5 px", 0.0, blur(5)},
+      {"motion blur 8 px (3.2 cells)", 0.0, blur(8)},
+      {"bar over 20 % of one side", 0.0, occlusionBar},
+      {"lighting gradient 2:1", 0.0, lightingGradient},
+      {"vignetting (cos^4, 40 deg)", 0.0, vignetting},
+      {"k1 = -0.3, calibrated", -0.3, nullptr},
+  };
+  std::printf("\nsingle frames, no prior: 1280x720, %d robots a frame, %d frames a row\n", kRobots,
+              frames);
+  std::printf("  %-30s %-9s %6s %7s %7s %5s %-9s %6s %7s %7s %5s\n", "", "", "found", "pos",
+              "heading", "false", "", "found", "pos", "heading", "false");
+  std::printf("  %-30s %-9s %6s %7s %7s %5s %-9s %6s %7s %7s %5s\n", "", "", "%", "mm", "deg", "",
+              "", "%", "mm", "deg", "");
+  for (const Row& row : rows) {
+    Camera camera = downwardCamera(1280, 720);
+    camera.intrinsics.distortion = {row.k1, 0, 0, 0, 0};
+    sim::RenderSettings render;
+    render.blur_sigma = 0.5;
+    render.noise_sigma = 2.0;
+    const sim::OverheadCameraRenderer renderer(camera.intrinsics, camera.extrinsics, render,
+                                               scenario::Arena{});
+    const localisation::CameraModel model(camera.intrinsics, camera.extrinsics);
+    localisation::TagDetector apriltag(localisation::DetectorSettings{});
+    Accuracy by_localiser, by_apriltag;
+    std::mt19937 rng(5);
+    for (int f = 0; f < frames; ++f) {
+      std::vector<Robot> robots = placeRobots(kRobots, 100 + f);
+      scenario::Scenario sc;
+      std::vector<sim::RobotView> views;
+      std::map<int, path::PlanarPose> truth;  // by robot id
+      std::map<int, int> robot_of_tag;
+      for (const Robot& r : robots) {
+        views.push_back(r.view);
+        scenario::Robot robot;
+        robot.id = r.view.robot_id;
+        robot.tag = r.view.mount;
+        sc.robots.push_back(robot);
+        robot_of_tag[r.view.mount.id] = r.view.robot_id;
+      }
+      std::vector<sim::TagTruth> tags;
+      cv::Mat image = renderer.render(views, static_cast<unsigned>(f), &tags);
+      // Counted: tags wholly in view and, with distortion, inside the radius where the lens
+      // maps one to one (r^2 < 1 / (3 |k1|); beyond it the polynomial folds back).
+      std::set<int> counted;
+      for (const sim::RobotView& v : views) truth[v.robot_id] = v.pose;
+      const Eigen::Isometry3d optical_from_arena = camera.extrinsics.arena_from_optical.inverse();
+      for (const sim::TagTruth& t : tags) {
+        bool inside = true;
+        for (double cx : {-0.5, 0.5}) {
+          for (double cy : {-0.5, 0.5}) {
+            const Eigen::Vector3d p = optical_from_arena * t.arena_from_tag *
+                                      Eigen::Vector3d(cx * t.size, cy * t.size, 0);
+            const double r2 = (p.x() * p.x() + p.y() * p.y()) / (p.z() * p.z());
+            inside = inside && (row.k1 == 0.0 || r2 < 1.0 / (3.0 * std::abs(row.k1)));
+          }
+        }
+        if (inside) counted.insert(t.robot_id);
+      }
+      if (row.degrade) row.degrade(image, tags, rng);
+      by_localiser.expected += static_cast<long>(counted.size());
+      by_apriltag.expected += static_cast<long>(counted.size());
+      localisation::Localiser localiser(sc, {model}, localisation::DetectorSettings{},
+                                        localisation::TrackingSettings{});
+      const localisation::LocalisedFrame out = localiser.processFrame(0, image, 0.0);
+      for (const localisation::RobotObservation& o : out.observations)
+        by_localiser.add(o.robot_id, o.pose.base_link, truth, counted);
+      by_localiser.false_detections += static_cast<long>(out.stats.unknown.size());
+      for (const localisation::TagDetection& d : apriltag.detect(image)) {
+        const auto robot = robot_of_tag.find(d.id);
+        if (robot == robot_of_tag.end()) {
+          ++by_apriltag.false_detections;
+          continue;
+        }
+        if (const auto pose =
+                localisation::robotPoseFromTag(model, d, sc.robots[robot->second - 1].tag))
+          by_apriltag.add(robot->second, pose->base_link, truth, counted);
+      }
+    }
+    std::printf("  %-30s", row.label.c_str());
+    by_localiser.print("localiser");
+    by_apriltag.print("AprilTag");
+    std::printf("\n");
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  int frames = 300;
+  int frames = 300;          // per timing case (0: none)
+  int degraded_frames = 10;  // per degradation (0: none)
   double margin = localisation::TrackingSettings{}.window_margin;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -285,16 +486,21 @@ int main(int argc, char** argv) {
       frames = std::stoi(argv[++i]);
     } else if (arg == "--margin" && i + 1 < argc) {
       margin = std::stod(argv[++i]);
+    } else if (arg == "--degraded-frames" && i + 1 < argc) {
+      degraded_frames = std::stoi(argv[++i]);
     } else {
-      std::fprintf(stderr, "usage: bench_localiser [--frames N] [--margin PX]\n");
+      std::fprintf(stderr,
+                   "usage: bench_localiser [--frames N] [--margin PX] [--degraded-frames M]\n");
       return 2;
     }
   }
   std::printf("machine: %u cores, load average %s (1, 5, 15 min)\n",
               std::thread::hardware_concurrency(), loadAverage().c_str());
   try {
-    for (const auto& [w, h] : {std::pair{1280, 720}, std::pair{1920, 1080}})
-      for (int robots : {5, 50}) runCase(w, h, robots, frames, margin);
+    if (frames > 0)
+      for (const auto& [w, h] : {std::pair{1280, 720}, std::pair{1920, 1080}})
+        for (int robots : {5, 50}) runCase(w, h, robots, frames, margin);
+    if (degraded_frames > 0) runDegradations(degraded_frames);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_localiser: %s\n", e.what());
     return 1;

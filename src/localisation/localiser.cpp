@@ -317,10 +317,12 @@ LocalisedFrame Localiser::processFrame(int camera, const cv::Mat& grey, double s
     if (std::optional<TagDetection> d = pick(found[i], window_ids[i], middle))
       seen[window_ids[i]] = *d;
   }
-  // The scan's finds of tags no window saw (tiles overlap: the same tag twice, or a
-  // reflection, a misread: the clearer decode is kept), then refined in full-resolution
-  // windows so that every pose comes from a window detection.
-  std::map<int, TagDetection> finds;  // by tag id
+  // The scan's finds of tags no window saw, refined in full-resolution windows so that every
+  // pose comes from a window detection. Tiles overlap: a find within 2 px of an earlier one
+  // of its id is the same tag. Other finds of one id (a reflection, a misread, a lens
+  // folding its image edge back) are tried clearest decode first; the first to give a pose
+  // on the floor is kept.
+  std::map<int, std::vector<TagDetection>> finds;  // by tag id
   std::set<int> unknown;
   for (size_t i = window_ids.size(); i < jobs.size(); ++i) {
     for (const TagDetection& d : found[i]) {
@@ -329,18 +331,32 @@ LocalisedFrame Localiser::processFrame(int camera, const cv::Mat& grey, double s
         continue;
       }
       if (seen.count(d.id)) continue;
-      auto [it, inserted] = finds.emplace(d.id, d);
-      if (!inserted && d.decision_margin > it->second.decision_margin) it->second = d;
+      std::vector<TagDetection>& same_id = finds[d.id];
+      const bool repeated = std::any_of(same_id.begin(), same_id.end(), [&](const TagDetection& e) {
+        return (e.centre - d.centre).norm() <= 2.0;
+      });
+      if (!repeated) same_id.push_back(d);
     }
   }
   stats.unknown.assign(unknown.begin(), unknown.end());
   std::vector<Job> refine;
-  for (const auto& [id, d] : finds)
-    refine.push_back({WindowPool::Kind::window, boxAround(d.corners, tracking_.window_margin)});
+  for (auto& [id, candidates] : finds) {
+    std::sort(candidates.begin(), candidates.end(),
+              [](const TagDetection& a, const TagDetection& b) {
+                return a.decision_margin > b.decision_margin;
+              });
+    for (const TagDetection& d : candidates)
+      refine.push_back({WindowPool::Kind::window, boxAround(d.corners, tracking_.window_margin)});
+  }
   const std::vector<std::vector<TagDetection>> refined = pool_->run(grey, refine);
   size_t r = 0;
-  for (const auto& [id, d] : finds)
-    if (std::optional<TagDetection> window = pick(refined[r++], id, d.centre)) seen[id] = *window;
+  for (const auto& [id, candidates] : finds) {
+    for (const TagDetection& d : candidates) {
+      const std::optional<TagDetection> window = pick(refined[r++], id, d.centre);
+      if (!seen.count(id) && window && robotPoseFromTag(cameras_[camera], *window, mounts_.at(id)))
+        seen[id] = *window;
+    }
+  }
   stats.windows = static_cast<int>(window_ids.size() + refine.size());
 
   std::map<int, Track> tracks;
