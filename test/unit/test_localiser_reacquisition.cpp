@@ -12,6 +12,7 @@
 #include <map>
 #include <random>
 
+#include "mvpc_testbed/localisation/calibration.h"
 #include "mvpc_testbed/localisation/localiser.h"
 #include "mvpc_testbed/sim/overhead_camera.h"
 
@@ -21,25 +22,24 @@ using mvpc::sim::RobotView;
 
 namespace {
 
-// 3 m above the arena's centre looking straight down, f = 480 px per 720 rows: 12 cm tags
-// are about 20 px at 1280x720 and 30 px at 1920x1080.
+// The testbed's camera (calibration/: 1280x720, f = 480 px, mild barrel distortion, 3 m
+// above the arena's centre looking down), or the same lens on a 1.5 times finer sensor:
+// 12 cm tags are about 20 px at 1280x720 and 30 px at 1920x1080.
 struct Camera {
   loc::CameraIntrinsics intrinsics;
   loc::CameraExtrinsics extrinsics;
 };
 
-Camera downwardCamera(int width, int height) {
-  Camera c;
-  const double f = 480.0 * height / 720.0;
-  c.intrinsics.camera_name = c.extrinsics.camera_name = "overhead";
-  c.intrinsics.width = width;
-  c.intrinsics.height = height;
-  c.intrinsics.camera_matrix << f, 0, (width - 1) / 2.0, 0, f, (height - 1) / 2.0, 0, 0, 1;
-  c.intrinsics.distortion = {0, 0, 0, 0, 0};
-  Eigen::Matrix3d arena_from_optical;
-  arena_from_optical << 1, 0, 0, 0, -1, 0, 0, 0, -1;
-  c.extrinsics.arena_from_optical.linear() = arena_from_optical;
-  c.extrinsics.arena_from_optical.translation() = Eigen::Vector3d(2.25, 2.25, 3.0);
+Camera testbedCamera(double scale) {
+  const std::string dir = std::string(MVPC_SOURCE_DIR) + "/calibration/";
+  Camera c{loc::loadIntrinsics(dir + "overhead_intrinsics.yaml"),
+           loc::loadExtrinsics(dir + "overhead_extrinsics.yaml")};
+  c.intrinsics.width = static_cast<int>(std::lround(c.intrinsics.width * scale));
+  c.intrinsics.height = static_cast<int>(std::lround(c.intrinsics.height * scale));
+  // Pixel centres at integers: the optical centre (cx + 0.5) scales, not cx.
+  c.intrinsics.camera_matrix.topRows<2>() *= scale;
+  c.intrinsics.camera_matrix(0, 2) += 0.5 * (scale - 1.0);
+  c.intrinsics.camera_matrix(1, 2) += 0.5 * (scale - 1.0);
   return c;
 }
 
@@ -62,7 +62,8 @@ class Reacquisition : public ::testing::TestWithParam<Case> {};
 
 TEST_P(Reacquisition, HiddenTagIsLostAtOnceAndFoundWithinTheBound) {
   const Case c = GetParam();
-  const Camera camera = downwardCamera(c.width, c.height);
+  const Camera camera = testbedCamera(c.width / 1280.0);
+  ASSERT_EQ(camera.intrinsics.height, c.height);
   mvpc::sim::RenderSettings render;
   render.blur_sigma = 0.5;
   render.noise_sigma = 2.0;
