@@ -218,6 +218,24 @@ cv::Rect Localiser::predictedWindow(int camera, const Track& track, double stamp
   return boxAround(corners, tracking_.window_margin) & image;
 }
 
+cv::Rect Localiser::widenedWindow(int camera, const Track& track, double stamp,
+                                  const cv::Rect& window) const {
+  if (window.empty()) return {};
+  const double reach = tracking_.max_speed * (stamp - track.last.stamp);  // m
+  const std::array<Eigen::Vector3d, 4> corners =
+      tagCorners(mounts_.at(track.tag_id), track.last.base_link);
+  const Eigen::Vector3d middle = (corners[0] + corners[1] + corners[2] + corners[3]) / 4;
+  const CameraModel& model = cameras_[camera];
+  const std::optional<Eigen::Vector2d> here = model.project(middle),
+                                       there = model.project(middle + Eigen::Vector3d(reach, 0, 0));
+  if (!here || !there) return {};
+  const int grow = static_cast<int>(std::ceil((*there - *here).norm()));
+  const cv::Rect image(0, 0, model.intrinsics().width, model.intrinsics().height);
+  return cv::Rect(window.x - grow, window.y - grow, window.width + 2 * grow,
+                  window.height + 2 * grow) &
+         image;
+}
+
 // Tiles whose cores cut the image into a grid of scan_sweep_frames x threads cells, as
 // near square as that count allows, each widened on every side by half the largest window
 // a tag anywhere in the image needs: a tag whose window fits in the image lies wholly in the
@@ -317,6 +335,25 @@ LocalisedFrame Localiser::processFrame(int camera, const cv::Mat& grey, double s
     if (std::optional<TagDetection> d = pick(found[i], window_ids[i], middle))
       seen[window_ids[i]] = *d;
   }
+  // A tracked tag its window missed (a misprediction, a jolt) is looked for once more, in
+  // the window widened by as far as it can have gone at max_speed since it was last seen.
+  std::vector<Job> widened;
+  std::vector<int> widened_ids;
+  for (size_t i = 0; i < window_ids.size(); ++i) {
+    if (seen.count(window_ids[i])) continue;
+    const cv::Rect window =
+        widenedWindow(camera, state.tracks.at(window_ids[i]), stamp, jobs[i].region);
+    if (window.empty()) continue;
+    widened.push_back({WindowPool::Kind::window, window});
+    widened_ids.push_back(window_ids[i]);
+  }
+  const std::vector<std::vector<TagDetection>> found_wider = pool_->run(grey, widened);
+  for (size_t i = 0; i < widened_ids.size(); ++i) {
+    const cv::Rect& window = widened[i].region;
+    const Eigen::Vector2d middle(window.x + window.width / 2.0, window.y + window.height / 2.0);
+    if (std::optional<TagDetection> d = pick(found_wider[i], widened_ids[i], middle))
+      seen[widened_ids[i]] = *d;
+  }
   // The scan's finds of tags no window saw, refined in full-resolution windows so that every
   // pose comes from a window detection. Tiles overlap: a find within 2 px of an earlier one
   // of its id is the same tag. Other finds of one id (a reflection, a misread, a lens
@@ -357,7 +394,7 @@ LocalisedFrame Localiser::processFrame(int camera, const cv::Mat& grey, double s
         seen[id] = *window;
     }
   }
-  stats.windows = static_cast<int>(window_ids.size() + refine.size());
+  stats.windows = static_cast<int>(window_ids.size() + widened.size() + refine.size());
 
   std::map<int, Track> tracks;
   for (const auto& [id, detection] : seen) {

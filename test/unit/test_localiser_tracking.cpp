@@ -94,11 +94,6 @@ loc::TrackingSettings slowScans() {
   return s;
 }
 
-loc::TrackingSettings scanEveryFrame() {
-  loc::TrackingSettings s;
-  s.scan_sweep_frames = 1;  // every frame's tiles cover the whole image
-  return s;
-}
 
 double maxCornerError(const loc::TagDetection& a, const loc::TagDetection& b) {
   double worst = 0.0;
@@ -163,15 +158,15 @@ TEST(LocaliserTracking, TagMovedByAFewPixelsIsFoundInItsWindow) {
 TEST(LocaliserTracking, ConstantVelocityPredictionKeepsAFastTagInItsWindow) {
   const auto scenario = robotsWithTags({7});
   const loc::CameraModel camera = downwardCamera();
-  loc::Localiser localiser(scenario, {camera}, loc::DetectorSettings{}, scanEveryFrame());
+  loc::Localiser localiser(scenario, {camera}, loc::DetectorSettings{}, slowScans());
   // 0.15 m per frame at the tag plane is about 25 px: more than the 10 px margin, so a
   // window at the last position misses, one at the extrapolated position does not.
   const auto at = [&](int k) {
     return std::vector<DrawnTag>{{7, {1.0 + 0.15 * k, 2.0, 0.4}, scenario.robots[0].tag}};
   };
   EXPECT_TRUE(localiser.processFrame(0, frame(camera, at(0)), 0.0).stats.full_scan);
-  // One observation only: no velocity yet, the window misses and the scan finds the tag,
-  // refined in a second window.
+  // One observation only: no velocity yet, the window misses; widened by max_speed (2 m/s)
+  // times 0.1 s, about 34 px, it finds the tag (the scan's tiles are tiny).
   const loc::LocalisedFrame second = localiser.processFrame(0, frame(camera, at(1)), 0.1);
   EXPECT_EQ(second.stats.windows, 2);
   ASSERT_EQ(second.observations.size(), 1u);

@@ -5,7 +5,8 @@
 // on the same threads, so no frame waits for a whole-frame scan and the result depends on
 // the frames only, not on timing. The scan's finds are merged with the window detections
 // (a tag seen in its window keeps that detection), refined in full-resolution windows. A
-// tracked tag its window and the frame's tiles miss is reported lost in that frame.
+// tracked tag its window misses is looked for once more in a window widened by how far it
+// can have gone; one that this and the frame's tiles miss is reported lost in that frame.
 // Poses come from robotPoseFromTag; fusing cameras is left to fusion. Not thread-safe: one
 // frame at a time (it runs its own threads, started once and kept across frames).
 #pragma once
@@ -50,7 +51,7 @@ struct TrackingSettings {
 struct FrameStats {
   bool full_scan = false;    // every scan tile was scanned (a camera's first frame)
   int scan_tiles = 0;        // scan tiles scanned in this frame
-  int windows = 0;           // window detections run (tracked tags and the scan's finds)
+  int windows = 0;           // window detections run (tracked, widened, the scan's finds)
   int tags_seen = 0;         // known tags observed in this frame
   std::vector<int> found;    // tag ids not tracked before this frame, found by its scan
   std::vector<int> lost;     // tag ids tracked before this frame and not seen in it
@@ -93,6 +94,10 @@ class Localiser {
   class WindowPool;
 
   cv::Rect predictedWindow(int camera, const Track& track, double stamp) const;
+  // `window` widened on every side by the image length of max_speed times the time since
+  // the track was last seen (measured at the tag's last position, along arena x).
+  cv::Rect widenedWindow(int camera, const Track& track, double stamp,
+                         const cv::Rect& window) const;
   std::vector<cv::Rect> scanTiles(const CameraModel& camera,
                                   const TrackingSettings& tracking) const;
 
