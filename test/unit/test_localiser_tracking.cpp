@@ -94,7 +94,6 @@ loc::TrackingSettings slowScans() {
   return s;
 }
 
-
 double maxCornerError(const loc::TagDetection& a, const loc::TagDetection& b) {
   double worst = 0.0;
   for (int k = 0; k < 4; ++k) worst = std::max(worst, (a.corners[k] - b.corners[k]).norm());
