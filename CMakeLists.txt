@@ -435,6 +435,7 @@ if(CATKIN_ENABLE_TESTING)
   mvpc_rostest_checker(sim_run_check mvpc_ros mvpc_eval)
   add_rostest(test/integration/sim_five_robots.test DEPENDENCIES sim_run_check)
   add_rostest(test/integration/sim_five_robots_distributed.test DEPENDENCIES sim_run_check)
+  add_rostest(test/integration/sim_five_robots_joint.test DEPENDENCIES sim_run_check)
   add_rostest(test/integration/sim_five_robots_localiser.test DEPENDENCIES sim_run_check)
 
   # rostests: the emergency stop and injected faults.
