@@ -166,7 +166,12 @@ DecisionOrder readOrder(const YamlReader& in, const YAML::Node& planner, const s
   const std::string field = YamlReader::join(path, "order");
   order.seed = static_cast<unsigned>(in.integer(planner, "order_seed", path, 0));
   order.ids = ids;  // right of way, and the given order: the order robots are listed in
-  if (!node) return order;
+  if (!node) {
+    // The policy that completed most of the suite's N <= 8 instances (README, "Decision
+    // order"): a fresh order each step unpicks waits a fixed order repeats.
+    order.policy = OrderPolicy::kRandom;
+    return order;
+  }
   std::string expected = "expected a list of robot ids or a policy (";
   for (const std::string& name : orderPolicyNames())
     expected += (name == orderPolicyNames().front() ? "" : ", ") + name;

@@ -405,6 +405,11 @@ TEST(OrderPolicies, TheScenarioFileNamesAPolicyOrRefusesAnUnknownOne) {
   const scenario::Scenario sc = scenario::parseScenario(text, "three_lanes");
   EXPECT_EQ(sc.planner.order.policy, scenario::OrderPolicy::kLeastSlack);
   EXPECT_EQ(sc.planner.order.ids, (std::vector<int>{1, 2, 3}));  // right of way: as listed
+  // Without `order:`, the measured default (README "Decision order"): random.
+  std::string without = kThreeLanes;
+  without.replace(without.find(", order: [1, 2, 3]"), 18, "");
+  EXPECT_EQ(scenario::parseScenario(without, "three_lanes").planner.order.policy,
+            scenario::OrderPolicy::kRandom);
   text.replace(text.find("order: least_slack"), 18, "order: fastest");
   try {
     scenario::parseScenario(text, "three_lanes");

@@ -65,8 +65,8 @@ std::vector<std::string> orderPolicyNames();
 std::optional<OrderPolicy> orderPolicyNamed(const std::string& name);
 
 struct DecisionOrder {
-  OrderPolicy policy = OrderPolicy::kGiven;
-  unsigned seed = 0;     // kRandom's
+  OrderPolicy policy = OrderPolicy::kGiven;  // a file without `order:` gets kRandom
+  unsigned seed = 0;                         // kRandom's
   std::vector<int> ids;  // right of way, and the given order (robot ids): the file's list,
                          // else the robots in the order they are listed
 };
