@@ -126,11 +126,21 @@ add_library(mvpc_eval src/eval/audit.cpp src/eval/measured_run.cpp src/eval/safe
 target_include_directories(mvpc_eval PUBLIC include)
 target_link_libraries(mvpc_eval PUBLIC mvpc_scenario mvpc_plan nlohmann_json::nlohmann_json)
 mvpc_strict(mvpc_eval)
+# The certified full-mission reference (eval/reference.h): a MILP solved with Cbc, which is
+# linked here only, as Ipopt is in mvpc_planner.
+pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)
+add_library(mvpc_reference src/eval/reference.cpp)
+target_link_libraries(mvpc_reference PUBLIC mvpc_eval PRIVATE PkgConfig::CBC)
+mvpc_strict(mvpc_reference)
 # An offline run's summary (eval/offline_summary.h) reads the planner's types: only the
 # planning tools link it.
 add_library(mvpc_offline_summary src/eval/offline_summary.cpp)
 target_link_libraries(mvpc_offline_summary PUBLIC mvpc_planner mvpc_eval)
 mvpc_strict(mvpc_offline_summary)
+# A suite instance's reference: audited planner runs for the upper bound, then the MILP.
+add_library(mvpc_reference_run src/eval/reference_run.cpp)
+target_link_libraries(mvpc_reference_run PUBLIC mvpc_reference mvpc_offline_summary)
+mvpc_strict(mvpc_reference_run)
 
 # --- health module: stamp checks and diagnostic levels of the live system ---
 add_library(mvpc_health src/health/level.cpp src/health/stamp_check.cpp)
@@ -246,6 +256,9 @@ endfunction()
 mvpc_tool(describe_scenario mvpc_scenario)
 mvpc_tool(generate_scenario mvpc_scenario)
 mvpc_tool(plan_scenario mvpc_offline_summary)
+mvpc_tool(suite_reference mvpc_reference_run)
+target_compile_definitions(suite_reference PRIVATE
+  MVPC_SUITE_DIR="${PROJECT_SOURCE_DIR}/config/scenarios/suite")
 # Tools on recorded frames and bags (the rosbag API; still no roscore).
 mvpc_tool(render_footage mvpc_sim_camera mvpc_ros_camera mvpc_planner mvpc_eval)
 mvpc_tool(localise_frames mvpc_ros_camera)
@@ -260,7 +273,7 @@ target_link_libraries(bench_planner PRIVATE mvpc_offline_summary)
 mvpc_strict(bench_planner)
 # The shared-arena suite, planned and audited against its lower bound (bench_suite --help).
 add_executable(bench_suite bench/suite.cpp)
-target_link_libraries(bench_suite PRIVATE mvpc_offline_summary)
+target_link_libraries(bench_suite PRIVATE mvpc_offline_summary mvpc_reference)
 target_compile_definitions(bench_suite PRIVATE
   MVPC_SUITE_DIR="${PROJECT_SOURCE_DIR}/config/scenarios/suite")
 mvpc_strict(bench_suite)
@@ -276,7 +289,7 @@ mvpc_strict(bench_localiser)
 install(TARGETS bench_planner bench_suite bench_follower bench_localiser bench_coordination
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
-install(TARGETS mvpc_path mvpc_comm mvpc_scenario mvpc_plan mvpc_planner mvpc_eval mvpc_offline_summary
+install(TARGETS mvpc_path mvpc_comm mvpc_scenario mvpc_plan mvpc_planner mvpc_eval mvpc_offline_summary mvpc_reference mvpc_reference_run
   mvpc_control mvpc_sim
   mvpc_health mvpc_run mvpc_localisation mvpc_sim_camera mvpc_viz mvpc_ros mvpc_ros_camera mvpc_ros_viz
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -335,6 +348,8 @@ if(CATKIN_ENABLE_TESTING)
   mvpc_unit_test(test_planner_fleet mvpc_planner)
   mvpc_unit_test(test_planner_lower_bound mvpc_offline_summary)
   mvpc_unit_test(test_lower_bound mvpc_eval)
+  mvpc_unit_test(test_reference mvpc_reference mvpc_scenario)
+  mvpc_unit_test(test_planner_reference mvpc_reference_run)
   mvpc_unit_test(test_planner_round mvpc_offline_summary)
   mvpc_unit_test(test_planner_scenarios mvpc_offline_summary)
   mvpc_unit_test(test_dense_kkt mvpc_dense_kkt)

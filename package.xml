@@ -43,6 +43,8 @@
   <build_depend>nlohmann-json-dev</build_depend>
   <depend>coinor-libipopt-dev</depend>
   <depend>coinor-libbonmin-dev</depend>
+  <!-- the certified suite reference's MILP (eval/reference.h) -->
+  <depend>coinor-libcbc-dev</depend>
   <depend>liblapack-dev</depend>
   <depend>libblas-dev</depend>
 

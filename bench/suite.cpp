@@ -10,7 +10,9 @@
 // cut short when nothing has moved for --stall-steps steps; refused), completion time, the lower
 // bound (eval/lower_bound.h), their ratio, violations of each kind (eval::audit), fallbacks (for
 // lack of time, for infeasibility), deadlocks detected / resolved, solve median and p99, round p99;
-// then a summary line, and every refusal or failure with its reason. Progress lines on stderr.
+// for an instance with a stored reference (DIR/references.json, suite_reference): its certified
+// lower and its upper bound and the ratio completion / reference lower bound; then a summary
+// line, and every refusal or failure with its reason. Progress lines on stderr.
 // Built with the project, never run as a test.
 #include <algorithm>
 #include <chrono>
@@ -29,6 +31,7 @@
 #include "../src/tools/cli.h"
 #include "mvpc_testbed/eval/lower_bound.h"
 #include "mvpc_testbed/eval/offline_summary.h"
+#include "mvpc_testbed/eval/reference.h"
 #include "mvpc_testbed/eval/run_summary.h"
 #include "mvpc_testbed/eval/statistics.h"
 #include "mvpc_testbed/planner/offline_run.h"
@@ -94,13 +97,18 @@ struct Row {
                        // error
   std::string reason;  // why refused, failed, or not complete
   double bound = -1.0;
-  std::optional<eval::RunSummary> summary;  // of a run (complete, incomplete or stalled)
+  std::optional<eval::RunSummary> summary;         // of a run (complete, incomplete or stalled)
+  std::optional<eval::StoredReference> reference;  // the suite's, where stored
   double wall_s = 0.0;
 
   int violations() const { return summary ? eval::totalViolations(summary->audit) : 0; }
   double ratio() const {
     const double done = summary ? summary->audit.completion_time : -1.0;
     return done >= 0.0 && bound > 0.0 ? done / bound : -1.0;
+  }
+  double referenceRatio() const {  // completion / the reference's certified lower bound
+    const double done = summary ? summary->audit.completion_time : -1.0;
+    return done >= 0.0 && reference && reference->lower > 0.0 ? done / reference->lower : -1.0;
   }
 };
 
@@ -241,10 +249,11 @@ Row runInstance(const Instance& in, const planner::PlannerOptions& options, long
 
 void printHeader() {
   for (int line = 0; line < 2; ++line) {
-    std::printf("%-30s %3s %2s %-10s %6s %5s %s\n", line == 0 ? "instance" : "",
+    std::printf("%-30s %3s %2s %-10s %6s %5s %s %6s %6s %6s\n", line == 0 ? "instance" : "",
                 line == 0 ? "N" : "", line == 0 ? "nc" : "", line == 0 ? "status" : "",
                 line == 0 ? "bound" : "s", line == 0 ? "ratio" : "",
-                eval::summaryRowHeader(line).c_str());
+                eval::summaryRowHeader(line).c_str(), line == 0 ? "ref_lo" : "s",
+                line == 0 ? "ref_hi" : "s", line == 0 ? "seq/lo" : "");
   }
 }
 
@@ -252,16 +261,24 @@ void printRow(const Row& r) {
   char bound[16], ratio[16];
   std::snprintf(bound, sizeof bound, r.bound >= 0.0 ? "%.1f" : "-", r.bound);
   std::snprintf(ratio, sizeof ratio, r.ratio() >= 0.0 ? "%.2f" : "-", r.ratio());
-  std::printf("%-30s %3d %2d %-10s %6s %5s %s\n", r.name.c_str(), r.robots, r.n_conn,
-              r.status.c_str(), bound, ratio,
-              r.summary ? eval::summaryRow(*r.summary).c_str() : "");
+  char lower[16], upper[16], reference_ratio[16];
+  const bool has_upper = r.reference && r.reference->upper;
+  std::snprintf(lower, sizeof lower, r.reference ? "%.0f" : "-",
+                r.reference ? r.reference->lower : 0.0);
+  std::snprintf(upper, sizeof upper, has_upper ? "%.0f" : "-",
+                has_upper ? *r.reference->upper : 0.0);
+  std::snprintf(reference_ratio, sizeof reference_ratio, r.referenceRatio() >= 0.0 ? "%.2f" : "-",
+                r.referenceRatio());
+  std::printf("%-30s %3d %2d %-10s %6s %5s %s %6s %6s %6s\n", r.name.c_str(), r.robots, r.n_conn,
+              r.status.c_str(), bound, ratio, r.summary ? eval::summaryRow(*r.summary).c_str() : "",
+              lower, upper, reference_ratio);
 }
 
 void printSummary(const std::vector<Row>& rows) {
   std::map<std::string, int> status;
   int violations = 0, detected = 0, resolved = 0, fallbacks_time = 0, fallbacks_infeasible = 0;
   long solves = 0;
-  std::vector<double> ratios;
+  std::vector<double> ratios, reference_ratios;
   double round_p99 = 0.0;
   for (const Row& r : rows) {
     ++status[r.status];
@@ -274,6 +291,9 @@ void printSummary(const std::vector<Row>& rows) {
     fallbacks_infeasible += p.fallbacksInfeasible();
     solves += p.robot_solves;
     if (r.status == "complete" && r.ratio() >= 0.0) ratios.push_back(r.ratio());
+    if (r.status == "complete" && r.referenceRatio() >= 0.0) {
+      reference_ratios.push_back(r.referenceRatio());
+    }
     round_p99 = std::max(round_p99, percentile(p.round_ms, 0.99));
   }
   std::printf(
@@ -281,13 +301,18 @@ void printSummary(const std::vector<Row>& rows) {
       "refused, %d errors; "
       "violations %d; deadlocks detected %d, resolved %d; fallbacks %d for time (%.2f %% of "
       "%ld robot solves), %d for infeasibility; ratio to bound median %.2f, worst %.2f (over "
-      "%zu complete); round p99 worst %.1f ms\n",
+      "%zu complete); round p99 worst %.1f ms; completion / reference lower bound median %.2f, "
+      "worst %.2f (over %zu complete with a reference)\n",
       rows.size(), status["complete"], status["incomplete"], status["unsolvable"],
       status["stalled"], status["refused"], status["error"], violations, detected, resolved,
       fallbacks_time, solves > 0 ? 100.0 * fallbacks_time / solves : 0.0, solves,
       fallbacks_infeasible, percentile(ratios, 0.5),
       ratios.empty() ? 0.0 : *std::max_element(ratios.begin(), ratios.end()), ratios.size(),
-      round_p99);
+      round_p99, percentile(reference_ratios, 0.5),
+      reference_ratios.empty()
+          ? 0.0
+          : *std::max_element(reference_ratios.begin(), reference_ratios.end()),
+      reference_ratios.size());
   for (const Row& r : rows) {
     if (!r.reason.empty())
       std::printf("%s %s: %s\n", r.status.c_str(), r.name.c_str(), r.reason.c_str());
@@ -340,6 +365,7 @@ int main(int argc, char** argv) {
 
   std::vector<Instance> instances;
   std::string source;
+  std::map<std::string, eval::StoredReference> references;  // by instance name
   if (generate) {
     long count = 0, seed_base = 1000, horizon = 10;
     if (!tools::parseLong(args.value("--generate"), &count) || count < 1 || count > 100000) {
@@ -418,6 +444,14 @@ int main(int argc, char** argv) {
     std::sort(instances.begin(), instances.end(),
               [](const Instance& a, const Instance& b) { return a.name < b.name; });
     source = dir;
+    if (std::filesystem::exists(dir + "/references.json")) {
+      try {
+        references = eval::readReferences(dir + "/references.json");
+      } catch (const std::exception& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return 1;
+      }
+    }
   }
 
   std::printf("machine: nproc %u; build: %s; planner single-threaded, %s\n",
@@ -429,13 +463,15 @@ int main(int argc, char** argv) {
   std::printf(
       "bound: largest solo minimum (eval/lower_bound.h); ratio: completion / bound; "
       "violations in robot-steps; fb_time / fb_inf: fallbacks for time / infeasibility; dl / "
-      "dl_ok: deadlocks detected / resolved\n\n");
+      "dl_ok: deadlocks detected / resolved; ref_lo / ref_hi: the stored certified reference's "
+      "bounds (references.json, docs/reference.md), seq/lo: completion / ref_lo\n\n");
   printHeader();
   std::fflush(stdout);
   std::vector<Row> rows;
   for (std::size_t i = 0; i < instances.size(); ++i) {
     std::fprintf(stderr, "[%zu/%zu] %s ...\n", i + 1, instances.size(), instances[i].name.c_str());
     rows.push_back(runInstance(instances[i], options, max_steps, stall_steps));
+    if (references.count(rows.back().name)) rows.back().reference = references.at(rows.back().name);
     const Row& r = rows.back();
     std::fprintf(stderr, "[%zu/%zu] %s: %s in %.1f s\n", i + 1, instances.size(), r.name.c_str(),
                  r.status.c_str(), r.wall_s);

@@ -30,6 +30,7 @@ const std::map<std::string, std::string> kPlanningProcesses = {
     {"plan_scenario", "the offline full-scenario solve"},
     {"bench_planner", "the planner's benchmark"},
     {"bench_suite", "plans the shared-arena suite"},
+    {"suite_reference", "plans the suite's references for their upper bounds"},
     {"bench_follower", "solves each scenario offline for the plans it follows"},
     {"render_footage", "solves the scenario offline for the motion it renders"},
     {"test_live_settings", "checks the planner's live-tuning fields against cfg/Planner.cfg"},
