@@ -58,6 +58,7 @@ class Milp {
     bool infeasible = false, optimal = false;
     double best_bound = -kInfinity;
     double incumbent = kInfinity;  // inf: none found
+    std::vector<double> solution;  // the incumbent's column values, when found
   };
   Result solve(double time_limit) const {
     // Compressed sparse columns.
@@ -96,7 +97,10 @@ class Milp {
     result.infeasible = Cbc_isProvenInfeasible(model) != 0;
     result.optimal = Cbc_isProvenOptimal(model) != 0;
     result.best_bound = Cbc_getBestPossibleObjValue(model);
-    if (Cbc_bestSolution(model) != nullptr) result.incumbent = Cbc_getObjValue(model);
+    if (const double* best = Cbc_bestSolution(model)) {
+      result.incumbent = Cbc_getObjValue(model);
+      result.solution.assign(best, best + columns());
+    }
     Cbc_deleteModel(model);
     return result;
   }
@@ -130,8 +134,17 @@ std::pair<int, int> cellRange(double from, double to, double cell) {
   return {static_cast<int>(std::lround(from / cell)), static_cast<int>(std::lround(to / cell)) - 1};
 }
 
-// `count` of `points`, evenly spread over the list.
-std::vector<BlockedPoint> sample(const std::vector<BlockedPoint>& points, int count) {
+// Points of a frontier (in order along it) about `spacing` apart (in a or b), at most
+// `count` of them, evenly spread over the list.
+std::vector<BlockedPoint> sample(const std::vector<BlockedPoint>& frontier, int count,
+                                 double spacing) {
+  std::vector<BlockedPoint> points;
+  for (const BlockedPoint& p : frontier) {
+    if (points.empty() ||
+        std::max(std::abs(p.a - points.back().a), std::abs(p.b - points.back().b)) >= spacing) {
+      points.push_back(p);
+    }
+  }
   if (static_cast<int>(points.size()) <= count) return points;
   std::vector<BlockedPoint> out;
   for (int m = 0; m < count; ++m) {
@@ -144,7 +157,8 @@ std::vector<BlockedPoint> sample(const std::vector<BlockedPoint>& points, int co
 // boxes of two obstacles overlap, cells of the box may belong to the other one, so every
 // sampled point of both becomes a region of its own (a point alone is connected).
 std::vector<Region> pairRegions(const scenario::DiagramGrid& grid,
-                                const scenario::PairDiagram& diagram, int frontier_points) {
+                                const scenario::PairDiagram& diagram,
+                                const ReferenceSettings& settings) {
   struct Box {
     int a0, a1, b0, b1;
   };
@@ -195,8 +209,8 @@ std::vector<Region> pairRegions(const scenario::DiagramGrid& grid,
       }
     }
     Region region;
-    region.i_first = sample(lower_right, frontier_points);
-    region.j_first = sample(upper_left, frontier_points);
+    region.i_first = sample(lower_right, settings.frontier_points, settings.frontier_spacing);
+    region.j_first = sample(upper_left, settings.frontier_points, settings.frontier_spacing);
     if (!overlapped) {
       region.forced = diagram.obstacles[n].forced;
       regions.push_back(region);
@@ -259,7 +273,7 @@ std::vector<PairRegions> allPairRegions(const scenario::Scenario& sc,
       const scenario::DiagramGrid grid = scenario::diagramGrid(cells[i], cells[j], blocked_below);
       const scenario::PairDiagram diagram =
           scenario::analyseDiagram(grid, sc.robots[i].id, sc.robots[j].id, blocked_below);
-      pairs.push_back({i, j, pairRegions(grid, diagram, settings.frontier_points)});
+      pairs.push_back({i, j, pairRegions(grid, diagram, settings)});
     }
   }
   return pairs;
@@ -391,7 +405,18 @@ ReferenceLowerBound solveRelaxation(const scenario::Scenario& sc,
   // 1e-4 of slack for Cbc's tolerances (a bound may err low, never high).
   const double bound = std::isfinite(result.best_bound) ? result.best_bound : 0.0;
   out.steps = std::max(at_least, static_cast<long>(std::ceil(bound - 1e-4)));
-  if (std::isfinite(result.incumbent)) out.incumbent_steps = std::lround(result.incumbent);
+  if (std::isfinite(result.incumbent)) {
+    out.incumbent_steps = std::lround(result.incumbent);
+    for (const std::size_t i : subset) {
+      ExecutedTrajectory motion;
+      motion.robot_id = sc.robots[i].id;
+      for (long k = 0; k <= out.incumbent_steps && k <= T; ++k) {
+        motion.u.push_back(result.solution[robots[i].u[k]]);
+        motion.s.push_back(result.solution[robots[i].s[k]]);
+      }
+      out.incumbent.push_back(motion);
+    }
+  }
   return out;
 }
 
@@ -399,7 +424,8 @@ ReferenceLowerBound solveRelaxation(const scenario::Scenario& sc,
 
 ReferenceLowerBound referenceLowerBound(const scenario::Scenario& sc, long horizon_steps,
                                         const ReferenceSettings& settings) {
-  MVPC_CHECK(horizon_steps >= 1 && settings.frontier_points >= 1 && settings.time_limit > 0.0 &&
+  MVPC_CHECK(horizon_steps >= 1 && settings.frontier_points >= 1 &&
+             settings.frontier_spacing >= 0.0 && settings.time_limit > 0.0 &&
              settings.pair_time_limit > 0.0);
   for (const scenario::Robot& r : sc.robots) {
     if (r.loop) {
@@ -477,6 +503,7 @@ void writeReferences(const std::string& path, const std::map<std::string, Stored
   doc["settings"] = {{"time_limit_s", settings.time_limit},
                      {"pair_time_limit_s", settings.pair_time_limit},
                      {"frontier_points", settings.frontier_points},
+                     {"frontier_spacing_m", settings.frontier_spacing},
                      {"arrival_tolerance", settings.arrival_tolerance},
                      {"safety_tolerance", settings.safety_tolerance}};
   doc["instances"] = nlohmann::json::array();

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "mvpc_testbed/eval/audit.h"
 #include "mvpc_testbed/eval/lower_bound.h"
 #include "mvpc_testbed/eval/offline_summary.h"
 #include "mvpc_testbed/planner/offline_run.h"
@@ -51,6 +52,15 @@ StoredReference computeReference(const scenario::Scenario& scenario, const std::
   const ReferenceLowerBound lower =
       referenceLowerBound(scenario, ref.horizon_steps, settings.lower);
   ref.lower = lower.time;
+  // The relaxation's incumbent, lifted to a motion: a plan too if the audit passes it.
+  if (!lower.incumbent.empty()) {
+    const AuditResult check = eval::audit(scenario, lower.incumbent, audit);
+    if (check.all_arrived && totalViolations(check) == 0 &&
+        (!ref.upper || check.completion_time < *ref.upper)) {
+      ref.upper = check.completion_time;
+      ref.upper_source = "the MILP's incumbent, audited: 0 violations";
+    }
+  }
   ref.proven = lower.proven;
   ref.lower_seconds = lower.seconds;
   return ref;

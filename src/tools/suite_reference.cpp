@@ -54,10 +54,10 @@ std::string row(const eval::StoredReference& r) {
 int main(int argc, char** argv) {
   tools::CommandLine args;
   std::string error;
-  const bool parsed = tools::parseCommandLine(
-      argc, argv,
-      {"--out", "--time-limit", "--orders", "--max-robots", "--only", "--frontier-points"}, {},
-      &args, &error);
+  const bool parsed = tools::parseCommandLine(argc, argv,
+                                              {"--out", "--time-limit", "--orders", "--max-robots",
+                                               "--only", "--frontier-points", "--frontier-spacing"},
+                                              {}, &args, &error);
   if (const int status = tools::commandLineExit(parsed, args, error, usage); status >= 0) {
     return status;
   }
@@ -91,6 +91,12 @@ int main(int argc, char** argv) {
                 args.value("--frontier-points") + "'");
   }
   settings.lower.frontier_points = static_cast<int>(points);
+  if (args.has("--frontier-spacing") &&
+      (!tools::parseDouble(args.value("--frontier-spacing"), &settings.lower.frontier_spacing) ||
+       settings.lower.frontier_spacing < 0.0)) {
+    return fail("--frontier-spacing expects a non-negative number of metres, got '" +
+                args.value("--frontier-spacing") + "'");
+  }
   if (args.has("--max-robots") &&
       (!tools::parseLong(args.value("--max-robots"), &max_robots) || max_robots < 1)) {
     return fail("--max-robots expects a positive integer, got '" + args.value("--max-robots") +

@@ -32,7 +32,9 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "mvpc_testbed/eval/audit.h"
 #include "mvpc_testbed/scenario/scenario.h"
 
 namespace mvpc::eval {
@@ -41,9 +43,11 @@ struct ReferenceSettings {
   double time_limit = 60.0;  // s of wall time for Cbc; the bound holds when it stops there
   // s for each interacting pair's own MILP, solved first (a pair alone is a relaxation too)
   double pair_time_limit = 5.0;
-  // Blocked points sampled on each frontier of each blocked region: more tighten the
-  // bound and cost threshold binaries.
+  // Blocked points sampled on each frontier of each blocked region, about
+  // frontier_spacing apart along it, at most frontier_points: more tighten the bound and
+  // cost threshold binaries.
   int frontier_points = 4;
+  double frontier_spacing = 0.0;    // m
   double arrival_tolerance = 1e-3;  // m and m/s, as AuditSettings::arrival_tolerance
   double safety_tolerance = 1e-6;   // m below d_safe, as AuditSettings::tolerance
 };
@@ -56,6 +60,10 @@ struct ReferenceLowerBound {
   // The relaxation's best solution in steps (not a feasible plan: connectivity and the
   // turn cap are dropped), -1 when Cbc found none.
   long incumbent_steps = -1;
+  // Its motion up to incumbent_steps, per robot in scenario order: a candidate plan for
+  // the upper bound once eval::audit passes it (connectivity, the turn cap and safety
+  // between the sampled points were not part of the MILP).
+  std::vector<ExecutedTrajectory> incumbent;
   long solo_steps = 0;   // the solo lower bound (lower_bound.h), fixed into the MILP
   long pair_steps = 0;   // the largest bound of a pair alone (>= solo), fixed into the fleet's
   double seconds = 0.0;  // wall time, model building included
