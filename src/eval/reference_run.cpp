@@ -24,6 +24,7 @@ StoredReference computeReference(const scenario::Scenario& scenario, const std::
 
   const auto t0 = std::chrono::steady_clock::now();
   planner::PlannerOptions options;
+  options.round = planner::RoundKind::kSequential;
   options.deterministic = true;
   for (int run = 0; run <= settings.random_orders; ++run) {
     scenario::Scenario sc = scenario;
