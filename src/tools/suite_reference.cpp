@@ -153,6 +153,7 @@ int main(int argc, char** argv) {
                    name.c_str(), sc.robots.size());
       const eval::StoredReference r = eval::computeReference(sc, name, settings);
       refs[name] = r;
+      eval::writeReferences(out, refs, settings.lower);  // after each: a long run can stop
       std::fprintf(stderr, "[%zu/%zu] %s: lower %.0f s (%s), upper %s s, %.1f s + %.1f s\n", k + 1,
                    files.size(), name.c_str(), r.lower, r.proven ? "proven" : "at the time limit",
                    seconds(r.upper).c_str(), r.upper_seconds, r.lower_seconds);
@@ -163,12 +164,6 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "[%zu/%zu] %s: failed: %s\n", k + 1, files.size(), name.c_str(),
                    e.what());
     }
-  }
-  try {
-    eval::writeReferences(out, refs, settings.lower);
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 1;
   }
   std::printf("\nwrote %zu references to %s\n", refs.size(), out.c_str());
   return failures > 0 ? 1 : 0;
