@@ -100,11 +100,12 @@ mvpc_strict(mvpc_plan)
 # replacement of Ipopt's clock (ipopt_clock.cpp): it must be loaded ahead of libipopt.
 add_library(mvpc_planner src/planner/turn_rate_cap.cpp
   src/planner/constraint_set.cpp src/planner/constraint_sets.cpp
-  src/planner/problem_evaluator.cpp src/planner/ipopt_adapter.cpp src/planner/ipopt_runner.cpp
+  src/planner/nlp_problem.cpp src/planner/problem_evaluator.cpp src/planner/joint_problem.cpp src/planner/joint_round.cpp
+  src/planner/ipopt_adapter.cpp src/planner/ipopt_runner.cpp
   src/planner/planner_options.cpp src/planner/request_geometry.cpp src/planner/link_choice.cpp
   src/planner/right_of_way.cpp src/planner/problem_builder.cpp src/planner/branch_and_bound.cpp
-  src/planner/robot_solver.cpp src/planner/planner.cpp src/planner/round_planner.cpp
-  src/planner/offline_run.cpp
+  src/planner/solve_parts.cpp src/planner/robot_solver.cpp src/planner/planner.cpp
+  src/planner/round_planner.cpp src/planner/joint_planner.cpp src/planner/offline_run.cpp
   src/planner/ipopt_clock.cpp)
 target_include_directories(mvpc_planner PUBLIC include)
 target_link_libraries(mvpc_planner PUBLIC mvpc_plan mvpc_scenario PRIVATE PkgConfig::IPOPT)
@@ -347,6 +348,7 @@ if(CATKIN_ENABLE_TESTING)
   mvpc_unit_test(test_planner_parts mvpc_planner)
   mvpc_unit_test(test_planner_deterministic mvpc_planner)
   mvpc_unit_test(test_planner_fleet mvpc_planner)
+  mvpc_unit_test(test_planner_joint mvpc_offline_summary)
   mvpc_unit_test(test_planner_lower_bound mvpc_offline_summary)
   mvpc_unit_test(test_lower_bound mvpc_eval)
   mvpc_unit_test(test_reference mvpc_reference mvpc_scenario)
@@ -363,6 +365,7 @@ if(CATKIN_ENABLE_TESTING)
   mvpc_unit_test(test_measured_run mvpc_eval)
   # --- localisation tests ---
   mvpc_unit_test(test_localiser_tracking mvpc_localisation PkgConfig::APRILTAG)
+  mvpc_unit_test(test_localiser_reacquisition mvpc_sim_camera)
   mvpc_unit_test(test_camera_model mvpc_localisation)
   mvpc_unit_test(test_floor_pose mvpc_localisation PkgConfig::APRILTAG)
   mvpc_unit_test(test_fusion mvpc_localisation)
@@ -447,6 +450,7 @@ if(CATKIN_ENABLE_TESTING)
   mvpc_rostest_checker(sim_run_check mvpc_ros mvpc_eval)
   add_rostest(test/integration/sim_five_robots.test DEPENDENCIES sim_run_check)
   add_rostest(test/integration/sim_five_robots_distributed.test DEPENDENCIES sim_run_check)
+  add_rostest(test/integration/sim_five_robots_joint.test DEPENDENCIES sim_run_check)
   add_rostest(test/integration/sim_five_robots_localiser.test DEPENDENCIES sim_run_check)
 
   # rostests: the emergency stop and injected faults.

@@ -86,4 +86,16 @@ BranchAndBoundResult branchAndBound(int horizon, const Links& must,
   return result;
 }
 
+std::vector<double> relaxationStart(const std::vector<double>& speeds,
+                                    const std::vector<Binary>& binaries, const Node& node,
+                                    const Links& heuristic) {
+  std::vector<double> start = speeds;
+  for (std::size_t b = 0; b < binaries.size(); ++b) {
+    const std::vector<int>& pick = heuristic[binaries[b].k - 1];
+    const bool picked = std::find(pick.begin(), pick.end(), binaries[b].id) != pick.end();
+    start.push_back(node[b] >= 0 ? node[b] : picked ? 1.0 : 0.0);
+  }
+  return start;
+}
+
 }  // namespace mvpc::planner

@@ -9,6 +9,7 @@ namespace mvpc::planner {
 namespace {
 const std::vector<std::pair<RoundKind, std::string>> kRoundKinds = {
     {RoundKind::kSequential, "sequential"},
+    {RoundKind::kJoint, "joint"},
 };
 }  // namespace
 

@@ -1,6 +1,7 @@
 #include "mvpc_testbed/planner/round_planner.h"
 
 #include "mvpc_testbed/check/check.h"
+#include "mvpc_testbed/planner/joint_planner.h"
 #include "mvpc_testbed/planner/planner.h"
 
 namespace mvpc::planner {
@@ -16,6 +17,8 @@ std::unique_ptr<RoundPlanner> makeRoundPlanner(const scenario::Scenario& scenari
   switch (options.round) {
     case RoundKind::kSequential:
       return std::make_unique<SequentialPlanner>(scenario, options);
+    case RoundKind::kJoint:
+      return std::make_unique<JointRoundPlanner>(scenario, options);
   }
   MVPC_CHECK_MSG(false, "unknown round kind");
   return nullptr;

@@ -110,8 +110,16 @@ class SequentialPlanner : public RoundPlanner {
   // Every robot not at its goal is stuck: nothing moves, so nothing will change — the
   // scenario cannot be finished this way (a deadlock the planner could not resolve).
   bool deadlocked(const std::map<int, RobotState>& state) const override;
-  // Order to use at `step` (the scenario's, or a seeded random permutation).
-  std::vector<int> decisionOrder(long step) const;
+  // Order to solve in at `step`, robots starting from `start`: the scenario's policy
+  // (scenario::OrderPolicy) over the right-of-way priority.
+  std::vector<int> decisionOrder(long step, const std::map<int, RobotState>& start) const;
+
+  // For a round planner that keeps its robots here (JointRoundPlanner): robot `id` and
+  // its path's turn-rate cap, and the progress tracking of a round at `step` — counts
+  // deadlocks detected (a robot stuck) and resolved (it moved on again).
+  const scenario::Robot& robot(int id) const { return member(id).robot; }
+  const TurnRateCap& turnCap(int id) const { return member(id).cap; }
+  void trackProgress(long step, const std::map<int, RobotState>& start, RoundReport* report);
 
  private:
   // One robot taking part: its path's turn-rate cap (which points into `robot`, so a
@@ -142,8 +150,6 @@ class SequentialPlanner : public RoundPlanner {
                                         const std::vector<int>& order, const Deadline& deadline,
                                         int* fallbacks);
 
-  // Counts deadlocks detected (a robot stuck) and resolved (it moved on again).
-  void trackProgress(long step, const std::map<int, RobotState>& start, RoundReport* report);
   std::vector<std::string> waitsOf(int robot_id) const;
   // A robot stuck that gives way by priority to a robot that has still to pass its zone
   // ahead, and is stuck too, moves just above that robot in priority — once per pair, so promotions

@@ -19,6 +19,7 @@ enum class LinearSolver {
 // Which round planner makes the plans (round_planner.h).
 enum class RoundKind {
   kSequential,  // the seed's: robots solve one after another in the decision order
+  kJoint,       // one MINLP over every robot's speeds per round (joint_planner.h)
 };
 
 // The names of RoundKind as settings spell them ("sequential").
