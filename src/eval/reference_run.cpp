@@ -30,7 +30,8 @@ StoredReference computeReference(const scenario::Scenario& scenario, const std::
     scenario::Scenario sc = scenario;
     std::string order = "the scenario's order";
     if (run > 0) {
-      sc.planner.order = scenario::DecisionOrder{true, static_cast<unsigned>(run), {}};
+      sc.planner.order.policy = scenario::OrderPolicy::kRandom;  // right of way unchanged
+      sc.planner.order.seed = static_cast<unsigned>(run);
       order = "random order, seed " + std::to_string(run);
     }
     const RunSummary summary =
