@@ -369,9 +369,8 @@ int main(int argc, char** argv) {
   if (args.has("--order")) {
     order = scenario::orderPolicyNamed(args.value("--order"));
     if (!order)
-      return fail("--order '" + args.value("--order") +
-                  "': expected given, random, distance_to_go, least_slack or "
-                  "reorder_after_fallback");
+      return fail("--order '" + args.value("--order") + "': expected one of " +
+                  scenario::orderPolicyList());
   }
   long max_steps = 0;
   if (args.has("--max-steps") &&

@@ -22,10 +22,10 @@ std::string orderPolicyName(OrderPolicy policy) {
   throw std::logic_error("order policy without a name");
 }
 
-std::vector<std::string> orderPolicyNames() {
-  std::vector<std::string> names;
-  for (const auto& entry : kOrderPolicies) names.push_back(entry.second);
-  return names;
+std::string orderPolicyList() {
+  std::string list;
+  for (const auto& entry : kOrderPolicies) list += (list.empty() ? "" : ", ") + entry.second;
+  return list;
 }
 
 std::optional<OrderPolicy> orderPolicyNamed(const std::string& name) {

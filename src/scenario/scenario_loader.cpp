@@ -172,10 +172,8 @@ DecisionOrder readOrder(const YamlReader& in, const YAML::Node& planner, const s
     order.policy = OrderPolicy::kRandom;
     return order;
   }
-  std::string expected = "expected a list of robot ids or a policy (";
-  for (const std::string& name : orderPolicyNames())
-    expected += (name == orderPolicyNames().front() ? "" : ", ") + name;
-  expected += ")";
+  const std::string expected =
+      "expected a list of robot ids or a policy (" + orderPolicyList() + ")";
   if (node.IsScalar()) {
     const auto policy = orderPolicyNamed(node.Scalar());
     if (!policy) in.fail(field, expected + ", got '" + node.Scalar() + "'");

@@ -92,8 +92,8 @@ int main(int argc, char** argv) {
       if (!parseLong(item, &id) || id != static_cast<int>(id) ||
           !sc.hasRobot(static_cast<int>(id))) {
         std::cerr << "error: --order: '" << item
-                  << "' is not a robot id of the scenario (nor is the whole a policy: given, "
-                     "random, distance_to_go, least_slack, reorder_after_fallback)\n";
+                  << "' is not a robot id of the scenario (nor is the whole a policy: "
+                  << scenario::orderPolicyList() << ")\n";
         return 2;
       }
       ids.push_back(static_cast<int>(id));

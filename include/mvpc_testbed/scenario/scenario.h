@@ -61,8 +61,9 @@ enum class OrderPolicy {
 
 // The names the scenario's `order:` (and the tools' --order) spell the policies with.
 std::string orderPolicyName(OrderPolicy policy);
-std::vector<std::string> orderPolicyNames();
 std::optional<OrderPolicy> orderPolicyNamed(const std::string& name);
+// "given, random, ...": every policy name, for messages that refuse another.
+std::string orderPolicyList();
 
 struct DecisionOrder {
   OrderPolicy policy = OrderPolicy::kGiven;  // a file without `order:` gets kRandom
