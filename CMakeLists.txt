@@ -406,7 +406,7 @@ if(CATKIN_ENABLE_TESTING)
   set(MVPC_TOOLS describe_scenario generate_scenario plan_scenario render_footage
     localise_frames calibrate_arena rmse_report)
   mvpc_unit_test(test_tool_arguments)
-  add_dependencies(test_tool_arguments ${MVPC_TOOLS})  # runs every tool itself
+  add_dependencies(test_tool_arguments ${MVPC_TOOLS} bench_suite)  # runs every tool itself
 
   # Several testbed PCs: machine files and testbed.launch's placement (no ssh).
   mvpc_unit_test(test_machines)

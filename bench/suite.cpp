@@ -342,7 +342,7 @@ int main(int argc, char** argv) {
   const bool parsed =
       tools::parseCommandLine(argc, argv,
                               {"--generate", "--seed-base", "--layouts", "--n-conn", "--robots",
-                               "--horizon", "--max-steps", "--round", "--order"},
+                               "--horizon", "--max-steps", "--stall-steps", "--round", "--order"},
                               {"--deterministic"}, &args, &error);
   const int exit_now = tools::commandLineExit(parsed, args, error, usage);
   if (exit_now >= 0) return exit_now;

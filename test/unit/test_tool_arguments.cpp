@@ -1,8 +1,8 @@
-// Bad command lines for every tool in src/tools: an unknown option, an option without its
-// value, a non-number where a number is due, a file that does not exist and a malformed one
-// from test/data/bad/. Each must end with its documented status (2: usage, 1: unusable
-// input), never by a signal or a sanitizer's report, and say on stderr which argument or
-// file (and field) is wrong.
+// Bad command lines for every tool in src/tools and for bench_suite: an unknown option, an option
+// without its value, a non-number where a number is due, a file that does not exist and a malformed
+// one from test/data/bad/. Each must end with its documented status (2: usage, 1: unusable input),
+// never by a signal or a sanitizer's report, and say on stderr which argument or file (and field)
+// is wrong.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -368,6 +368,27 @@ const ToolCase kCases[] = {
      {BAD "scenario_not_yaml.yaml", "--out", "{tmp}/out", "--no-plots"},
      1,
      BAD "scenario_not_yaml.yaml: This does not appear to be a bag file"},
+    // bench_suite [DIR] [--generate COUNT ...]: every documented option is parsed.
+    {"suite_unknown_option",
+     "bench_suite",
+     {"--generate", "1", "--stall"},
+     2,
+     "unknown option --stall"},
+    {"suite_stall_steps_not_a_number",
+     "bench_suite",
+     {"--generate", "1", "--stall-steps", "x"},
+     2,
+     "--stall-steps expects a non-negative integer, got 'x'"},
+    {"suite_max_steps_zero",
+     "bench_suite",
+     {"--generate", "1", "--max-steps", "0"},
+     2,
+     "--max-steps expects a positive integer, got '0'"},
+    {"suite_order_unknown",
+     "bench_suite",
+     {"--generate", "1", "--order", "alphabetical"},
+     2,
+     "--order 'alphabetical': expected one of"},
 };
 
 }  // namespace
