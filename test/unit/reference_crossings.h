@@ -9,13 +9,16 @@
 namespace mvpc::test {
 
 // Two straight paths crossing at right angles; s_max 0.2 m/s, a +-0.1 m/s^2, dt 1 s,
-// d_safe 0.4 m, no connectivity. `first` and `second` are the waypoint lists.
-inline scenario::Scenario crossing(const std::string& first, const std::string& second) {
+// d_safe 0.4 m, no connectivity. `first` and `second` are the waypoint lists; `planner_extra`
+// more planner settings (", key: value, ...").
+inline scenario::Scenario crossing(const std::string& first, const std::string& second,
+                                   const std::string& planner_extra = "") {
   return scenario::parseScenario(R"(
 name: crossing
-arena: {width: 6, height: 6}
+arena: {width: 7, height: 7}
 limits: {s_max: 0.2, a_min: -0.1, a_max: 0.1, omega_max: 1.0}
-planner: {dt: 1.0, horizon: 10, d_safe: 0.4, eta_d: 3.0, n_conn: 0}
+planner: {dt: 1.0, horizon: 10, d_safe: 0.4, eta_d: 3.0, n_conn: 0)" +
+                                     planner_extra + R"(}
 robots:
   - {id: 1, tag: {id: 0}, waypoints: )" +
                                      first + R"(}
@@ -57,5 +60,28 @@ inline scenario::Scenario symmetricCrossing() {
   return crossing("[[0.0, 2.0], [4.0, 2.0]]", "[[2.0, 0.0], [2.0, 4.0]]");
 }
 constexpr double kSymmetricAtLeast = 23.0, kSymmetricAtMost = 25.0;  // s
+
+// A long path and a short one whose full-speed profiles meet at the crossing, so the
+// order matters. Robot 1 runs along y = 2 from x = 0.5 to 6.5 (6 m; solo 5 L + 2 = 32 s),
+// robot 2 up x = 2 from y = 0.5 to 3.5 (3 m; solo 17 s); both reach the crossing at u = 1.5,
+// flat out at t = 8.5 s. Ten safety sub-samples a step, so the enforced distance is
+// D = hypot(0.4 + 0.447 * 0.1^2 / 8, 0.02) + 1e-4 = 0.4012 m.
+// - Robot 1 first: it runs its solo profile and robot 2, delayed, still arrives long
+//   before 32 s (delayed by d s both flat out, the nearest approach is 0.1 d sqrt(2), so
+//   d = 3 clears D: 17 + 3 = 20 s). The optimum is robot 1's solo time, 32 s.
+// - Robot 2 first (the wrong order), it runs its solo profile, u2 = 0.2 (t - 1); robot 1
+//   must pass behind it, outside the ellipse (u1 - 1.5)^2 + 0.04 (t - 8.5)^2 < 0.16 in the
+//   (t, u1) plane (d_safe at every instant, which D ensures). The fastest such u1 is the
+//   line of slope 0.2 (s_max) tangent to it, 0.2 (t - 8.5) + 1.5 - sqrt(0.04 * 4 + 0.16)
+//   = 0.2 (t - 1 - 2 sqrt(2)): the solo profile 2.83 s late, arrival >= 34.83 s, so 35 s
+//   in whole steps. Delayed by exactly 3 s, robot 1 passes at 0.1 * 3 * sqrt(2) = 0.424 m
+//   >= D: 35 s is reached. The wrong order costs 35 - 32 = 3 s.
+// long_first: robot 1 listed first (right of way, and the given decision order).
+inline scenario::Scenario orderCrossing(bool long_first) {
+  return crossing(
+      "[[0.5, 2.0], [6.5, 2.0]]", "[[2.0, 0.5], [2.0, 3.5]]",
+      std::string(", safety_subsamples: 10, order: ") + (long_first ? "[1, 2]" : "[2, 1]"));
+}
+constexpr double kOrderOptimum = 32.0, kWrongOrderCompletion = 35.0;  // s
 
 }  // namespace mvpc::test

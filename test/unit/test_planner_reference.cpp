@@ -1,10 +1,15 @@
 // The full reference (eval/reference_run.h): the hand-worked crossings bracketed by its
-// bounds, and the stored suite references recomputed on two small instances.
+// bounds, and the stored suite references recomputed on two small instances; on the
+// crossing whose order matters, the joint round finds the hand optimum and the sequential
+// round with the wrong fixed order is late by the hand amount (issue 16).
 #include <gtest/gtest.h>
 
 #include <string>
 
+#include "mvpc_testbed/eval/audit.h"
+#include "mvpc_testbed/eval/offline_summary.h"
 #include "mvpc_testbed/eval/reference_run.h"
+#include "mvpc_testbed/planner/offline_run.h"
 #include "mvpc_testbed/scenario/scenario_loader.h"
 #include "reference_crossings.h"
 
@@ -27,6 +32,42 @@ TEST(Reference, BracketsTheHandWorkedCrossings) {
   EXPECT_GE(r.lower, test::kSymmetricAtLeast);
   EXPECT_LE(r.lower, test::kSymmetricAtMost);
   EXPECT_GE(*r.upper, test::kSymmetricAtLeast);  // no plan beats the hand lower bound
+}
+
+namespace {
+
+// The audited completion time of an offline run; fails the test on any violation.
+double auditedCompletion(const scenario::Scenario& sc, planner::RoundKind round) {
+  planner::PlannerOptions options;
+  options.round = round;
+  options.deterministic = true;
+  const planner::OfflineRun run = planner::runOffline(sc, options, 100);
+  EXPECT_TRUE(run.finished);
+  const eval::AuditResult audit = eval::audit(sc, eval::executedTrajectories(run));
+  EXPECT_TRUE(audit.all_arrived);
+  EXPECT_EQ(eval::totalViolations(audit), 0);
+  return audit.completion_time;
+}
+
+}  // namespace
+
+// reference_crossings.h's orderCrossing: 32 s with the long path first, 35 s the other way.
+TEST(OrderCrossing, JointFindsTheHandOptimumAndTheWrongOrderCostsTheHandDelay) {
+  for (const bool long_first : {true, false}) {
+    SCOPED_TRACE(long_first ? "robot 1 first" : "robot 2 first");
+    const scenario::Scenario sc = test::orderCrossing(long_first);
+    // The joint round has no order to get wrong: the hand optimum either way.
+    EXPECT_DOUBLE_EQ(auditedCompletion(sc, planner::RoundKind::kJoint), test::kOrderOptimum);
+    EXPECT_DOUBLE_EQ(auditedCompletion(sc, planner::RoundKind::kSequential),
+                     long_first ? test::kOrderOptimum : test::kWrongOrderCompletion);
+  }
+  eval::ReferenceRunSettings settings;
+  settings.random_orders = 0;
+  const eval::StoredReference r =
+      eval::computeReference(test::orderCrossing(false), "order_crossing", settings);
+  ASSERT_TRUE(r.upper.has_value());
+  EXPECT_LE(r.lower, test::kOrderOptimum + 1e-9);
+  EXPECT_GE(*r.upper, test::kOrderOptimum - 1e-9);
 }
 
 // The stored references of two four-robot instances, recomputed with the default settings
