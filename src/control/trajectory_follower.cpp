@@ -216,6 +216,16 @@ FollowerOutput TrajectoryFollower::stop(FollowerStatus status, FollowerOutput ou
   return out;
 }
 
+double TrajectoryFollower::watchdogDeadline() const {
+  double deadline = std::numeric_limits<double>::infinity();
+  if (in_force_ != nullptr) {
+    const plan::RobotPlan& plan = in_force_->plan;
+    deadline = std::min(in_force_->expires, in_force_since_ + plan.horizon() * plan.dt);
+  }
+  if (has_pose_) deadline = std::min(deadline, pose_stamp_ + settings_.pose_timeout);
+  return deadline;
+}
+
 FollowerOutput TrajectoryFollower::update(double now) {
   FollowerOutput out;
   in_force_ = plans_.advanceTo(now);  // time only moves on: older plans are dropped

@@ -6,7 +6,8 @@
 //
 // A control tick runs on every valid pose as it arrives (lowest latency: pose -> cmd_vel
 // in the callback) and on a ros::Timer at ~rate (sim time when use_sim_time) in between;
-// a timer tick within half a period of the last tick is skipped. Every tick publishes
+// a timer tick within half a period of the last tick is skipped; a one-shot timer ticks
+// just after the watchdog deadline (plan expiry, pose timeout). Every tick publishes
 // cmd_vel and, while a plan is in force, the desired pose as reference (stamped with the
 // tick time). The rate, pose timeout and gains can be tuned live (live_settings.h,
 // cfg/Follower.cfg). Anything but tracking publishes a zero cmd_vel; the reason is warned about,
@@ -118,6 +119,8 @@ class FollowerNode {
     estop_sub_ =
         nh.subscribe("/estop", 1, &FollowerNode::onEstop, this, ros::TransportHints().tcpNoDelay());
     timer_ = nh.createTimer(ros::Duration(1.0 / s.rate), &FollowerNode::onTimer, this);
+    watchdog_timer_ = nh.createTimer(ros::Duration(1.0), &FollowerNode::onWatchdogTimer, this,
+                                     /*oneshot=*/true, /*autostart=*/false);
     setUpDiagnostics();
     ROS_INFO(
         "follower robot %d: %s at %.0f Hz, pose timeout %.3f s, v_max %.3f m/s, "
@@ -165,9 +168,23 @@ class FollowerNode {
     tick(now);
   }
 
+  void onWatchdogTimer(const ros::TimerEvent&) { tick(ros::Time::now()); }
+
+  // A watchdog stop (plan expired or stale, pose stale) goes out just after its deadline
+  // (the core stops on now > deadline), not at the next periodic tick: with pose ticks
+  // in between, that can be up to 1.5 periods later.
+  void armWatchdogTick(const ros::Time& now) {
+    watchdog_timer_.stop();
+    const double wait = follower_.watchdogDeadline() - now.toSec();
+    if (!(wait > 0.0) || !std::isfinite(wait)) return;
+    watchdog_timer_.setPeriod(ros::Duration(wait + 1e-6));
+    watchdog_timer_.start();
+  }
+
   void tick(const ros::Time& now) {
     last_tick_ = now;
     const control::FollowerOutput out = follower_.update(now.toSec());
+    armWatchdogTick(now);
     geometry_msgs::Twist cmd;
     cmd.linear.x = out.v;
     cmd.angular.z = out.w;
@@ -280,6 +297,7 @@ class FollowerNode {
   ros::Publisher cmd_pub_, reference_pub_;
   ros::Subscriber pose_sub_, plan_sub_, estop_sub_;
   ros::Timer timer_;
+  ros::Timer watchdog_timer_;  // one-shot, at the watchdog deadline
   ros::Time last_tick_;
 };
 

@@ -352,6 +352,31 @@ TEST(TrajectoryFollower, StopsOnAnExpiredPlan) {
   EXPECT_EQ(follower.update(2.52).status, FollowerStatus::kTracking);
 }
 
+// The watchdog deadline is whichever input goes stale first, and a tick just after it stops.
+TEST(TrajectoryFollower, WatchdogDeadlineIsTheFirstInputToGoStale) {
+  const Robot robot = straightRobot(3.0);
+  FollowerSettings settings;
+  settings.pose_timeout = 0.25;
+  TrajectoryFollower follower(robot, settings);
+  EXPECT_EQ(follower.watchdogDeadline(), std::numeric_limits<double>::infinity());
+  follower.setPose({0.0, 0.0, 0.0}, 0.0);
+  EXPECT_DOUBLE_EQ(follower.watchdogDeadline(), 0.25);  // no plan yet: the pose's timeout
+  // Four 1 s steps from 0 (horizon end 4 s), expiring at 2.5 s.
+  addPlan(&follower, makePlan(robot.path, 0.0, 0.1, {0.1, 0.1, 0.1, 0.1}), 0.0, 2.5);
+  follower.setPose({0.2, 0.0, 0.0}, 2.0);
+  EXPECT_EQ(follower.update(2.0).status, FollowerStatus::kTracking);
+  EXPECT_DOUBLE_EQ(follower.watchdogDeadline(), 2.25);  // pose 2.0 + 0.25 before expiry 2.5
+  follower.setPose({0.24, 0.0, 0.0}, 2.4);
+  EXPECT_EQ(follower.update(2.4).status, FollowerStatus::kTracking);
+  EXPECT_DOUBLE_EQ(follower.watchdogDeadline(), 2.5);  // now the plan's expiry
+  expectStopped(follower.update(2.5 + 1e-6), FollowerStatus::kPlanExpired);
+  // Without an expiry the plan's horizon end bounds it: a newer plan of two steps from 3 s.
+  addPlan(&follower, makePlan(robot.path, 0.3, 0.1, {0.1, 0.1}), 3.0);
+  follower.setPose({0.3, 0.0, 0.0}, 4.9);
+  EXPECT_EQ(follower.update(4.9).status, FollowerStatus::kTracking);
+  EXPECT_DOUBLE_EQ(follower.watchdogDeadline(), 5.0);
+}
+
 // A non-finite pose is refused: zero command saying why, until a finite one arrives.
 TEST(TrajectoryFollower, RejectsNonFinitePose) {
   const Robot robot = straightRobot(3.0);

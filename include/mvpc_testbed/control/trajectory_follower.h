@@ -120,6 +120,12 @@ class TrajectoryFollower {
   // One control tick at time `now`.
   FollowerOutput update(double now);
 
+  // The instant after which the last tick's inputs are too old to track on: the plan in
+  // force's expiry or horizon end, or the latest pose's stamp + pose_timeout, whichever
+  // comes first (+inf with neither). A tick just after it stops the robot, so the node
+  // schedules one there instead of waiting for the next periodic tick.
+  double watchdogDeadline() const;
+
   const FollowerSettings& settings() const { return settings_; }
   // New (valid) settings from the next tick on, keeping the feedback state: an integral
   // whose gain stays on is rescaled so that its term (gain x integral) is unchanged, a
