@@ -7,8 +7,7 @@
      localiser:=true closes the loop through the cameras instead of the simulator's truth:
      sim_node renders the cameras of `cameras` -> localiser_node -> robot_<id>/pose.
      Fault injection (the fault_*.test rostests): planner_respawn:=true restarts a planner
-     that dies (it resumes the run, planner_respawn_delay wall seconds later) instead of
-     ending the launch; link_relays:=true routes
+     that dies (it resumes the run) instead of ending the launch; link_relays:=true routes
      every plan and cmd_vel through link_relay_node, degraded on /sim/links_degraded.
      rviz:=true opens rviz on the run (launch/visualiser.launch); visualiser:=true only
      publishes its markers, for an rviz elsewhere or a test. -->
@@ -25,7 +24,6 @@
   <arg name="cameras" default="$(find mvpc_testbed)/config/sim_cameras.yaml"/>
   <arg name="localiser_settings" default="$(find mvpc_testbed)/config/localiser.yaml"/>
   <arg name="planner_respawn" default="false"/>
-  <arg name="planner_respawn_delay" default="5"/>  <!-- wall s -->
   <arg name="link_relays" default="false"/>
   <arg name="rviz" default="false"/>
   <arg name="visualiser" default="false"/>
@@ -50,7 +48,7 @@
 
   <node if="$(eval mode == 'centralised')" pkg="mvpc_testbed" type="planner_node"
         name="planner" required="$(eval not planner_respawn)" respawn="$(arg planner_respawn)"
-        respawn_delay="$(arg planner_respawn_delay)" output="screen">
+        respawn_delay="5" output="screen">
     <rosparam file="$(arg planner_settings)" command="load"/>
     <param name="mode" value="centralised"/>
     <param if="$(eval round != '')" name="round" value="$(arg round)"/>
@@ -66,7 +64,6 @@
     <param name="planner_auto_start" value="true"/>
     <param name="link_relays" value="$(arg link_relays)"/>
     <param name="planner_respawn" value="$(arg planner_respawn)"/>
-    <param name="planner_respawn_delay" value="$(arg planner_respawn_delay)"/>
   </node>
 
   <include if="$(eval visualiser or rviz)" file="$(find mvpc_testbed)/launch/visualiser.launch">

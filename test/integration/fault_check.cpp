@@ -25,8 +25,7 @@
 //   - the true speed under 1 cm/s from the braking time from s_max at the robot's
 //     deceleration limit plus 0.2 s after that;
 // then the fault clears and the run completes: every robot at its goal, and over the
-// whole run no pair closer than d_safe - ~safety_tolerance. ~sim_rate is the sim's rate
-// (sim s per wall s); the checker's wall-time limits scale with it.
+// whole run no pair closer than d_safe - ~safety_tolerance.
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/Twist.h>
 #include <gtest/gtest.h>
@@ -85,9 +84,6 @@ TEST(Fault, AffectedRobotsStopAndTheRunCompletesOnceItClears) {
   const double control_period = 1.0 / pnh.param("follower_rate", 50.0);
   const double pose_timeout = pnh.param("pose_timeout", 0.25);
   const double clock_resolution = 0.005;  // s, sim_node's /clock period
-  // The sim's rate (sim s per wall s): the wall-time limits below are sim durations / rate.
-  const double sim_rate = pnh.param("sim_rate", 1.0);
-  ASSERT_GT(sim_rate, 0.0) << "~sim_rate";
   const double safety_tolerance = pnh.param("safety_tolerance", 0.05);
   const std::string planner_node = pnh.param<std::string>("planner_node", "/planner");
   const int planner_robot = pnh.param("planner_robot", 0);
@@ -152,8 +148,8 @@ TEST(Fault, AffectedRobotsStopAndTheRunCompletesOnceItClears) {
   if (switches.count(fault))
     fault_switch = nh.advertise<std_msgs::Bool>(switches.at(fault), 1, true);
 
-  ASSERT_TRUE(spinUntil([&] { return monitor.started() && monitor.sinceEpoch() >= fault_at; },
-                        60.0 / sim_rate));
+  ASSERT_TRUE(
+      spinUntil([&] { return monitor.started() && monitor.sinceEpoch() >= fault_at; }, 60.0));
   const double t_fault = ros::Time::now().toSec();
   if (fault == "planner_killed") {
     const int pid = nodePid(planner_node);
@@ -175,7 +171,7 @@ TEST(Fault, AffectedRobotsStopAndTheRunCompletesOnceItClears) {
           }
           return true;
         },
-        60.0 / sim_rate))
+        60.0))
         << "the restarted planner's plans did not arrive for every robot";
   } else {
     std_msgs::Bool on;
@@ -183,8 +179,7 @@ TEST(Fault, AffectedRobotsStopAndTheRunCompletesOnceItClears) {
     held_from = t_fault;
     held_until = t_fault + hold;
     fault_switch.publish(on);
-    ASSERT_TRUE(
-        spinUntil([&] { return ros::Time::now().toSec() >= t_fault + hold; }, 3 * hold / sim_rate));
+    ASSERT_TRUE(spinUntil([&] { return ros::Time::now().toSec() >= t_fault + hold; }, 3 * hold));
   }
 
   const bool stops_all = fault == "estop" || fault == "camera_dropped" || fault == "planner_killed";
@@ -242,7 +237,7 @@ TEST(Fault, AffectedRobotsStopAndTheRunCompletesOnceItClears) {
     off.data = false;
     fault_switch.publish(off);
   }
-  ASSERT_TRUE(spinUntil([&] { return monitor.allArrived(); }, 120.0 / sim_rate))
+  ASSERT_TRUE(spinUntil([&] { return monitor.allArrived(); }, 120.0))
       << monitor.arrivedCount() << " of " << sc.robots.size() << " robots arrived after the fault";
   const ros_adapters::RunSummary summary = monitor.summarise();
   std::printf(
