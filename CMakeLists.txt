@@ -25,7 +25,7 @@ endif()
 find_package(catkin REQUIRED COMPONENTS
   roscpp std_msgs geometry_msgs sensor_msgs rosgraph_msgs tf2 tf2_ros tf2_geometry_msgs
   cv_bridge rosbag topic_tools visualization_msgs diagnostic_updater diagnostic_msgs
-  dynamic_reconfigure message_generation)
+  dynamic_reconfigure message_generation nodelet pluginlib)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 # JSON, read and written (report_json.h): Debian's nlohmann-json3-dev, header-only.
@@ -44,7 +44,7 @@ catkin_package(
   LIBRARIES mvpc_path mvpc_comm mvpc_scenario mvpc_plan mvpc_planner mvpc_eval mvpc_sim mvpc_control
     mvpc_localisation mvpc_sim_camera mvpc_viz mvpc_health mvpc_run
   CATKIN_DEPENDS message_runtime roscpp std_msgs geometry_msgs sensor_msgs rosgraph_msgs
-    topic_tools visualization_msgs diagnostic_updater diagnostic_msgs dynamic_reconfigure
+    topic_tools visualization_msgs diagnostic_updater diagnostic_msgs dynamic_reconfigure nodelet
 )
 
 # Sanitizers on the project's own targets (scripts/testbed sanitize and fuzz set it), e.g.
@@ -220,29 +220,49 @@ add_library(mvpc_ros_viz src/ros/marker_conversions.cpp)
 target_link_libraries(mvpc_ros_viz PUBLIC mvpc_ros mvpc_viz)
 mvpc_strict(mvpc_ros_viz)
 
-function(mvpc_node name)
-  add_executable(${name} src/ros/${name}.cpp)
+function(mvpc_node_executable name main)
+  add_executable(${name} ${main})
   target_link_libraries(${name} PRIVATE mvpc_ros ${ARGN})
   mvpc_strict(${name})
   set_target_properties(${name} PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
   install(TARGETS ${name} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endfunction()
+function(mvpc_node name)
+  mvpc_node_executable(${name} src/ros/${name}.cpp ${ARGN})
+endfunction()
+# A node that also runs as a nodelet (node_bodies.h): its body, src/ros/NAME.cpp and the
+# sources after SOURCES, is the library mvpc_NAME, which the node's main
+# (src/ros/NAME_main.cpp) and the nodelets' library mvpc_nodelets link.
+function(mvpc_nodelet_node name)
+  cmake_parse_arguments(PARSE_ARGV 1 node "" "" "SOURCES;LIBRARIES")
+  add_library(mvpc_${name} src/ros/${name}.cpp ${node_SOURCES})
+  target_link_libraries(mvpc_${name} PUBLIC mvpc_ros ${node_LIBRARIES})
+  mvpc_strict(mvpc_${name})
+  install(TARGETS mvpc_${name} LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+  mvpc_node_executable(${name} src/ros/${name}_main.cpp mvpc_${name})
+endfunction()
 
 # --- nodes ---
 mvpc_node(follower_node mvpc_control)
-mvpc_node(sim_node mvpc_sim mvpc_sim_camera mvpc_ros_camera mvpc_run)
-target_sources(sim_node PRIVATE src/ros/sim_camera.cpp src/ros/sim_node_settings.cpp
-  src/ros/sim_outputs.cpp src/ros/sim_diagnostics.cpp)
+mvpc_nodelet_node(sim_node SOURCES src/ros/sim_camera.cpp src/ros/sim_node_settings.cpp
+  src/ros/sim_outputs.cpp src/ros/sim_diagnostics.cpp
+  LIBRARIES mvpc_sim mvpc_sim_camera mvpc_ros_camera mvpc_run)
 mvpc_node(planner_node mvpc_planner mvpc_run)
 target_sources(planner_node PRIVATE src/ros/planner_node_settings.cpp src/ros/measured_fleet.cpp
   src/ros/plan_output.cpp src/ros/run_start.cpp)
 mvpc_node(run_monitor_node)
-mvpc_node(camera_node mvpc_ros_camera)
-mvpc_node(localiser_node mvpc_ros_camera)
+mvpc_nodelet_node(camera_node LIBRARIES mvpc_ros_camera)
+mvpc_nodelet_node(localiser_node LIBRARIES mvpc_ros_camera)
 mvpc_node(safety_monitor_node)
 mvpc_node(link_relay_node mvpc_sim)
 mvpc_node(visualiser_node mvpc_ros_viz)
+# The nodelets (nodelet_plugins.xml, exported in package.xml): pluginlib loads it by name.
+add_library(mvpc_nodelets SHARED src/ros/nodelets.cpp)
+target_link_libraries(mvpc_nodelets PRIVATE mvpc_camera_node mvpc_localiser_node mvpc_sim_node)
+mvpc_strict(mvpc_nodelets)
+install(TARGETS mvpc_nodelets LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # ---------------------------------------------------------------------------
 # Command-line tools (no roscore needed).

@@ -32,6 +32,9 @@
   <depend>diagnostic_msgs</depend>
   <exec_depend>diagnostic_aggregator</exec_depend>
   <depend>dynamic_reconfigure</depend>
+  <!-- camera_node, localiser_node and sim_node also as nodelets (nodelet_plugins.xml) -->
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>
   <!-- launch/visualiser.launch rviz:=true (Debian's rviz: scripts/testbed's screenshot list) -->
@@ -51,4 +54,8 @@
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>gtest</test_depend>
+
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
 </package>

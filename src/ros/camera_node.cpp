@@ -22,6 +22,7 @@
 #include <thread>
 
 #include "camera_conversions.h"
+#include "node_bodies.h"
 #include "node_diagnostics.h"
 #include "node_params.h"
 
@@ -76,7 +77,7 @@ class CameraNode {
   CameraNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
       : settings_(loadSettings(pnh)),
         intrinsics_(localisation::loadIntrinsics(settings_.intrinsics)),
-        diagnostics_(nh) {
+        diagnostics_(nh, pnh) {
     open();
     frame_rate_ = std::make_unique<diagnostic_updater::FrequencyStatus>(
         diagnostic_updater::FrequencyStatusParam(&min_fps_, &max_fps_, kRateTolerance),
@@ -180,9 +181,9 @@ class CameraNode {
 };
 
 }  // namespace
-}  // namespace mvpc::ros_adapters
 
-int main(int argc, char** argv) {
-  using namespace mvpc::ros_adapters;
-  return runNodeOf<CameraNode>(argc, argv, "camera");
+std::shared_ptr<void> makeCameraNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh) {
+  return std::make_shared<CameraNode>(nh, private_nh);
 }
+
+}  // namespace mvpc::ros_adapters

@@ -30,6 +30,7 @@
 #include "mvpc_testbed/LocaliserConfig.h"
 #include "mvpc_testbed/localisation/localiser_config.h"
 #include "mvpc_testbed/localisation/robot_localiser.h"
+#include "node_bodies.h"
 #include "node_diagnostics.h"
 #include "node_params.h"
 #include "pose_conversions.h"
@@ -90,7 +91,7 @@ class LocaliserNode {
                 config_ = c;
                 localiser_.setSettings(c.detector, c.tracking, c.fusion);
               }),
-        diagnostics_(nh) {
+        diagnostics_(nh, pnh) {
     refuseUnknownParams(pnh, namesOf({kLocaliserParams, kStampCheckParams, kDiagnosticsParams}),
                         reconfigureParamNames<mvpc_testbed::LocaliserConfig>());
     std::vector<geometry_msgs::TransformStamped> optical;
@@ -279,9 +280,9 @@ class LocaliserNode {
 };
 
 }  // namespace
-}  // namespace mvpc::ros_adapters
 
-int main(int argc, char** argv) {
-  using namespace mvpc::ros_adapters;
-  return runNodeOf<LocaliserNode>(argc, argv, "localiser");
+std::shared_ptr<void> makeLocaliserNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh) {
+  return std::make_shared<LocaliserNode>(nh, private_nh);
 }
+
+}  // namespace mvpc::ros_adapters

@@ -11,7 +11,8 @@
 
 namespace mvpc::ros_adapters {
 
-NodeDiagnostics::NodeDiagnostics(ros::NodeHandle& nh) {
+NodeDiagnostics::NodeDiagnostics(ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
+    : updater_(nh, private_nh, private_nh.getNamespace()) {
   updater_.setHardwareID(ros::network::getHost());
   // force_update: a timer as long as the period would otherwise skip every other update.
   timer_ = nh.createTimer(ros::Duration(updater_.getPeriod()),

@@ -20,13 +20,16 @@ using diagnostic_updater::DiagnosticStatusWrapper;
 
 // A node's diagnostic_updater, published every ~diagnostic_period s of ROS time (the
 // updater's own parameter, default 1 s) with the host name as hardware id: on the testbed
-// it says which PC a status comes from. Tasks are added to updater().
+// it says which PC a status comes from. Tasks are added to updater(). `private_nh` holds
+// that parameter and names the statuses' prefix: a nodelet passes its own, since "~" is its
+// manager's.
 // The updater's private parameters (refuseUnknownParams).
 inline const std::vector<std::string> kDiagnosticsParams = {"diagnostic_period"};
 
 class NodeDiagnostics {
  public:
-  explicit NodeDiagnostics(ros::NodeHandle& nh);
+  explicit NodeDiagnostics(ros::NodeHandle& nh,
+                           const ros::NodeHandle& private_nh = ros::NodeHandle("~"));
   diagnostic_updater::Updater& updater() { return updater_; }
 
  private:

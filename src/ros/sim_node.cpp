@@ -23,6 +23,7 @@
 
 #include "mvpc_testbed/run/command_timeouts.h"
 #include "mvpc_testbed/sim/fleet_simulator.h"
+#include "node_bodies.h"
 #include "node_diagnostics.h"
 #include "node_params.h"
 #include "sim_diagnostics.h"
@@ -36,12 +37,13 @@ using Clock = std::chrono::steady_clock;
 
 class SimNode {
  public:
-  SimNode(ros::NodeHandle& nh, const scenario::Scenario& scenario, const SimNodeSettings& settings)
+  SimNode(ros::NodeHandle& nh, const ros::NodeHandle& private_nh,
+          const scenario::Scenario& scenario, const SimNodeSettings& settings)
       : settings_(settings),
         sim_(settings.integration_rate, settings.drive, settings.noise, settings.seed),
         timeouts_(settings.cmd_timeout),
         outputs_(nh, scenario, settings),
-        diagnostics_(nh) {
+        diagnostics_(nh, private_nh) {
     for (const scenario::Robot& robot : scenario.robots) {
       const auto bias = settings.speed_bias.find(robot.id);
       sim_.addRobot(robot.id, {robot.start().x(), robot.start().y(), robot.path.heading(0.0)},
@@ -194,13 +196,11 @@ class SimNode {
 };
 
 }  // namespace
-}  // namespace mvpc::ros_adapters
 
-int main(int argc, char** argv) {
-  using namespace mvpc::ros_adapters;
-  return runNode(argc, argv, "sim_node", [](ros::NodeHandle& nh, ros::NodeHandle& private_nh) {
-    const mvpc::scenario::Scenario scenario = loadScenarioParam(private_nh);
-    const SimNodeSettings settings = loadSimSettings(private_nh, scenario);
-    return std::make_shared<SimNode>(nh, scenario, settings);
-  });
+std::shared_ptr<void> makeSimNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh) {
+  const scenario::Scenario scenario = loadScenarioParam(private_nh);
+  const SimNodeSettings settings = loadSimSettings(private_nh, scenario);
+  return std::make_shared<SimNode>(nh, private_nh, scenario, settings);
 }
+
+}  // namespace mvpc::ros_adapters
