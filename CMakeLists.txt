@@ -447,7 +447,7 @@ if(CATKIN_ENABLE_TESTING)
   # Every launch file parses and names nodes that exist (roslaunch-check).
   find_package(roslaunch REQUIRED)
   set(MVPC_EXAMPLE_SCENARIO ${PROJECT_SOURCE_DIR}/config/scenarios/five_robots.yaml)
-  foreach(launch sim demo record replay camera visualiser diagnostics)
+  foreach(launch sim demo record replay camera visualiser diagnostics camera_localiser_nodelets)
     roslaunch_add_file_check(launch/${launch}.launch)
   endforeach()
   roslaunch_add_file_check(launch/planner.launch scenario:=${MVPC_EXAMPLE_SCENARIO})
@@ -472,6 +472,13 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/integration/sim_five_robots_distributed.test DEPENDENCIES sim_run_check)
   add_rostest(test/integration/sim_five_robots_joint.test DEPENDENCIES sim_run_check)
   add_rostest(test/integration/sim_five_robots_localiser.test DEPENDENCIES sim_run_check)
+
+  # rostest: the synthetic camera and the localiser as nodelets in one manager, poses
+  # against the truth.
+  mvpc_rostest_checker(localiser_truth_check mvpc_ros mvpc_eval)
+  add_dependencies(tests mvpc_nodelets)
+  add_rostest(test/integration/camera_localiser_nodelets.test
+    DEPENDENCIES localiser_truth_check mvpc_nodelets)
 
   # rostests: the emergency stop and injected faults.
   mvpc_rostest_checker(fault_check mvpc_ros)

@@ -6,6 +6,8 @@
      robot -> cmd_vel -> sim_node. The run starts as soon as every robot is at its start.
      localiser:=true closes the loop through the cameras instead of the simulator's truth:
      sim_node renders the cameras of `cameras` -> localiser_node -> robot_<id>/pose.
+     nodelets:=true (with localiser:=true) runs the simulator and the localiser as nodelets
+     in one manager, `sim_manager`: the frames pass as pointers, not serialised.
      Fault injection (the fault_*.test rostests): planner_respawn:=true restarts a planner
      that dies (it resumes the run) instead of ending the launch; link_relays:=true routes
      every plan and cmd_vel through link_relay_node, degraded on /sim/links_degraded.
@@ -21,6 +23,7 @@
   <arg name="planner_settings" default="$(find mvpc_testbed)/config/planner.yaml"/>
   <arg name="round" default=""/>  <!-- the round planner; empty: planner_settings' -->
   <arg name="localiser" default="false"/>
+  <arg name="nodelets" default="false"/>
   <arg name="cameras" default="$(find mvpc_testbed)/config/sim_cameras.yaml"/>
   <arg name="localiser_settings" default="$(find mvpc_testbed)/config/localiser.yaml"/>
   <arg name="planner_respawn" default="false"/>
@@ -31,7 +34,15 @@
   <param name="use_sim_time" value="true"/>
   <param name="scenario_file" value="$(arg scenario)"/>
 
-  <node pkg="mvpc_testbed" type="sim_node" name="sim" required="true" output="screen">
+  <!-- The manager is not niced as localiser_node is: the simulator, the clock source,
+       runs in it too. -->
+  <arg name="in_manager" value="$(eval localiser and nodelets)"/>
+  <node if="$(arg in_manager)" pkg="nodelet" type="nodelet" name="sim_manager" args="manager"
+        required="true" output="screen"/>
+  <node pkg="$(eval 'nodelet' if in_manager else 'mvpc_testbed')"
+        type="$(eval 'nodelet' if in_manager else 'sim_node')"
+        args="$(eval 'load mvpc_testbed/SimNodelet sim_manager' if in_manager else '')"
+        name="sim" required="true" output="screen">
     <rosparam file="$(arg sim_settings)" command="load"/>
     <param name="rate" value="$(arg rate)"/>
     <param if="$(arg localiser)" name="cameras_file" value="$(arg cameras)"/>
@@ -40,8 +51,11 @@
 
   <!-- Niced: on one PC the localiser's full-frame scans must not starve the followers'
        control loop (a stop due at the pose timeout was 50 ms late without it). -->
-  <node if="$(arg localiser)" pkg="mvpc_testbed" type="localiser_node" name="localiser"
-        required="true" output="screen" launch-prefix="nice -n 5">
+  <node if="$(arg localiser)" pkg="$(eval 'nodelet' if in_manager else 'mvpc_testbed')"
+        type="$(eval 'nodelet' if in_manager else 'localiser_node')"
+        args="$(eval 'load mvpc_testbed/LocaliserNodelet sim_manager' if in_manager else '')"
+        name="localiser" required="true" output="screen"
+        launch-prefix="$(eval '' if in_manager else 'nice -n 5')">
     <param name="settings_file" value="$(arg localiser_settings)"/>
     <param name="cameras_file" value="$(arg cameras)"/>
   </node>
