@@ -308,7 +308,13 @@ mvpc_strict(bench_coordination)
 add_executable(bench_localiser bench/localiser.cpp)
 target_link_libraries(bench_localiser PRIVATE mvpc_sim_camera mvpc_eval)
 mvpc_strict(bench_localiser)
+# camera_node's decode of a recorded 1920x1080 MJPEG video at 60 fps.
+add_executable(bench_camera_decode bench/camera_decode.cpp)
+target_link_libraries(bench_camera_decode PRIVATE mvpc_sim_camera mvpc_eval)
+target_compile_definitions(bench_camera_decode PRIVATE MVPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+mvpc_strict(bench_camera_decode)
 install(TARGETS bench_planner bench_suite bench_follower bench_localiser bench_coordination
+  bench_camera_decode
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(TARGETS mvpc_path mvpc_comm mvpc_scenario mvpc_plan mvpc_planner mvpc_eval mvpc_offline_summary mvpc_reference mvpc_reference_run
