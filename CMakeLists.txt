@@ -325,8 +325,11 @@ install(TARGETS mvpc_path mvpc_comm mvpc_scenario mvpc_plan mvpc_planner mvpc_ev
 install(DIRECTORY include/mvpc_testbed/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch calibration DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 catkin_install_python(PROGRAMS scripts/spawn_robot_nodes scripts/plot_report scripts/soak
-  scripts/soak_monitor
+  scripts/soak_monitor bench/camera_latency
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# bench/camera_latency's camera lists and calibration (it finds them with rospack).
+install(FILES bench/two_cameras.yaml bench/overhead_b_extrinsics.yaml bench/one_camera_1080p.yaml
+  bench/overhead_1080p_intrinsics.yaml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/bench)
 
 # ---------------------------------------------------------------------------
 # libFuzzer targets (scripts/testbed fuzz): the YAML loaders and the plan and pose message
