@@ -19,7 +19,29 @@ Links mustLinks(const PlanRequest& rq) {
   return must;
 }
 
-Links declaredLinks(const PlanRequest& rq, const Links& kept, const RobotPlan& plan) {
+bool leavesGoalCover(const scenario::Robot& robot, double from_u,
+                     const std::vector<Neighbour>& others, int n_conn, double eta_d) {
+  constexpr double kSampleStep = 0.05;  // m along the path: well below eta_d
+  if (robot.loop || n_conn <= 0) return false;
+  std::vector<Eigen::Vector2d> goals;
+  for (const Neighbour& nb : others)
+    if (!nb.robot->loop) goals.push_back(nb.robot->path.position(nb.robot->path.length()));
+  const double length = robot.path.length();
+  for (double u = std::max(0.0, from_u);; u = std::min(length, u + kSampleStep)) {
+    const Eigen::Vector2d here = robot.path.position(u);
+    const auto covering = std::count_if(goals.begin(), goals.end(),
+                                        [&](const auto& g) { return (g - here).norm() <= eta_d; });
+    if (covering < n_conn) return true;
+    if (u >= length) return false;
+  }
+}
+
+bool leavesGoalCover(const PlanRequest& rq) {
+  return leavesGoalCover(*rq.robot, rq.start.u, rq.others, rq.settings->n_conn, rq.settings->eta_d);
+}
+
+Links declaredLinks(const PlanRequest& rq, const Links& kept, const RobotPlan& plan,
+                    bool needs_company) {
   const int h = rq.settings->horizon, need = rq.settings->n_conn;
   const double eta = rq.settings->eta_d;
   Links declared(h);
@@ -33,7 +55,11 @@ Links declaredLinks(const PlanRequest& rq, const Links& kept, const RobotPlan& p
       const bool kept_link = std::find(kept[k].begin(), kept[k].end(), id) != kept[k].end();
       if (!kept_link && d > eta + kLinkSlack) continue;
       const bool counts_on_me = k < static_cast<int>(nb.counts_on_me.size()) && nb.counts_on_me[k];
-      ranked.emplace_back(holdsStill(*nb.plan) ? 0 : counts_on_me ? 2 : 1, d, id);
+      const bool still = holdsStill(*nb.plan);
+      const int preference = counts_on_me && !still ? 2
+                             : needs_company        ? (still ? 1 : 0)
+                                                    : (still ? 0 : 1);
+      ranked.emplace_back(preference, d, id);
     }
     std::sort(ranked.begin(), ranked.end());
     for (int r = 0; r < need && r < static_cast<int>(ranked.size()); ++r)
@@ -49,7 +75,7 @@ bool holdsStill(const RobotPlan& plan) {
 }
 
 Links holdingLinks(const std::vector<Neighbour>& others, const RobotPlan& hold,
-                   const RobotPlan* previous, int n_conn, double eta_d) {
+                   const RobotPlan* previous, int n_conn, double eta_d, bool needs_company) {
   const int h = hold.horizon();
   Links links(h);
   for (int k = 0; k < h; ++k) {
@@ -64,7 +90,14 @@ Links holdingLinks(const std::vector<Neighbour>& others, const RobotPlan& hold,
       const int id = nb.robot->id;
       const bool relied_on =
           before != nullptr && std::find(before->begin(), before->end(), id) != before->end();
-      ranked.emplace_back(holdsStill(*nb.plan) ? 0 : relied_on ? 1 : 2, d, id);
+      const bool still = holdsStill(*nb.plan);
+      const int preference = needs_company ? (still       ? 2
+                                              : relied_on ? 0
+                                                          : 1)
+                                           : (still       ? 0
+                                              : relied_on ? 1
+                                                          : 2);
+      ranked.emplace_back(preference, d, id);
     }
     std::sort(ranked.begin(), ranked.end());
     for (int r = 0; r < n_conn && r < static_cast<int>(ranked.size()); ++r)

@@ -90,7 +90,7 @@ struct RobotSolver::Impl {
                      SolvePath solve_path) const {
     RobotPlan plan = speedPlan(*rq.robot, rq.step, rq.settings->dt, rq.start, result.x.data(),
                                rq.settings->horizon, options.end_at_rest, solve_path);
-    plan.links = declaredLinks(rq, links, plan);
+    plan.links = declaredLinks(rq, links, plan, leavesGoalCover(rq));
     return plan;
   }
 
@@ -124,8 +124,8 @@ PlanOutcome RobotSolver::Impl::solve(const PlanRequest& rq) {
     RobotPlan wait = *rq.previous;
     wait.fallback = false;
     wait.solve_path = SolvePath::kWaiting;
-    wait.links =
-        holdingLinks(rq.others, wait, rq.previous, rq.settings->n_conn, rq.settings->eta_d);
+    wait.links = holdingLinks(rq.others, wait, rq.previous, rq.settings->n_conn, rq.settings->eta_d,
+                              leavesGoalCover(rq));
     stats.wall_ms = millisecondsSince(t0);
     return {wait, stats};
   }
@@ -199,8 +199,8 @@ PlanOutcome RobotSolver::Impl::fallBack(const PlanRequest& rq, Deadline::Clock::
   fallback.solve_path = SolvePath::kFallback;
   // A fallback that stays where the robot is may count on whoever is in range now.
   if (stays) {
-    fallback.links =
-        holdingLinks(rq.others, fallback, rq.previous, rq.settings->n_conn, rq.settings->eta_d);
+    fallback.links = holdingLinks(rq.others, fallback, rq.previous, rq.settings->n_conn,
+                                  rq.settings->eta_d, leavesGoalCover(rq));
   }
   stats.wall_ms = millisecondsSince(t0);
   return {fallback, stats};

@@ -229,22 +229,68 @@ TEST(LinkChoice, DeclaredLinksPreferStillRobotsThenThoseNotCountingOnItThenTheNe
   const RobotPlan& mine = l.plans.at(1);
   const Links none(4);
   // All hold still: the nearest, 5.
-  EXPECT_EQ(declaredLinks(l.rq, none, mine), (Links{{5}, {5}, {5}, {5}}));
+  EXPECT_EQ(declaredLinks(l.rq, none, mine, false), (Links{{5}, {5}, {5}, {5}}));
   // 5 moves: 4 holds still, so 4 although 5 is nearer.
   const RobotPlan moving5 = moving(l.plans.at(5)), moving4 = moving(l.plans.at(4)),
                   moving2 = moving(l.plans.at(2));
   l.rq.others[3].plan = &moving5;
-  EXPECT_EQ(declaredLinks(l.rq, none, mine), (Links{{4}, {4}, {4}, {4}}));
+  EXPECT_EQ(declaredLinks(l.rq, none, mine, false), (Links{{4}, {4}, {4}, {4}}));
   // All move: the nearest, 5, except where it counts on robot 1 (steps 2, 3): then 4,
   // except where 4 counts on robot 1 too (step 3): then 2.
   l.rq.others[0].plan = &moving2;
   l.rq.others[2].plan = &moving4;
   l.rq.others[3].counts_on_me = {0, 1, 1, 0};
   l.rq.others[2].counts_on_me = {0, 0, 1, 0};
-  EXPECT_EQ(declaredLinks(l.rq, none, mine), (Links{{5}, {4}, {2}, {5}}));
+  EXPECT_EQ(declaredLinks(l.rq, none, mine, false), (Links{{5}, {4}, {2}, {5}}));
   // n_conn 2: exactly two a step, the best two (sorted by id).
   l.settings.n_conn = 2;
-  EXPECT_EQ(declaredLinks(l.rq, none, mine), (Links{{4, 5}, {2, 4}, {2, 5}, {4, 5}}));
+  EXPECT_EQ(declaredLinks(l.rq, none, mine, false), (Links{{4, 5}, {2, 4}, {2, 5}, {4, 5}}));
+}
+
+// Robot 1 needs company (its path ahead leaves the goals' cover): moving robots that do not
+// count on it first, then those that hold still, then moving ones that count on it.
+TEST(LinkChoice, DeclaredLinksOfARobotThatNeedsCompanyPreferMovingRobots) {
+  Lanes l({2, 3, 4, 5});
+  const RobotPlan& mine = l.plans.at(1);
+  const Links none(4);
+  // All hold still: the nearest, 5, as without company.
+  EXPECT_EQ(declaredLinks(l.rq, none, mine, true), (Links{{5}, {5}, {5}, {5}}));
+  // 4 moves: 4, although 5 is nearer.
+  const RobotPlan moving4 = moving(l.plans.at(4)), moving2 = moving(l.plans.at(2));
+  l.rq.others[2].plan = &moving4;
+  EXPECT_EQ(declaredLinks(l.rq, none, mine, true), (Links{{4}, {4}, {4}, {4}}));
+  // 2 moves too and 4 counts on robot 1 at steps 2 and 3: there 2; where 2 counts on it
+  // too (step 3), the still 5 before either.
+  l.rq.others[0].plan = &moving2;
+  l.rq.others[2].counts_on_me = {0, 1, 1, 0};
+  l.rq.others[0].counts_on_me = {0, 0, 1, 0};
+  EXPECT_EQ(declaredLinks(l.rq, none, mine, true), (Links{{4}, {2}, {5}, {4}}));
+}
+
+// Robot 1 on y = 1, x .5 -> 5.5; the others' goals at x = 5.5: 5's at (5.5, 1), 4's at
+// (5.5, .1), 2's at (5.5, 2), 3's at (5.5, 3). Within eta_d 1.5 of robot 1 at x: 5's from
+// x = 4 (u 3.5), 4's from 5.5 - sqrt(1.5^2 - .9^2) = 4.3 (u 3.8), 2's from
+// 5.5 - sqrt(1.5^2 - 1) = 4.382 (u 3.882), 3's never. So the path from u onwards stays
+// covered n_conn-fold from u 3.5 (n_conn 1), 3.8 (2), 3.882 (3), never for 4.
+TEST(LinkChoice, LeavesGoalCoverWhereFewerThanNConnGoalsAreInRange) {
+  Lanes l({2, 3, 4, 5});
+  const scenario::Robot& one = l.robots.at(1);
+  EXPECT_TRUE(leavesGoalCover(one, 3.45, l.rq.others, 1, 1.5));
+  EXPECT_FALSE(leavesGoalCover(one, 3.55, l.rq.others, 1, 1.5));
+  EXPECT_TRUE(leavesGoalCover(one, 3.75, l.rq.others, 2, 1.5));
+  EXPECT_FALSE(leavesGoalCover(one, 3.85, l.rq.others, 2, 1.5));
+  EXPECT_TRUE(leavesGoalCover(one, 3.85, l.rq.others, 3, 1.5));
+  EXPECT_FALSE(leavesGoalCover(one, 3.9, l.rq.others, 3, 1.5));
+  EXPECT_TRUE(leavesGoalCover(one, 4.9, l.rq.others, 4, 1.5));
+  // No links needed, or no goal (a loop): never.
+  EXPECT_FALSE(leavesGoalCover(one, 0.0, l.rq.others, 0, 1.5));
+  l.robots.at(1).loop = true;
+  EXPECT_FALSE(leavesGoalCover(one, 0.0, l.rq.others, 1, 1.5));
+  // From the request: robot 1 at its start (u 0), n_conn 1.
+  l.robots.at(1).loop = false;
+  EXPECT_TRUE(leavesGoalCover(l.rq));
+  l.rq.start.u = 3.6;
+  EXPECT_FALSE(leavesGoalCover(l.rq));
 }
 
 // Candidates are the robots in range of the solved plan (within eta_d, 1e-6 m of solver
@@ -257,8 +303,8 @@ TEST(LinkChoice, DeclaredLinksAreAmongTheRobotsInRangeOfTheSolvedPlan) {
   mine.points[1] = {0.5, 1.5 - 5e-6};
   mine.points[2] = {0.5, 1.5 - 5e-7};
   mine.points[3] = {0.5, 1.6};
-  EXPECT_EQ(declaredLinks(l.rq, Links(4), mine), (Links{{}, {}, {3}, {3}}));
-  EXPECT_EQ(declaredLinks(l.rq, {{}, {3}, {}, {}}, mine), (Links{{}, {3}, {3}, {3}}));
+  EXPECT_EQ(declaredLinks(l.rq, Links(4), mine, false), (Links{{}, {}, {3}, {3}}));
+  EXPECT_EQ(declaredLinks(l.rq, {{}, {3}, {}, {}}, mine, false), (Links{{}, {3}, {3}, {3}}));
 }
 
 // A still plan at robot 1's start: robots within eta_d only (3, 2 m away, never), n_conn a
@@ -267,21 +313,38 @@ TEST(LinkChoice, DeclaredLinksAreAmongTheRobotsInRangeOfTheSolvedPlan) {
 TEST(LinkChoice, HoldingLinksPreferStillRobotsThenTheBoundOnesThenTheNearest) {
   Lanes l({2, 3, 4, 5});
   const RobotPlan& hold = l.plans.at(1);
-  EXPECT_EQ(holdingLinks(l.rq.others, hold, nullptr, 1, 1.5), (Links{{5}, {5}, {5}, {5}}));
-  EXPECT_EQ(holdingLinks(l.rq.others, hold, nullptr, 4, 1.5),
+  EXPECT_EQ(holdingLinks(l.rq.others, hold, nullptr, 1, 1.5, false), (Links{{5}, {5}, {5}, {5}}));
+  EXPECT_EQ(holdingLinks(l.rq.others, hold, nullptr, 4, 1.5, false),
             (Links{{2, 4, 5}, {2, 4, 5}, {2, 4, 5}, {2, 4, 5}}));
   // 5 and 4 move, 2 holds still: 2.
   const RobotPlan moving5 = moving(l.plans.at(5)), moving4 = moving(l.plans.at(4)),
                   moving2 = moving(l.plans.at(2));
   l.rq.others[2].plan = &moving4;
   l.rq.others[3].plan = &moving5;
-  EXPECT_EQ(holdingLinks(l.rq.others, hold, nullptr, 1, 1.5), (Links{{2}, {2}, {2}, {2}}));
+  EXPECT_EQ(holdingLinks(l.rq.others, hold, nullptr, 1, 1.5, false), (Links{{2}, {2}, {2}, {2}}));
   // All move: those the previous plan counted on (4 at steps 1 and 3; 3, out of range, at
   // step 2), else the nearest (5).
   l.rq.others[0].plan = &moving2;
   RobotPlan previous = hold;
   previous.links = {{4}, {3}, {4}, {}};
-  EXPECT_EQ(holdingLinks(l.rq.others, hold, &previous, 1, 1.5), (Links{{4}, {5}, {4}, {5}}));
+  EXPECT_EQ(holdingLinks(l.rq.others, hold, &previous, 1, 1.5, false), (Links{{4}, {5}, {4}, {5}}));
+}
+
+// A robot that needs company holds on to moving robots: those its previous plan counted
+// on first, then the nearest moving one, robots that hold still last.
+TEST(LinkChoice, HoldingLinksOfARobotThatNeedsCompanyPreferMovingRobots) {
+  Lanes l({2, 3, 4, 5});
+  const RobotPlan& hold = l.plans.at(1);
+  // All hold still: the nearest, 5.
+  EXPECT_EQ(holdingLinks(l.rq.others, hold, nullptr, 1, 1.5, true), (Links{{5}, {5}, {5}, {5}}));
+  // 4 and 2 move: the nearer, 4, except where the previous plan counted on 2 (step 2); the
+  // still 5 is not taken although nearest.
+  const RobotPlan moving4 = moving(l.plans.at(4)), moving2 = moving(l.plans.at(2));
+  l.rq.others[0].plan = &moving2;
+  l.rq.others[2].plan = &moving4;
+  RobotPlan previous = hold;
+  previous.links = {{5}, {2}, {}, {}};
+  EXPECT_EQ(holdingLinks(l.rq.others, hold, &previous, 1, 1.5, true), (Links{{4}, {2}, {4}, {4}}));
 }
 
 // The range's edge: robot 3's plan 1.5 + 5e-7 m away at step 1 (within the 1e-6 allowed
@@ -292,7 +355,8 @@ TEST(LinkChoice, HoldingLinksOnlyWithinTheRange) {
   three.points[0] = {0.5, 2.5 + 5e-7};
   three.points[1] = {0.5, 2.5 + 5e-6};
   l.rq.others[0].plan = &three;
-  EXPECT_EQ(holdingLinks(l.rq.others, l.plans.at(1), nullptr, 1, 1.5), (Links{{3}, {}, {}, {}}));
+  EXPECT_EQ(holdingLinks(l.rq.others, l.plans.at(1), nullptr, 1, 1.5, false),
+            (Links{{3}, {}, {}, {}}));
 }
 
 // ---- right of way: a goal that would block another for good -------------------------------

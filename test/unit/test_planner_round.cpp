@@ -42,8 +42,10 @@ PlannerOptions deterministic() {
 // Robot 1 at rest at u = 0, its plan in force at rest there. A zone [0, 1] of robot 2,
 // which has not passed (it is at 0 of the 2.0 it must pass): the gaps are (-inf, 0] only
 // (past 1 is out of reach: .75 m in 4 steps from rest), so it waits: no NLP, its plan in force kept
-// as kWaiting, links chosen afresh among the robots in range — robot 2 (1 m, holds still) before
-// robot 4 (.9 m, moving), though its previous plan counted on 4.
+// as kWaiting, links chosen afresh among the robots in range (its previous plan counted on
+// none at steps 3 and 4). The others' goals are 5 m away, so robot 1's path leaves their
+// cover (link_choice.h): it needs company, and takes robot 4 (.9 m, moving) before robot 2
+// (1 m, holds still).
 TEST(Waiting, ARobotWithNowhereFartherToRestWaitsWithoutASolve) {
   Lanes l({2, 4});
   RobotPlan moving4 = l.plans.at(4);
@@ -61,7 +63,7 @@ TEST(Waiting, ARobotWithNowhereFartherToRestWaitsWithoutASolve) {
   EXPECT_EQ(wait.stats.nlp_solves, 0);
   EXPECT_EQ(wait.plan.speeds, std::vector<double>(4, 0.0));
   EXPECT_EQ(wait.plan.arc_lengths, std::vector<double>(4, 0.0));
-  EXPECT_EQ(wait.plan.links, (Links{{2}, {2}, {2}, {2}}));
+  EXPECT_EQ(wait.plan.links, (Links{{4}, {4}, {4}, {4}}));
 
   // The zone starting .2 ahead leaves (-inf, .2] to rest in: a solve, ending at most there.
   const std::vector<ConflictZone> ahead = {{2, 0.2, 1.2, 2.0}};

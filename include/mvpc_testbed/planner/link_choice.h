@@ -13,6 +13,16 @@
 
 namespace mvpc::planner {
 
+// Whether `robot`'s path beyond `from_u` runs where fewer than n_conn of the others' goals
+// lie within eta_d. A robot at its goal never moves again, so there the robot cannot stay
+// connected once the others have arrived: it must cross such a stretch in the company of
+// robots still moving, and its links prefer them (declaredLinks, holdingLinks). Loop
+// robots have no goal: they neither need nor give such cover.
+bool leavesGoalCover(const scenario::Robot& robot, double from_u,
+                     const std::vector<Neighbour>& others, int n_conn, double eta_d);
+// The request's robot from its start.
+bool leavesGoalCover(const PlanRequest& request);
+
 // Links the others' plans in force count on this robot with (they must be kept, whoever
 // planned last, and they count towards its n_conn).
 Links mustLinks(const PlanRequest& request);
@@ -22,15 +32,21 @@ Links mustLinks(const PlanRequest& request);
 // Every declared link binds its partner in turn (DESIGN.md), so the fewest are declared,
 // robots that hold still (at their goals, frozen) first, then robots that do not count on
 // this one already, nearest first: two robots that each count only on the other would
-// hold each other back for good, each unable to leave the other's range.
-Links declaredLinks(const PlanRequest& request, const Links& kept, const RobotPlan& plan);
+// hold each other back for good, each unable to leave the other's range. `needs_company`
+// (the robot's path ahead leaves the goals' cover: leavesGoalCover) ranks moving robots
+// that do not count on it before those that hold still: bound to it, they cannot leave it
+// behind.
+Links declaredLinks(const PlanRequest& request, const Links& kept, const RobotPlan& plan,
+                    bool needs_company);
 
 // The links of a plan that holds its robot still (at its goal, frozen, waiting, or a
 // fallback at rest): n_conn a step among the robots in range of it in their plans in
 // force, which must then keep them — robots that hold still themselves first, then those
-// its `previous` plan counted on (bound to it already), then the nearest.
+// its `previous` plan counted on (bound to it already), then the nearest. `needs_company`
+// (leavesGoalCover of the robot held): moving robots first, those counted on already
+// before the others, and robots that hold still last.
 Links holdingLinks(const std::vector<Neighbour>& others, const RobotPlan& hold,
-                   const RobotPlan* previous, int n_conn, double eta_d);
+                   const RobotPlan* previous, int n_conn, double eta_d, bool needs_company);
 
 // A plan that holds its robot still by what it is: at its goal, frozen, waiting. (A fresh
 // plan that happens to rest throughout is not counted: preferring it measured worse.)
