@@ -413,6 +413,19 @@ std::vector<std::string> SequentialPlanner::waitsOf(int robot_id) const {
       waits.push_back("keeps the link robot " + std::to_string(id) + " counts on (within " +
                       metres(settings_.eta_d) + " m)");
   }
+  // Its own n_conn: a step on along its path, fewer of the others (where they stand) within
+  // range than it needs. Nobody at rest holds it there; the group has to move together.
+  const double step_on = std::min(u + me.robot.limits.s_max * settings_.dt, me.robot.path.length());
+  const Eigen::Vector2d next = me.robot.path.position(step_on);
+  const auto in_range = std::count_if(plans_.begin(), plans_.end(), [&](const auto& entry) {
+    return entry.first != robot_id && !entry.second.points.empty() &&
+           (entry.second.points[0] - next).norm() <= settings_.eta_d;
+  });
+  if (step_on > u && in_range < settings_.n_conn)
+    waits.push_back("needs " + std::to_string(settings_.n_conn) +
+                    " robots in range: a step on, at u = " + metres(step_on) + " m, only " +
+                    std::to_string(in_range) + " of the others stand within " +
+                    metres(settings_.eta_d) + " m");
   // Robots standing within the safety distance of its path ahead.
   const double ahead = me.robot.limits.s_max * settings_.dt * settings_.horizon;
   for (const auto& [id, plan] : plans_) {

@@ -327,6 +327,29 @@ TEST(StuckDetection, DeadlockedOnlyWhenEveryRobotNotAtItsGoalIsStuck) {
   EXPECT_TRUE(planner.stuckRobots().empty());
 }
 
+// What holds a stuck robot is named, its own n_conn included. n_conn 1, eta_d 1.5: robot 2
+// held at u = 0 (x .5, y 2), robot 1 at u = 1.1 (x 1.6, y 1), 1.487 m from it. A step on
+// (s_max .3 m/s, dt 1 s) robot 1 would be at u = 1.4 (x 1.9), 1.72 m from robot 2 (at most
+// x .55 after its first step): none of the others within range, so it names that.
+TEST(StuckDetection, AStuckRobotThatWouldLeaveEveryoneSRangeSaysSo) {
+  std::string text = kTwoLanes;
+  text.replace(text.find("n_conn: 0"), 9, "n_conn: 1");
+  const scenario::Scenario sc = scenario::parseScenario(text, "two_lanes_linked");
+  PlannerOptions options = deterministic();
+  options.stuck_steps = 3;
+  SequentialPlanner planner(sc, options);
+  const std::map<int, RobotState> held = {{1, {1.1, 0.0}}, {2, {0.0, 0.0}}};
+  for (long step = 0; step < 4; ++step) planner.plan(step, held);
+  const std::vector<StuckRobot> stuck = planner.stuckRobots();
+  const auto one =
+      std::find_if(stuck.begin(), stuck.end(), [](const StuckRobot& r) { return r.robot == 1; });
+  ASSERT_NE(one, stuck.end());
+  EXPECT_NE(std::find(one->waits.begin(), one->waits.end(),
+                      "needs 1 robots in range: a step on, at u = 1.40 m, only 0 of the others "
+                      "stand within 1.50 m"),
+            one->waits.end());
+}
+
 // ---- the round planner chosen by name -----------------------------------------------------
 
 TEST(RoundKinds, EveryNameRoundTripsAndAnUnknownOneIsRefused) {
