@@ -42,8 +42,10 @@ PlannerOptions deterministic() {
 // Robot 1 at rest at u = 0, its plan in force at rest there. A zone [0, 1] of robot 2,
 // which has not passed (it is at 0 of the 2.0 it must pass): the gaps are (-inf, 0] only
 // (past 1 is out of reach: .75 m in 4 steps from rest), so it waits: no NLP, its plan in force kept
-// as kWaiting, links chosen afresh among the robots in range — robot 2 (1 m, holds still) before
-// robot 4 (.9 m, moving), though its previous plan counted on 4.
+// as kWaiting, links chosen afresh among the robots in range (its previous plan counted on
+// none at steps 3 and 4). The others' goals are 5 m away, so robot 1's path leaves their
+// cover (link_choice.h): it needs company, and takes robot 4 (.9 m, moving) before robot 2
+// (1 m, holds still).
 TEST(Waiting, ARobotWithNowhereFartherToRestWaitsWithoutASolve) {
   Lanes l({2, 4});
   RobotPlan moving4 = l.plans.at(4);
@@ -61,7 +63,7 @@ TEST(Waiting, ARobotWithNowhereFartherToRestWaitsWithoutASolve) {
   EXPECT_EQ(wait.stats.nlp_solves, 0);
   EXPECT_EQ(wait.plan.speeds, std::vector<double>(4, 0.0));
   EXPECT_EQ(wait.plan.arc_lengths, std::vector<double>(4, 0.0));
-  EXPECT_EQ(wait.plan.links, (Links{{2}, {2}, {2}, {2}}));
+  EXPECT_EQ(wait.plan.links, (Links{{4}, {4}, {4}, {4}}));
 
   // The zone starting .2 ahead leaves (-inf, .2] to rest in: a solve, ending at most there.
   const std::vector<ConflictZone> ahead = {{2, 0.2, 1.2, 2.0}};
@@ -323,6 +325,29 @@ TEST(StuckDetection, DeadlockedOnlyWhenEveryRobotNotAtItsGoalIsStuck) {
   EXPECT_EQ(planner.plan(5, both).deadlocks_resolved, 1);
   EXPECT_FALSE(planner.deadlocked(both));
   EXPECT_TRUE(planner.stuckRobots().empty());
+}
+
+// What holds a stuck robot is named, its own n_conn included. n_conn 1, eta_d 1.5: robot 2
+// held at u = 0 (x .5, y 2), robot 1 at u = 1.1 (x 1.6, y 1), 1.487 m from it. A step on
+// (s_max .3 m/s, dt 1 s) robot 1 would be at u = 1.4 (x 1.9), 1.72 m from robot 2 (at most
+// x .55 after its first step): none of the others within range, so it names that.
+TEST(StuckDetection, AStuckRobotThatWouldLeaveEveryoneSRangeSaysSo) {
+  std::string text = kTwoLanes;
+  text.replace(text.find("n_conn: 0"), 9, "n_conn: 1");
+  const scenario::Scenario sc = scenario::parseScenario(text, "two_lanes_linked");
+  PlannerOptions options = deterministic();
+  options.stuck_steps = 3;
+  SequentialPlanner planner(sc, options);
+  const std::map<int, RobotState> held = {{1, {1.1, 0.0}}, {2, {0.0, 0.0}}};
+  for (long step = 0; step < 4; ++step) planner.plan(step, held);
+  const std::vector<StuckRobot> stuck = planner.stuckRobots();
+  const auto one =
+      std::find_if(stuck.begin(), stuck.end(), [](const StuckRobot& r) { return r.robot == 1; });
+  ASSERT_NE(one, stuck.end());
+  EXPECT_NE(std::find(one->waits.begin(), one->waits.end(),
+                      "needs 1 robots in range: a step on, at u = 1.40 m, only 0 of the others "
+                      "stand within 1.50 m"),
+            one->waits.end());
 }
 
 // ---- the round planner chosen by name -----------------------------------------------------
