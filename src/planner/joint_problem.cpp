@@ -133,7 +133,7 @@ JointProblem::JointProblem(const JointSetup& setup, const Links& fixed,
       binary_lo_(std::move(binary_lo)),
       binary_hi_(std::move(binary_hi)) {
   const int n = setup.robots(), h = setup.horizon(), m = setup.settings().safety_subsamples;
-  const double eta = linkRowRange(setup.settings().eta_d);
+  const double eta = setup.settings().eta_d;
   MVPC_CHECK(binary_lo_.size() == binaries.size() && binary_hi_.size() == binaries.size());
   MVPC_CHECK(static_cast<int>(fixed.size()) == h);
   // Each robot's own NLP over its columns: the per-robot families, unchanged.

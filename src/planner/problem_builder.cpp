@@ -40,7 +40,7 @@ ProblemBuilder::ProblemBuilder(const PlanRequest& rq, const PlannerOptions& opti
 SpeedProblem ProblemBuilder::assemble(VariableBounds bounds, const Links& fixed) const {
   const PlanRequest& rq = *request_;
   const int h = profile_.horizon();
-  const double eta = linkRowRange(rq.settings->eta_d);
+  const double eta = rq.settings->eta_d;
   SpeedProblem p;
   p.evaluator = std::make_unique<ProblemEvaluator>(profile_, std::move(bounds), goal_u_);
   ProblemEvaluator& e = *p.evaluator;
@@ -90,7 +90,7 @@ SpeedProblem ProblemBuilder::relaxation(const Links& must, const std::vector<Bin
     // |p - q| <= |q - here| + the reach: C = 0 leaves the row slack wherever the robot is.
     big_m->add(profile_.instantSample(bin.k), target, static_cast<int>(b),
                (target - geometry_.here()).norm() + geometry_.reach(bin.k),
-               linkRowRange(request_->settings->eta_d));
+               request_->settings->eta_d);
   }
   auto count = std::make_unique<LinkCountSet>();
   for (const LinkCountRow& row : rows) count->add(row.binaries, row.rhs);

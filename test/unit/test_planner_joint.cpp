@@ -146,7 +146,7 @@ TEST(JointProblem, PairRowsAreTheSquaredDistanceOfBothVariablePoints) {
   problem->constraints(g.data());
   EXPECT_NEAR(g[8], 0.3925, 1e-12);
   EXPECT_LE(g_lo[8], -kInfinity);
-  EXPECT_NEAR(g_hi[8], 1.000002 * 1.000002, 1e-12);  // eta_d + 2 um (linkRowRange), squared
+  EXPECT_NEAR(g_hi[8], 1.0, 1e-12);
   EXPECT_NEAR(g[9], 0.45, 1e-12);
   EXPECT_NEAR(g_lo[9], d * d, 1e-12);
   EXPECT_GE(g_hi[9], kInfinity);

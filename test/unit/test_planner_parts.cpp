@@ -411,8 +411,7 @@ TEST(ProblemBuilder, SafetyRowsFromTheStepsANeighbourCanBeReached) {
 
 // A link to robot 5 at step 3 is the upper bound of that instant's safety row (one
 // two-sided row); robot 2 at step 1 has no safety row (out of reach then), so its link is
-// a row of its own. Either way the bound is the link rows' range, eta_d + 2 um
-// (linkRowRange), squared: 1.500002^2 = 2.250006.
+// a row of its own. Either way the bound is eta_d^2 = 2.25.
 TEST(ProblemBuilder, FixedLinksRideOnSafetyRowsOrGetTheirOwn) {
   Lanes l({5, 2});
   const ProblemBuilder builder(l.rq, PlannerOptions());
@@ -426,11 +425,11 @@ TEST(ProblemBuilder, FixedLinksRideOnSafetyRowsOrGetTheirOwn) {
   for (int r = 8; r <= 12; ++r) EXPECT_NEAR(gl[r], kDEff2, 1e-12) << r;
   EXPECT_EQ(gu[8], kInf);
   EXPECT_EQ(gu[9], kInf);
-  EXPECT_NEAR(gu[10], 1.500002 * 1.500002, 1e-12);
+  EXPECT_NEAR(gu[10], 2.25, 1e-12);
   EXPECT_EQ(gu[11], kInf);
   EXPECT_EQ(gu[12], kInf);
   EXPECT_EQ(gl[13], -kInf);
-  EXPECT_NEAR(gu[13], 1.500002 * 1.500002, 1e-12);
+  EXPECT_NEAR(gu[13], 2.25, 1e-12);
   // Variable bounds: 0 <= s <= .3, s(4) = 0.
   EXPECT_EQ(xu, (std::vector<double>{0.3, 0.3, 0.3, 0.0}));
 }
@@ -454,16 +453,15 @@ TEST(ProblemBuilder, RelaxationAndItsStart) {
   EXPECT_EQ(xu[4], 1.0);
   EXPECT_EQ(xl[5], 1.0);
   EXPECT_EQ(xu[5], 1.0);
-  // At rest with C = 0: |p - q|^2 - (M + eta)^2 = 1 - 2.550002^2 at step 1 (eta the link
-  // rows' range, eta_d + 2 um).
+  // At rest with C = 0: |p - q|^2 - (M + eta)^2 = 1 - 2.55^2 at step 1.
   const std::vector<double> x = {0.0, 0.0, 0.0, 0.0, 0.0, 1.0};
   std::vector<double> g(13);
   e.setPoint(x.data());
   e.constraints(g.data());
-  EXPECT_NEAR(g[9], 1.0 - 2.550002 * 2.550002, 1e-9);
-  EXPECT_NEAR(g[10], 1.0 - 1.500002 * 1.500002, 1e-9);  // C = 1: within range
-  EXPECT_EQ(g[11], 0.0);                                // sum of C at step 1 ...
-  EXPECT_EQ(g[12], 1.0);                                // ... and at step 3
+  EXPECT_NEAR(g[9], 1.0 - 2.55 * 2.55, 1e-9);
+  EXPECT_NEAR(g[10], 1.0 - 1.5 * 1.5, 1e-9);  // C = 1: within eta_d
+  EXPECT_EQ(g[11], 0.0);                      // sum of C at step 1 ...
+  EXPECT_EQ(g[12], 1.0);                      // ... and at step 3
   EXPECT_EQ(builder.relaxationStart({0.1, 0.2, 0.1, 0.0}, binaries, {-1, -1}, {{2}, {}, {}, {}}),
             (std::vector<double>{0.1, 0.2, 0.1, 0.0, 1.0, 0.0}));
   EXPECT_EQ(builder.relaxationStart({0.1, 0.2, 0.1, 0.0}, binaries, {0, 1}, {{2}, {}, {}, {}}),

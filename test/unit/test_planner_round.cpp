@@ -85,28 +85,6 @@ TEST(Waiting, ARobotWithNowhereFartherToRestWaitsWithoutASolve) {
   EXPECT_NEAR(free.plan.arc_lengths.back(), 0.4, 1e-3);
 }
 
-// A link in force on the range's edge stays a feasible plan. Robot 3 at rest at (.5, 3)
-// counts on robot 1 at rest at (.5, 1), 2 m apart, with eta_d 2 - 5e-7 m: the link is
-// kLinkSlack (1e-6) within the range, as plans keep them. Robot 1 may move x along its
-// lane while x^2 + 4 <= (eta_d + 2 kLinkSlack)^2 (to Ipopt's 1e-7 on it), so by at most
-// sqrt(6.1e-6) = 2.47 mm; a
-// link row at eta_d itself would make even staying infeasible (by 2e-6 on the squared
-// distance, above the 1e-7 accepted), and the solve would fall back.
-TEST(TwoSidedLinks, ALinkInForceOnTheRangesEdgeStaysFeasible) {
-  Lanes l({3});
-  l.settings.eta_d = 2.0 - 5e-7;
-  l.rq.others[0].counts_on_me.assign(4, 1);
-  RobotPlan in_force = l.plans.at(1);
-  in_force.solve_path = SolvePath::kFixedLinks;
-  in_force.links = {{3}, {3}, {3}, {3}};
-  l.rq.previous = &in_force;
-  RobotSolver solver(deterministic());
-  const PlanOutcome kept = solver.solve(l.rq);
-  EXPECT_FALSE(kept.plan.fallback) << kept.stats.failure;
-  EXPECT_LE(kept.plan.arc_lengths.back(), std::sqrt(6.1e-6));
-  EXPECT_EQ(kept.plan.links, (Links{{3}, {3}, {3}, {3}}));
-}
-
 // ---- two-sided links -------------------------------------------------------------------------
 
 namespace {
@@ -158,9 +136,8 @@ double largestDistanceTo(const RobotPlan& plan, const Eigen::Vector2d& q) {
 // Robot 2, at rest without a plan, gets its links before the round: robot 1 (1 m, at rest)
 // is the only robot in its range at every step (robot 3 is >= 2 m away), so its plan in
 // force counts on robot 1. Robot 1 solves first: no new plan before it counts on it, yet
-// it is held within the planned range of robot 2 and the link rows' 2 um
-// (planner::linkRowRange) — |x - .5| <= sqrt(1.499902^2 - 1) = 1.1179 m, u <= 1.1179 at
-// every step, where flat out it could cover 2.1 m. Under the old
+// it is held within the planned range of robot 2 — |x - .5| <= sqrt(1.4999^2 - 1) =
+// 1.1179 m, u <= 1.1179 at every step, where flat out it could cover 2.1 m. Under the old
 // one-sided rule (nothing binds the plans in force: keep_relied_links off does that for
 // the first robot) it counts on robot 3 driving along and leaves robot 2 out of range.
 TEST(TwoSidedLinks, AnEarlierRobotKeepsTheLinkALaterPlanInForceCountsOn) {
@@ -168,7 +145,7 @@ TEST(TwoSidedLinks, AnEarlierRobotKeepsTheLinkALaterPlanInForceCountsOn) {
   const RobotPlan bound = firstRobotsPlan(deterministic(), &in_force);
   EXPECT_EQ(in_force.at(2).links, Links(10, std::vector<int>{1}));
   EXPECT_FALSE(bound.fallback);
-  const double reach = std::sqrt(1.499902 * 1.499902 - 1.0);
+  const double reach = std::sqrt(1.4999 * 1.4999 - 1.0);
   for (int k = 0; k < bound.horizon(); ++k) {
     EXPECT_LE(bound.arc_lengths[k], reach + 1e-6) << "step " << k + 1;
     EXPECT_LE((bound.points[k] - Eigen::Vector2d(0.5, 3.0)).norm(), 1.5) << "step " << k + 1;

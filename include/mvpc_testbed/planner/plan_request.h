@@ -54,13 +54,6 @@ struct ConflictZone {
 // (scenario/safety_distance.h), so the audit against eta_d never sees it.
 constexpr double kLinkSlack = 1e-6;
 
-// m: the range a link row of an NLP allows, the planned range `eta` plus twice kLinkSlack.
-// A link in force may be kLinkSlack beyond `eta` (above); a row at `eta` itself would make
-// keeping such a plan — two robots at rest on the range's edge — infeasible by the
-// solver's tolerance, and every NLP that fixes the link would fail. The second kLinkSlack
-// is room for the solver's tolerance (1e-7 on the squared distance) on the new plan.
-constexpr double linkRowRange(double eta) { return eta + 2.0 * kLinkSlack; }
-
 // What one robot in the order sees of another.
 struct Neighbour {
   const scenario::Robot* robot = nullptr;
