@@ -44,6 +44,16 @@ using mvpc::eval::percentile;
 
 namespace {
 
+// "median M, worst W" of `values`; "median -, worst -" when there are none (a 0.00 would
+// read as a measured ratio).
+std::string medianAndWorst(const std::vector<double>& values) {
+  if (values.empty()) return "median -, worst -";
+  char text[64];
+  std::snprintf(text, sizeof text, "median %.2f, worst %.2f", percentile(values, 0.5),
+                *std::max_element(values.begin(), values.end()));
+  return text;
+}
+
 void usage(std::ostream& out) {
   out << "usage: bench_suite [DIR] [--generate COUNT [--seed-base S] [--layouts L,L,...]\n"
          "                   [--n-conn K,K,...] [--robots N,N,...] [--horizon H]]\n"
@@ -307,19 +317,14 @@ void printSummary(const std::vector<Row>& rows) {
       "\nsummary: %zu instances, %d complete, %d incomplete, %d unsolvable, %d stalled, %d "
       "refused, %d errors; "
       "violations %d; deadlocks detected %d, resolved %d; fallbacks %d for time (%.2f %% of "
-      "%ld robot solves), %d for infeasibility; ratio to bound median %.2f, worst %.2f (over "
-      "%zu complete); round p99 worst %.1f ms; completion / reference lower bound median %.2f, "
-      "worst %.2f (over %zu complete with a reference)\n",
+      "%ld robot solves), %d for infeasibility; ratio to bound %s (over %zu complete); round "
+      "p99 worst %.1f ms; completion / reference lower bound %s (over %zu complete with a "
+      "reference)\n",
       rows.size(), status["complete"], status["incomplete"], status["unsolvable"],
       status["stalled"], status["refused"], status["error"], violations, detected, resolved,
       fallbacks_time, solves > 0 ? 100.0 * fallbacks_time / solves : 0.0, solves,
-      fallbacks_infeasible, percentile(ratios, 0.5),
-      ratios.empty() ? 0.0 : *std::max_element(ratios.begin(), ratios.end()), ratios.size(),
-      round_p99, percentile(reference_ratios, 0.5),
-      reference_ratios.empty()
-          ? 0.0
-          : *std::max_element(reference_ratios.begin(), reference_ratios.end()),
-      reference_ratios.size());
+      fallbacks_infeasible, medianAndWorst(ratios).c_str(), ratios.size(), round_p99,
+      medianAndWorst(reference_ratios).c_str(), reference_ratios.size());
   for (const Row& r : rows) {
     if (!r.reason.empty())
       std::printf("%s %s: %s\n", r.status.c_str(), r.name.c_str(), r.reason.c_str());
