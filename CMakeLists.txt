@@ -82,7 +82,8 @@ mvpc_strict(mvpc_comm)
 
 add_library(mvpc_scenario src/scenario/scenario.cpp src/scenario/scenario_loader.cpp
   src/scenario/scenario_generator.cpp src/scenario/yaml_reader.cpp
-  src/scenario/safety_distance.cpp src/scenario/coordination_diagram.cpp)
+  src/scenario/safety_distance.cpp src/scenario/coordination_diagram.cpp
+  src/scenario/robot_selection.cpp)
 target_include_directories(mvpc_scenario PUBLIC include)
 target_link_libraries(mvpc_scenario PUBLIC mvpc_path mvpc_comm PRIVATE yaml-cpp)
 mvpc_strict(mvpc_scenario)
@@ -152,7 +153,7 @@ mvpc_strict(mvpc_health)
 # --- run module: the run protocol (arming, epoch, steps, distributed wait, command
 # timeouts) that planner_node and sim_node carry out, times passed in ---
 add_library(mvpc_run src/run/run_coordinator.cpp src/run/round_log.cpp
-  src/run/command_timeouts.cpp src/run/cadence.cpp)
+  src/run/command_timeouts.cpp src/run/cadence.cpp src/run/run_clock.cpp)
 target_include_directories(mvpc_run PUBLIC include)
 mvpc_strict(mvpc_run)
 
@@ -367,6 +368,7 @@ if(CATKIN_ENABLE_TESTING)
   mvpc_unit_test(test_spline_path mvpc_path)
   mvpc_unit_test(test_radio_model mvpc_comm)
   mvpc_unit_test(test_scenario mvpc_scenario)
+  mvpc_unit_test(test_robot_selection mvpc_scenario)
   mvpc_unit_test(test_coordination_diagram mvpc_scenario)
   mvpc_unit_test(test_generate_scenario mvpc_scenario)
   mvpc_unit_test(test_planner mvpc_planner mvpc_eval)
@@ -419,6 +421,7 @@ if(CATKIN_ENABLE_TESTING)
   mvpc_unit_test(test_run_coordinator mvpc_run)
   mvpc_unit_test(test_run_round_log mvpc_run)
   mvpc_unit_test(test_run_sim_clocks mvpc_run)
+  mvpc_unit_test(test_run_clock mvpc_run)
   # --- report tests ---
   mvpc_unit_test(test_run_report mvpc_eval)
   mvpc_unit_test(test_closed_loop_check mvpc_eval)

@@ -5,7 +5,9 @@
      sim_node (robots, /clock) -> pose -> planner_node(s) -> plan -> follower_node per
      robot -> cmd_vel -> sim_node. The run starts as soon as every robot is at its start.
      localiser:=true closes the loop through the cameras instead of the simulator's truth:
-     sim_node renders the cameras of `cameras` -> localiser_node -> robot_<id>/pose.
+     sim_node renders the cameras of `cameras` -> localiser_node -> robot_<id>/pose. Every
+     robot is simulated alike here, a robot marked `virtual` too (its tag is rendered and
+     localised); virtual robots beside real ones: launch/mixed.launch.
      nodelets:=true (with localiser:=true) runs the simulator and the localiser as nodelets
      in one manager, `sim_manager`: the frames pass as pointers, not serialised.
      Fault injection (the fault_*.test rostests): planner_respawn:=true restarts a planner
@@ -58,6 +60,7 @@
         launch-prefix="$(eval '' if in_manager else 'nice -n 5')">
     <param name="settings_file" value="$(arg localiser_settings)"/>
     <param name="cameras_file" value="$(arg cameras)"/>
+    <param name="robots" value="all"/>  <!-- every robot is simulated, virtual or not -->
   </node>
 
   <node if="$(eval mode == 'centralised')" pkg="mvpc_testbed" type="planner_node"

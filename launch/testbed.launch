@@ -3,10 +3,11 @@
      linear.x m/s, angular.z rad/s; a driver should stop on its own when commands stop).
        roslaunch mvpc_testbed testbed.launch scenario:=FILE [cameras:=FILE] [device:=/dev/video0]
                  [mode:=centralised|distributed] [record:=true] [rviz:=true] [visualiser:=true]
-                 [diagnostics:=true]
+                 [diagnostics:=true] [auto_start:=false] [hardware_camera:=true]
      Calibrate first: camera intrinsics with Debian's camera_calibration, then
      calibrate_arena for the extrinsics (README). The planner arms once every robot is seen
-     near its start and starts on `rostopic pub -1 /start std_msgs/Empty`. More cameras:
+     near its start and starts on `rostopic pub -1 /start std_msgs/Empty` (auto_start:=true:
+     once armed). Robots marked `virtual` in the scenario: launch/mixed.launch. More cameras:
      include camera.launch once per camera listed in `cameras`.
      Several PCs (README, "Several testbed PCs"): the camera and the localiser run on
      camera_pc (camera_pc:=ADDRESS camera_pc_user:=USER camera_pc_env_loader:=SCRIPT; default
@@ -18,6 +19,9 @@
   <arg name="cameras" default="$(find mvpc_testbed)/config/sim_cameras.yaml"/>
   <arg name="camera" default="overhead"/>
   <arg name="device" default="0"/>
+  <!-- false: no camera_node; the frames come from elsewhere (mixed.launch stand_in:=true) -->
+  <arg name="hardware_camera" default="true"/>
+  <arg name="auto_start" default="false"/>  <!-- true: start once armed, without /start -->
   <arg name="record" default="false"/>
   <arg name="localiser_settings" default="$(find mvpc_testbed)/config/localiser.yaml"/>
   <arg name="follower_settings" default="$(find mvpc_testbed)/config/follower.yaml"/>
@@ -34,7 +38,7 @@
   <machine name="camera_pc" address="$(arg camera_pc)" user="$(arg camera_pc_user)"
            env-loader="$(arg camera_pc_env_loader)"/>
 
-  <include file="$(find mvpc_testbed)/launch/camera.launch">
+  <include if="$(arg hardware_camera)" file="$(find mvpc_testbed)/launch/camera.launch">
     <arg name="name" value="$(arg camera)"/>
     <arg name="device" value="$(arg device)"/>
     <arg name="machine" value="camera_pc"/>
@@ -52,6 +56,7 @@
     <rosparam file="$(arg planner_settings)" command="load"/>
     <param name="mode" value="centralised"/>
     <param if="$(eval round != '')" name="round" value="$(arg round)"/>
+    <param name="auto_start" value="$(arg auto_start)"/>
   </node>
 
   <node pkg="mvpc_testbed" type="safety_monitor_node" name="safety_monitor" output="screen"/>
@@ -61,6 +66,7 @@
     <param name="planner_settings" value="$(arg planner_settings)"/>
     <param name="mode" value="$(arg mode)"/>
     <param name="machines_file" value="$(arg machines)"/>
+    <param name="planner_auto_start" value="$(arg auto_start)"/>
   </node>
 
   <include if="$(eval visualiser or rviz)" file="$(find mvpc_testbed)/launch/visualiser.launch">

@@ -25,4 +25,4 @@ analyzers:
     type: diagnostic_aggregator/GenericAnalyzer
     path: Simulation
     timeout: 5.0
-    regex: '(sim|run_monitor|robots/link_relay): .*'
+    regex: '(sim(_real|_virtual)?|run_monitor|robots/link_relay): .*'  # mixed.launch's sims too

@@ -45,6 +45,7 @@ Json robotJson(const scenario::Robot& robot, const RobotReport& r, const std::st
   const std::string no_localisation = "needs pose and ground_truth samples over the same time";
   Json j;
   j["id"] = r.robot_id;
+  j["kind"] = scenario::kindName(robot);  // real | virtual, as the scenario marks it
   j["samples"] = r.samples.size();
   putNumber(&j, "arrival", r.arrival >= 0.0 ? std::optional<double>(r.arrival) : std::nullopt,
             robot.loop ? "a loop robot does not arrive" : "not seen at rest at its goal");

@@ -9,7 +9,9 @@
 // reference) and settings_file (config/localiser.yaml: detector, tracking, fusion,
 // lost_after) — the files localise_frames reads too, so both run the same — and
 // queue_size (frames queued per camera; 1, the default, always takes the newest frame;
-// a replay that must drop no frame sets it large), reference_tags_file (optional:
+// a replay that must drop no frame sets it large), robots (the robots it looks for: all,
+// real — the default: a virtual robot has no tag —, virtual or a list of ids),
+// reference_tags_file (optional:
 // the arena's fixed tags, not warned of as unknown), and latency_budget (0.2 s) and
 // future_tolerance (0.25 s), the frames' stamp check (README "Diagnostics"; the poses keep
 // the frame's stamp either way, and their consumers check it against their own clocks).
@@ -30,6 +32,7 @@
 #include "mvpc_testbed/LocaliserConfig.h"
 #include "mvpc_testbed/localisation/localiser_config.h"
 #include "mvpc_testbed/localisation/robot_localiser.h"
+#include "mvpc_testbed/scenario/robot_selection.h"
 #include "node_bodies.h"
 #include "node_diagnostics.h"
 #include "node_params.h"
@@ -71,13 +74,21 @@ struct CameraHealth {
 };
 
 // The private parameters above (an unknown one is refused).
-const std::vector<std::string> kLocaliserParams = {"scenario_file", "cameras_file", "settings_file",
-                                                   "queue_size", "reference_tags_file"};
+const std::vector<std::string> kLocaliserParams = {"scenario_file",       "cameras_file",
+                                                   "settings_file",       "queue_size",
+                                                   "reference_tags_file", "robots"};
+
+// The scenario's robots the localiser looks for: ~robots (scenario/robot_selection.h),
+// by default the real ones: a virtual robot has no tag in the arena.
+scenario::Scenario localisedRobots(const ros::NodeHandle& pnh) {
+  const scenario::Scenario whole = loadScenarioParam(pnh);
+  return scenario::onlyRobots(whole, loadRobotsParam(pnh, whole, "real"));
+}
 
 class LocaliserNode {
  public:
   LocaliserNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
-      : scenario_(loadScenarioParam(pnh)),
+      : scenario_(localisedRobots(pnh)),
         cameras_(localisation::loadCameraList(requiredFile(pnh, "cameras_file"))),
         config_(localisation::loadLocaliserConfig(requiredFile(pnh, "settings_file"))),
         queue_size_(static_cast<int>(loadBoundedParam(pnh, "queue_size", 1, 1, 100000))),

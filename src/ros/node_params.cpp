@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
+#include "mvpc_testbed/scenario/robot_selection.h"
 #include "mvpc_testbed/scenario/scenario_loader.h"
 
 namespace mvpc::ros_adapters {
@@ -33,6 +35,29 @@ int loadRobotIdParam(const ros::NodeHandle& private_nh, const scenario::Scenario
                          " is not in scenario " + scenario.source + " (ids: " + ids + ")");
   }
   return id;
+}
+
+std::vector<int> loadRobotsParam(const ros::NodeHandle& private_nh,
+                                 const scenario::Scenario& scenario, const std::string& fallback) {
+  const std::string key = private_nh.resolveName("robots");
+  const std::string expected = " must be all, real, virtual or a list of robot ids";
+  std::string name = fallback;
+  std::vector<int> ids;
+  std::optional<scenario::RobotSelection> selection;
+  if (!private_nh.hasParam("robots") || private_nh.getParam("robots", name)) {
+    selection = scenario::robotSelectionNamed(name);
+    if (!selection) throw ParameterError("parameter " + key + " = '" + name + "'" + expected);
+  } else if (private_nh.getParam("robots", ids)) {
+    selection = scenario::RobotSelection{scenario::RobotSelection::Kind::kIds, ids};
+  } else {
+    throw ParameterError("parameter " + key + expected);
+  }
+  try {
+    return scenario::selectRobots(scenario, *selection);
+  } catch (const std::invalid_argument& e) {
+    throw ParameterError("parameter " + key + " = " + scenario::describe(*selection) + ": " +
+                         e.what());
+  }
 }
 
 double loadNumberParam(const ros::NodeHandle& nh, const std::string& name, double fallback) {

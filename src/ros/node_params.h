@@ -30,6 +30,12 @@ scenario::Scenario loadScenarioParam(const ros::NodeHandle& private_nh);
 // `~robot_id`: required, and must be one of the scenario's ids. Throws ParameterError.
 int loadRobotIdParam(const ros::NodeHandle& private_nh, const scenario::Scenario& scenario);
 
+// `~robots`: the robots a node handles when it handles part of the fleet
+// (scenario/robot_selection.h): "all", "real", "virtual" or a list of robot ids; unset:
+// `fallback`. Returns their ids, in the scenario's order. Throws ParameterError.
+std::vector<int> loadRobotsParam(const ros::NodeHandle& private_nh,
+                                 const scenario::Scenario& scenario, const std::string& fallback);
+
 // A finite number from `nh` (default when unset). Throws ParameterError naming the
 // resolved parameter.
 double loadNumberParam(const ros::NodeHandle& nh, const std::string& name, double fallback);

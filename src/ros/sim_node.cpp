@@ -1,9 +1,11 @@
-// sim_node: the scenario's robots as simulated differential-drive robots, and the sim
-// clock. It is the clock source, so it runs in wall time (steady clock): sim time =
-// start_time + rate * wall time since start. It publishes /clock at clock_rate and every
-// robot's true pose at pose_rate (both in sim Hz); a cmd_vel takes effect at the sim
-// instant it is handled, so the command rate and the loop's ticks do not shape the motion.
-// A robot whose last moving cmd_vel is older than cmd_timeout stops, at that instant
+// sim_node: the scenario's robots (or those of ~robots: all, real, virtual, a list of ids)
+// as simulated differential-drive robots, and the sim clock. It is the clock source, so it
+// runs in wall time (steady clock): sim time = start_time + rate * wall time since start.
+// With /use_sim_time false (a mixed run, launch/mixed.launch) it is no clock source: rate
+// 1, start_time the wall clock at its start, no /clock (run_clock.h refuses the rest). It publishes
+// /clock at clock_rate and every robot's true pose at pose_rate (both in sim Hz); a cmd_vel takes
+// effect at the sim instant it is handled, so the command rate and the loop's ticks do not shape
+// the motion. A robot whose last moving cmd_vel is older than cmd_timeout stops, at that instant
 // (run::CommandTimeouts). Settings: sim_node_settings.h; what it publishes and when:
 // sim_outputs.h; its statuses: sim_diagnostics.h.
 #include <geometry_msgs/Twist.h>
@@ -22,6 +24,7 @@
 #include <vector>
 
 #include "mvpc_testbed/run/command_timeouts.h"
+#include "mvpc_testbed/scenario/robot_selection.h"
 #include "mvpc_testbed/sim/fleet_simulator.h"
 #include "node_bodies.h"
 #include "node_diagnostics.h"
@@ -66,10 +69,11 @@ class SimNode {
           }));
     }
     ROS_INFO(
-        "sim_node: %zu robots, rate %.2f x real time, %.0f Hz integration, /clock %.0f Hz, "
-        "poses %.0f Hz (sim), %s",
-        robots_.size(), settings.rate, settings.integration_rate, settings.clock_rate,
-        settings.pose_rate,
+        "sim_node: %zu robots, %s, rate %.2f x real time, %.0f Hz integration, poses %.0f Hz "
+        "(sim), %s",
+        robots_.size(),
+        settings.clock == run::RunClock::kWallTime ? "wall time" : "sim time (/clock)",
+        settings.rate, settings.integration_rate, settings.pose_rate,
         settings.publish_pose ? "publishing pose and base_link" : "ground truth only");
     wall_start_ = Clock::now();
     addSimDiagnostics(
@@ -200,7 +204,8 @@ class SimNode {
 std::shared_ptr<void> makeSimNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh) {
   const scenario::Scenario scenario = loadScenarioParam(private_nh);
   const SimNodeSettings settings = loadSimSettings(private_nh, scenario);
-  return std::make_shared<SimNode>(nh, private_nh, scenario, settings);
+  return std::make_shared<SimNode>(nh, private_nh, scenario::onlyRobots(scenario, settings.robots),
+                                   settings);
 }
 
 }  // namespace mvpc::ros_adapters

@@ -2,6 +2,7 @@
 
 #include <XmlRpcValue.h>
 #include <ros/console.h>
+#include <ros/time.h>
 
 #include <cmath>
 #include <string>
@@ -83,6 +84,7 @@ std::map<int, double> loadSpeedBiasParam(const ros::NodeHandle& nh,
 // Every private parameter loadSimSettings reads besides loadRenderSettings' (an unknown
 // one is refused); speed_bias is a map.
 const std::vector<std::string> kSimParams = {"scenario_file",
+                                             "robots",
                                              "rate",
                                              "integration_rate",
                                              "clock_rate",
@@ -106,7 +108,16 @@ const std::vector<std::string> kSimParams = {"scenario_file",
 SimNodeSettings loadSimSettings(const ros::NodeHandle& nh, const scenario::Scenario& scenario) {
   refuseUnknownParams(nh, namesOf({kSimParams, kRenderParams, kDiagnosticsParams}));
   SimNodeSettings s;
+  s.robots = loadRobotsParam(nh, scenario, "all");
   s.rate = loadPositiveParam(nh, "rate", s.rate, 20.0);
+  const run::TimeSetting time{nh.param("/use_sim_time", false), s.rate,
+                              s.robots.size() == scenario.robots.size()};
+  if (const auto problem = run::checkTimeSetting(time))
+    throw ParameterError(
+        "parameter " +
+        (problem->parameter == "rate" ? nh.resolveName("rate") : std::string("/use_sim_time")) +
+        " " + problem->what);
+  s.clock = run::runClock(time);
   s.integration_rate = loadBoundedParam(nh, "integration_rate", s.integration_rate,
                                         sim::FleetSimulator::kMinIntegrationRate, 20000.0);
   s.clock_rate = loadPositiveParam(nh, "clock_rate", s.clock_rate, s.integration_rate);
@@ -114,6 +125,7 @@ SimNodeSettings loadSimSettings(const ros::NodeHandle& nh, const scenario::Scena
   s.publish_pose = loadBoolParam(nh, "publish_pose", s.publish_pose);
   s.cmd_timeout = loadPositiveParam(nh, "cmd_timeout", s.cmd_timeout, 10.0);
   s.start_time = loadPositiveParam(nh, "start_time", s.start_time, 1e9);
+  if (s.clock == run::RunClock::kWallTime) s.start_time = ros::WallTime::now().toSec();
   s.seed = loadSeedParam(nh);
   s.drive.wheel_base = loadPositiveParam(nh, "wheel_base", s.drive.wheel_base, 2.0);
   s.drive.wheel_radius = loadPositiveParam(nh, "wheel_radius", s.drive.wheel_radius, 0.5);

@@ -29,6 +29,7 @@ SimOutputs::SimOutputs(ros::NodeHandle& nh, const scenario::Scenario& scenario,
                        const SimNodeSettings& settings)
     : start_time_(settings.start_time),
       publish_pose_(settings.publish_pose),
+      publish_clock_(settings.clock == run::RunClock::kSimTime),
       clock_cadence_(1.0 / settings.clock_rate),
       truth_cadence_(1.0 / settings.pose_rate) {
   for (const scenario::Robot& r : scenario.robots) {
@@ -44,7 +45,7 @@ SimOutputs::SimOutputs(ros::NodeHandle& nh, const scenario::Scenario& scenario,
         std::make_unique<SimCameraPublisher>(nh, camera, settings.render, scenario.arena));
     frame_cadences_.emplace_back(cameras_.back()->period());
   }
-  clock_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 1);
+  if (publish_clock_) clock_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 1);
 }
 
 bool SimOutputs::posesDue(double now) const {
@@ -63,7 +64,7 @@ double SimOutputs::publish(double now, const Poses& poses, double poses_at,
     cameras_[c]->submit(seen, poses_stamp);
     frame_cadences_[c].served(now);
   }
-  if (clock_cadence_.due(now)) {
+  if (publish_clock_ && clock_cadence_.due(now)) {
     rosgraph_msgs::Clock clock;
     clock.clock = ros::Time(start_time_ + now);
     clock_.publish(clock);
@@ -73,7 +74,8 @@ double SimOutputs::publish(double now, const Poses& poses, double poses_at,
     publishTruth(poses, poses_stamp);
     truth_cadence_.served(now);
   }
-  double next = std::min(clock_cadence_.next(), truth_cadence_.next());
+  double next = publish_clock_ ? std::min(clock_cadence_.next(), truth_cadence_.next())
+                               : truth_cadence_.next();
   for (const run::Cadence& frame : frame_cadences_) next = std::min(next, frame.next());
   return next;
 }

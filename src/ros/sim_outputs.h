@@ -1,7 +1,8 @@
 // What sim_node publishes of the simulation, each on its cadence in sim time: /clock at
-// clock_rate; every robot's true pose at pose_rate on robot_<id>/ground_truth and its tf
-// frame (and, standing in for the localiser with ~publish_pose, robot_<id>/pose and the
-// robot_<id>/base_link frame); the synthetic cameras' frames at their rates.
+// clock_rate (on sim time only: on wall time the stamps are wall times); every robot's true pose at
+// pose_rate on robot_<id>/ground_truth and its tf frame (and, standing in for the localiser with
+// ~publish_pose, robot_<id>/pose and the robot_<id>/base_link frame); the synthetic cameras' frames
+// at their rates.
 #pragma once
 
 #include <ros/ros.h>
@@ -45,8 +46,9 @@ class SimOutputs {
   };
   void publishTruth(const Poses& poses, const ros::Time& stamp);
 
-  double start_time_;  // s: the sim clock at the start
+  double start_time_;  // s: the sim clock at the start (on wall time: the wall clock's)
   bool publish_pose_;
+  bool publish_clock_;  // sim time: this node is the clock source
   std::map<int, Robot> robots_;
   std::vector<std::unique_ptr<SimCameraPublisher>> cameras_;
   ros::Publisher clock_;

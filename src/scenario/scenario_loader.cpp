@@ -99,7 +99,7 @@ Robot readRobot(const YamlReader& in, const YAML::Node& node, std::size_t index,
   r.id = static_cast<int>(in.integer(node, "id", path, std::nullopt));
   if (r.id < 0) in.fail(path + ".id", "must be >= 0, got " + std::to_string(r.id));
   path = robotPath(r);
-  in.onlyKeys(node, path, {"id", "tag", "waypoints", "start_speed", "loop", "limits"});
+  in.onlyKeys(node, path, {"id", "tag", "waypoints", "start_speed", "loop", "limits", "virtual"});
 
   const YAML::Node tag = in.map(node, "tag", path, true);
   const std::string tag_path = path + ".tag";
@@ -136,6 +136,7 @@ Robot readRobot(const YamlReader& in, const YAML::Node& node, std::size_t index,
     }
   }
   r.loop = in.boolean(node, "loop", path, false);
+  r.is_virtual = in.boolean(node, "virtual", path, false);
   r.start_speed = in.number(node, "start_speed", path, 0.0);
   if (r.start_speed < 0.0 || r.start_speed > r.limits.s_max) {
     in.fail(path + ".start_speed", "must be in [0, s_max = " + formatNumber(r.limits.s_max) +

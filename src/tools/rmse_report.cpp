@@ -363,17 +363,18 @@ std::string markdown(const scenario::Scenario& sc, const eval::RunReport& report
   if (info.bags.size() > 1) md << " and " << info.bags.size() - 1 << " more part(s)";
   md << ")\n\n"
      << "Actual trajectory: `" << info.actual << "`; desired: the plan in force at each actual "
-     << "pose. Times in s after the run's epoch; actual poses from " << number(info.first, "%.2f")
-     << " to " << number(info.last, "%.2f") << " s.\n\n"
-     << "| robot | arrival (s) | position RMSE (m) | max (m) | along-track RMSE (m) "
+     << "pose. Kind: as the scenario marks the robot (`virtual: true`: simulated beside real "
+     << "robots in a mixed run). Times in s after the run's epoch; actual poses from "
+     << number(info.first, "%.2f") << " to " << number(info.last, "%.2f") << " s.\n\n"
+     << "| robot | kind | arrival (s) | position RMSE (m) | max (m) | along-track RMSE (m) "
         "| cross-track RMSE (m) | heading RMSE (°) | localisation RMSE (m) |\n"
-     << "|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+     << "|---:|:---|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const eval::RobotReport& r : report.robots)
-    md << "| " << r.robot_id << " | " << cell(r.arrival, "%.1f") << " | "
-       << cell(r.position.rms, "%.4f") << " | " << cell(r.position.max, "%.4f") << " | "
-       << cell(r.along.rms, "%.4f") << " | " << cell(r.cross.rms, "%.4f") << " | "
-       << cell(degrees(r.heading.rms), "%.2f") << " | " << cell(r.localisation_position.rms, "%.4f")
-       << " |\n";
+    md << "| " << r.robot_id << " | " << scenario::kindName(sc.robot(r.robot_id)) << " | "
+       << cell(r.arrival, "%.1f") << " | " << cell(r.position.rms, "%.4f") << " | "
+       << cell(r.position.max, "%.4f") << " | " << cell(r.along.rms, "%.4f") << " | "
+       << cell(r.cross.rms, "%.4f") << " | " << cell(degrees(r.heading.rms), "%.2f") << " | "
+       << cell(r.localisation_position.rms, "%.4f") << " |\n";
   md << "\n";
   const eval::RunAudit& a = report.audit;
   if (a.audited) {

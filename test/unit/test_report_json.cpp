@@ -33,8 +33,9 @@ TEST(ReportJson, FiniteNumbersAsTheyAreOthersNullWithAReason) {
 }
 
 TEST(ReportJson, RunReportFiguresUnitsAndReasons) {
-  const mvpc::scenario::Scenario sc =
+  mvpc::scenario::Scenario sc =
       mvpc::scenario::loadScenario(MVPC_SOURCE_DIR "/config/scenarios/two_robots_crossing.yaml");
+  sc.robots.at(1).is_virtual = true;  // robot 2: simulated beside the real robot 1
   mvpc::eval::RunReport report;
   mvpc::eval::RobotReport one, two;
   one.robot_id = 1;  // no samples: every error summary at its -1
@@ -52,6 +53,8 @@ TEST(ReportJson, RunReportFiguresUnitsAndReasons) {
   EXPECT_EQ(j.at("bag"), "run.bag");
   EXPECT_EQ(j.at("eta_d"), 3.0);
   const Json& r1 = j.at("robots").at(0);
+  EXPECT_EQ(r1.at("kind"), "real");
+  EXPECT_EQ(j.at("robots").at(1).at("kind"), "virtual");
   EXPECT_TRUE(r1.at("position_rmse").is_null());
   EXPECT_EQ(r1.at("position_rmse_reason"), "no pose samples under a plan");
   EXPECT_TRUE(r1.at("arrival").is_null());

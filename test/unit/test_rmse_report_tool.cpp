@@ -38,9 +38,17 @@ constexpr double kPoseRate = 30.0, kTruthRate = 50.0;  // Hz
 // robot 1 is planned at 0.1 m/s from its start (u = 0.1 t; the plan of step k starts at
 // u = 0.1 k; step 3's is marked a fallback), and its pose is the desired point 3 cm to the
 // left of the path. Robot 2 is planned at rest at its start and its pose is 2 cm ahead
-// along its path. Ground truth is the desired point itself.
+// along its path. Ground truth is the desired point itself. Robot 2 is marked virtual (a
+// mixed run): the report names each robot's kind from the bag's /scenario.
+mvpc::scenario::Scenario mixedScenario() {
+  std::string text = mvpc::scenario::loadScenario(kScenarioFile).text;
+  const std::string robot_2 = "  - id: 2\n";
+  text.insert(text.find(robot_2) + robot_2.size(), "    virtual: true\n");
+  return mvpc::scenario::parseScenario(text, kScenarioFile);
+}
+
 struct SyntheticRun {
-  mvpc::scenario::Scenario scenario = mvpc::scenario::loadScenario(kScenarioFile);
+  mvpc::scenario::Scenario scenario = mixedScenario();
   mvpc::eval::RunRecording recording;
 
   Vector2d desired(int id, double t) const {
@@ -256,9 +264,13 @@ TEST_F(RmseReportTool, IntactBagGivesTheOffsetsAndTheCoresNumbers) {
     EXPECT_EQ(lines(slurp(out / (stem + "_actual.tum"))), 601);
   }
   const std::string md = slurp(out / "summary.md");
-  EXPECT_NE(md.find("| 1 | — | 0.0300 | 0.0300 | 0.0000 | 0.0300 |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| 2 | — | 0.0200 | 0.0200 | 0.0200 | 0.0000 |"), std::string::npos) << md;
-  EXPECT_NE(tool.out.find("| 1 | — | 0.0300"), std::string::npos);  // the table is printed
+  EXPECT_NE(md.find("| 1 | real | — | 0.0300 | 0.0300 | 0.0000 | 0.0300 |"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| 2 | virtual | — | 0.0200 | 0.0200 | 0.0200 | 0.0000 |"), std::string::npos)
+      << md;
+  EXPECT_NE(tool.out.find("| 1 | real | — | 0.0300"), std::string::npos);  // the table is printed
+  EXPECT_EQ(json.at("robots").at(0).at("kind"), "real");
+  EXPECT_EQ(json.at("robots").at(1).at("kind"), "virtual");
   EXPECT_GT(fs::file_size(out / "pairs.csv"), 0u);
 
   // Against the ground truth instead, the robots track exactly.
@@ -315,7 +327,7 @@ TEST_F(RmseReportTool, TruncatedBagIsReportedAsFarAsItGoes) {
   EXPECT_NEAR(number(json, "position_rmse", 1), 0.03, 1e-6);
   EXPECT_NEAR(number(json, "position_rmse", 2), 0.02, 1e-6);
   const std::string md = slurp(out / "summary.md");
-  EXPECT_NE(md.find("| 1 | — | 0.0300"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 1 | real | — | 0.0300"), std::string::npos) << md;
   EXPECT_NE(md.find("Warnings:"), std::string::npos) << md;
   EXPECT_TRUE(fs::exists(cut));  // the original is left as it was
   EXPECT_EQ(fs::file_size(cut), static_cast<uintmax_t>(0.6 * size));

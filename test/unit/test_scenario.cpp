@@ -75,6 +75,19 @@ TEST(Scenario, RandomOrderAndLoop) {
   EXPECT_FALSE(s.robot(1).loop);
 }
 
+// `virtual: true` marks a robot simulated beside real ones; unmarked robots are real.
+TEST(Scenario, VirtualRobots) {
+  std::string text = readFile(dataFile("good_three_robots.yaml"));
+  text.replace(text.find("    waypoints: [[1.5, 0.5], [1.0, 3.5]]"), 39,
+               "    waypoints: [[1.5, 0.5], [1.0, 3.5]]\n    virtual: true");
+  const Scenario s = parseScenario(text, "inline");
+  EXPECT_FALSE(s.robot(1).is_virtual);
+  EXPECT_TRUE(s.robot(2).is_virtual);
+  EXPECT_FALSE(s.robot(3).is_virtual);
+  EXPECT_STREQ(kindName(s.robot(1)), "real");
+  EXPECT_STREQ(kindName(s.robot(2)), "virtual");
+}
+
 // A tight turn at full speed: the scenario loads, with a warning naming robot and stretch.
 TEST(Scenario, WarnsWhereTurnRateLimitsSpeed) {
   std::string text = readFile(dataFile("good_three_robots.yaml"));
@@ -169,5 +182,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"eta_d_below_d_safe", "planner.eta_d", "not beyond d_safe"},
         BadCase{"missing_tag", "robots[id=1].tag", "missing"},
         BadCase{"empty_robots", "robots", "non-empty"},
-        BadCase{"missing_robot_id", "robots[0].id", "missing"}),
+        BadCase{"missing_robot_id", "robots[0].id", "missing"},
+        BadCase{"virtual_not_bool", "robots[id=2].virtual",
+                "expected true or false, got 'simulated'"}),
     [](const ::testing::TestParamInfo<BadCase>& info) { return std::string(info.param.file); });

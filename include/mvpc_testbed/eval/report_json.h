@@ -32,8 +32,8 @@ struct ReportSource {
   double first = 0.0, last = 0.0;  // s after the epoch: the actual poses reported on
 };
 
-// summary.json of rmse_report: the run, each robot's figures (distances in m, times in s
-// after the epoch, headings in degrees) and its path every 2 cm for the plots, the
+// summary.json of rmse_report: the run, each robot's kind (real or virtual) and figures (distances
+// in m, times in s after the epoch, headings in degrees) and its path every 2 cm for the plots, the
 // constraint audit and the warnings.
 Json runReportJson(const scenario::Scenario& scenario, const RunReport& report,
                    const ReportSource& source);

@@ -42,12 +42,18 @@ struct Robot {
   double start_speed = 0.0;  // m/s along the path at t0
   bool loop = false;         // closed path driven round and round
   Limits limits;             // the scenario's limits, with per-robot overrides
+  bool is_virtual = false;   // `virtual: true`: no physical robot; in a mixed run
+                             // (launch/mixed.launch) a sim_node simulates it and publishes
+                             // its pose, and the localiser does not look for its tag
   path::SplinePath path;
 
   Eigen::Vector2d start() const { return path.position(0.0); }
   // Where the robot ends and stays; a loop robot has no goal but its start.
   Eigen::Vector2d goal() const { return loop ? start() : path.position(path.length()); }
 };
+
+// "virtual" or "real": a robot's kind, as reports name it.
+inline const char* kindName(const Robot& robot) { return robot.is_virtual ? "virtual" : "real"; }
 
 // How the decision order (who solves first in a sequential round) is chosen each step.
 // Only the solve order: right of way stays `ids` whatever the policy (docs/planner.md).
