@@ -464,6 +464,8 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   roslaunch_add_file_check(launch/planner.launch scenario:=${MVPC_EXAMPLE_SCENARIO})
   roslaunch_add_file_check(launch/testbed.launch scenario:=${MVPC_EXAMPLE_SCENARIO})
+  roslaunch_add_file_check(launch/mixed.launch
+    scenario:=${PROJECT_SOURCE_DIR}/test/data/mixed_five_robots.yaml)
   roslaunch_add_file_check(launch/follower.launch robot_id:=1)
 
   find_package(rostest REQUIRED)
@@ -484,6 +486,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/integration/sim_five_robots_distributed.test DEPENDENCIES sim_run_check)
   add_rostest(test/integration/sim_five_robots_joint.test DEPENDENCIES sim_run_check)
   add_rostest(test/integration/sim_five_robots_localiser.test DEPENDENCIES sim_run_check)
+  # rostest: a mixed run, real robots through the camera chain beside virtual ones.
+  add_rostest(test/integration/mixed_five_robots.test DEPENDENCIES sim_run_check rmse_report)
 
   # rostest: the synthetic camera and the localiser as nodelets in one manager, poses
   # against the truth.

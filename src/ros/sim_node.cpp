@@ -76,8 +76,13 @@ class SimNode {
         settings.rate, settings.integration_rate, settings.pose_rate,
         settings.publish_pose ? "publishing pose and base_link" : "ground truth only");
     wall_start_ = Clock::now();
+    // On wall time the simulation's clock is the wall clock, from this instant.
+    const double start_time = settings.clock == run::RunClock::kWallTime
+                                  ? ros::WallTime::now().toSec()
+                                  : settings.start_time;
+    outputs_.setStartTime(start_time);
     addSimDiagnostics(
-        diagnostics_.updater(), scenario.robotIds(), settings.start_time, settings.rate,
+        diagnostics_.updater(), scenario.robotIds(), start_time, settings.rate,
         [this] {
           std::lock_guard<std::mutex> lock(mutex_);
           return elapsed_;

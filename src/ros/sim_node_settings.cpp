@@ -2,7 +2,6 @@
 
 #include <XmlRpcValue.h>
 #include <ros/console.h>
-#include <ros/time.h>
 
 #include <cmath>
 #include <string>
@@ -125,7 +124,6 @@ SimNodeSettings loadSimSettings(const ros::NodeHandle& nh, const scenario::Scena
   s.publish_pose = loadBoolParam(nh, "publish_pose", s.publish_pose);
   s.cmd_timeout = loadPositiveParam(nh, "cmd_timeout", s.cmd_timeout, 10.0);
   s.start_time = loadPositiveParam(nh, "start_time", s.start_time, 1e9);
-  if (s.clock == run::RunClock::kWallTime) s.start_time = ros::WallTime::now().toSec();
   s.seed = loadSeedParam(nh);
   s.drive.wheel_base = loadPositiveParam(nh, "wheel_base", s.drive.wheel_base, 2.0);
   s.drive.wheel_radius = loadPositiveParam(nh, "wheel_radius", s.drive.wheel_radius, 0.5);

@@ -30,6 +30,9 @@ class SimOutputs {
   SimOutputs(ros::NodeHandle& nh, const scenario::Scenario& scenario,
              const SimNodeSettings& settings);
 
+  // The sim clock at the start (s; settings.start_time until set), before the first publish.
+  void setStartTime(double start_time) { start_time_ = start_time; }
+
   // Whether anything that shows the robots (true poses, a camera frame) is due at `now`
   // (sim s since the start).
   bool posesDue(double now) const;

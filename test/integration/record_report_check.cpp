@@ -4,38 +4,18 @@
 // recorded ground truth) agrees within 5 % with the RMS this test measures itself, live,
 // from the followers' references against the ground truth over the same interval.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "node_params.h"
+#include "recorded_report.h"
 #include "run_monitor.h"
 
 using namespace mvpc;
 namespace fs = std::filesystem;
 
 namespace {
-
-// The newest <dir>/<prefix>*.bag written after `since` (a finished recording).
-std::string newestBag(const std::string& dir, const std::string& prefix, fs::file_time_type since) {
-  std::string best;
-  fs::file_time_type best_time = since;
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    const std::string name = entry.path().filename().string();
-    if (name.rfind(prefix, 0) != 0 || entry.path().extension() != ".bag") continue;
-    if (entry.last_write_time() > best_time) {
-      best_time = entry.last_write_time();
-      best = entry.path().string();
-    }
-  }
-  return best;
-}
 
 TEST(RecordReport, RmseReportAgreesWithTheLiveMeasurement) {
   ros::NodeHandle nh, pnh("~");
@@ -53,24 +33,14 @@ TEST(RecordReport, RmseReportAgreesWithTheLiveMeasurement) {
   }
   const ros_adapters::RunSummary live = monitor.summarise();
 
-  // Stop the recording (rosbag closes the bag on SIGINT) and wait for the file.
-  ASSERT_EQ(std::system("rosnode kill /record > /dev/null 2>&1"), 0);
-  std::string bag;
-  for (int i = 0; i < 200 && bag.empty(); ++i) {
-    ros::WallDuration(0.05).sleep();
-    bag = newestBag(bag_dir, prefix, started);
-  }
+  const std::string bag = stopRecording(bag_dir, prefix, started);
   ASSERT_FALSE(bag.empty()) << "no " << prefix << "*.bag in " << bag_dir;
 
-  const fs::path out = fs::temp_directory_path() / ("record_report_" + std::to_string(::getpid()));
-  const std::string tool = (fs::canonical("/proc/self/exe").parent_path() / "rmse_report").string();
   char to[32];
   std::snprintf(to, sizeof to, "%.3f", live.sim_seconds);
-  const std::string command = tool + " " + bag + " --actual ground_truth --to " + to +
-                              " --no-plots --out " + out.string() + " > /dev/null 2>&1";
-  ASSERT_EQ(std::system(command.c_str()), 0) << command;
-  std::ifstream in(out / "summary.json");
-  const nlohmann::json json = nlohmann::json::parse(in);
+  const ReportRun report = runRmseReport(bag, std::string("--actual ground_truth --to ") + to);
+  ASSERT_EQ(report.status, 0) << report.command;
+  const nlohmann::json& json = report.summary;
   int compared = 0;
   for (const nlohmann::json& robot : json.at("robots")) {
     const int id = robot.at("id");
@@ -81,7 +51,6 @@ TEST(RecordReport, RmseReportAgreesWithTheLiveMeasurement) {
     ++compared;
   }
   EXPECT_EQ(compared, static_cast<int>(sc.robots.size())) << json;
-  fs::remove_all(out);
   fs::remove(bag);
 }
 

@@ -5,18 +5,46 @@
 //     ~connectivity_tolerance;
 //   - each robot's RMS position error, reference vs truth, <= ~max_rms;
 //   - the run takes less than ~wall_time_limit of wall time.
+// With ~bag_prefix (a run recorded by record.launch into ~bag_dir, default /tmp): the
+// recording is then stopped and rmse_report --check on the bag's ground truth must pass
+// with ~safety_tolerance as its --tolerance (one for safety and links), each robot listed
+// with the kind (real or virtual) the scenario gives it.
 // The tolerances are the loop's tracking tolerance: the planner guarantees its
 // constraints for the planned motion; the robots follow it within a few centimetres.
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 
 #include "node_params.h"
+#include "recorded_report.h"
 #include "run_monitor.h"
 
 using namespace mvpc;
 
 namespace {
+
+// rmse_report --check on the recording made since `since`: passes, every robot of the
+// scenario listed with its kind.
+void expectRecordedReport(const scenario::Scenario& sc, const std::string& bag_dir,
+                          const std::string& prefix, std::filesystem::file_time_type since,
+                          double tolerance) {
+  const std::string bag = stopRecording(bag_dir, prefix, since);
+  ASSERT_FALSE(bag.empty()) << "no " << prefix << "*.bag in " << bag_dir;
+  const ReportRun report =
+      runRmseReport(bag, "--actual ground_truth --check --tolerance " + std::to_string(tolerance));
+  EXPECT_EQ(report.status, 0) << report.command << "\n" << report.summary.dump(1);
+  ASSERT_TRUE(report.summary.is_object()) << report.command;
+  std::size_t listed = 0;
+  for (const auto& robot : report.summary.at("robots")) {
+    const int id = robot.at("id");
+    std::printf("rmse_report: robot %d %s\n", id, robot.at("kind").get<std::string>().c_str());
+    EXPECT_EQ(robot.at("kind"), scenario::kindName(sc.robot(id))) << "robot " << id;
+    ++listed;
+  }
+  EXPECT_EQ(listed, sc.robots.size());
+  std::filesystem::remove(bag);
+}
 
 TEST(SimRun, EveryRobotArrivesSafelyConnectedAndOnTrack) {
   ros::NodeHandle nh, pnh("~");
@@ -28,6 +56,8 @@ TEST(SimRun, EveryRobotArrivesSafelyConnectedAndOnTrack) {
   ros_adapters::RunMonitorSettings settings;
   settings.connectivity_tolerance = pnh.param("connectivity_tolerance", 0.05);
   ros_adapters::RunMonitor monitor(nh, sc, settings);
+  const std::string bag_prefix = pnh.param<std::string>("bag_prefix", "");
+  const auto recording_since = std::filesystem::file_time_type::clock::now();
 
   const ros::WallTime wall_start = ros::WallTime::now();
   while (ros::ok() && !monitor.allArrived()) {
@@ -52,6 +82,9 @@ TEST(SimRun, EveryRobotArrivesSafelyConnectedAndOnTrack) {
   EXPECT_GE(summary.audit.min_pair_distance, sc.planner.d_safe - safety_tolerance);
   EXPECT_EQ(summary.audit.connectivity_violations, 0);
   EXPECT_LT(wall, wall_time_limit);
+  if (!bag_prefix.empty())
+    expectRecordedReport(sc, pnh.param<std::string>("bag_dir", "/tmp"), bag_prefix, recording_since,
+                         safety_tolerance);
 }
 
 }  // namespace

@@ -109,6 +109,23 @@ TEST(Machines, TestbedLaunchPutsTheCameraAndLocaliserOnCameraPc) {
   EXPECT_NE(placed.out.find("/robots localhost 22\n"), std::string::npos) << placed.out;
 }
 
+// mixed.launch: testbed.launch's chain and a simulator of the virtual robots; with stand_in
+// a second one for the real robots replaces the camera device.
+TEST(Machines, MixedLaunchAddsTheSimulators) {
+  const std::string scenario = "scenario:=" + kSource + "/test/data/mixed_five_robots.yaml";
+  const Shell hardware = placements(kSource + "/launch/mixed.launch", scenario);
+  ASSERT_EQ(hardware.status, 0) << hardware.err;
+  EXPECT_NE(hardware.out.find("/camera_overhead localhost"), std::string::npos) << hardware.out;
+  EXPECT_NE(hardware.out.find("/localiser localhost"), std::string::npos) << hardware.out;
+  EXPECT_NE(hardware.out.find("/sim_virtual localhost"), std::string::npos) << hardware.out;
+  EXPECT_EQ(hardware.out.find("/sim_real "), std::string::npos) << hardware.out;
+  const Shell stand_in = placements(kSource + "/launch/mixed.launch", scenario + " stand_in:=true");
+  ASSERT_EQ(stand_in.status, 0) << stand_in.err;
+  EXPECT_EQ(stand_in.out.find("/camera_overhead "), std::string::npos) << stand_in.out;
+  EXPECT_NE(stand_in.out.find("/sim_real localhost"), std::string::npos) << stand_in.out;
+  EXPECT_NE(stand_in.out.find("/sim_virtual localhost"), std::string::npos) << stand_in.out;
+}
+
 struct BadMachineFile {
   const char* file;
   const char* message;  // after "machine file <path>: "
