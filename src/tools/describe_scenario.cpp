@@ -101,8 +101,8 @@ int main(int argc, char** argv) {
   } else {
     std::printf("comm range eta_d %.3f m (given)\n", p.eta_d);
   }
-  std::printf("\n%5s %5s %8s %8s %9s %9s %7s %7s  %s\n", "robot", "tag", "length", "s_max",
-              "kappa_min", "kappa_max", "start", "loop", "start -> goal");
+  std::printf("\n%5s %7s %5s %8s %8s %9s %9s %7s %7s  %s\n", "robot", "kind", "tag", "length",
+              "s_max", "kappa_min", "kappa_max", "start", "loop", "start -> goal");
   for (const Robot& r : s.robots) {
     double kmin = INFINITY, kmax = -INFINITY;
     for (double u = 0.0; u <= r.path.length(); u += 0.005) {
@@ -111,9 +111,9 @@ int main(int argc, char** argv) {
       kmax = std::max(kmax, k);
     }
     std::printf(
-        "%5d %5d %7.3fm %6.3f/s %8.3f/m %8.3f/m %5.2f/s %7s  (%.2f, %.2f) -> (%.2f, %.2f)\n", r.id,
-        r.tag.id, r.path.length(), r.limits.s_max, kmin, kmax, r.start_speed, r.loop ? "yes" : "no",
-        r.start().x(), r.start().y(), r.goal().x(), r.goal().y());
+        "%5d %7s %5d %7.3fm %6.3f/s %8.3f/m %8.3f/m %5.2f/s %7s  (%.2f, %.2f) -> (%.2f, %.2f)\n",
+        r.id, kindName(r), r.tag.id, r.path.length(), r.limits.s_max, kmin, kmax, r.start_speed,
+        r.loop ? "yes" : "no", r.start().x(), r.start().y(), r.goal().x(), r.goal().y());
   }
   if (const int refused = printCoordination(s); refused > 0) {
     std::cerr << "error: " << s.source << ": " << refused
