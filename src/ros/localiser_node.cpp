@@ -11,10 +11,10 @@
 // queue_size (frames queued per camera; 1, the default, always takes the newest frame;
 // a replay that must drop no frame sets it large), robots (the robots it looks for: all,
 // real — the default: a virtual robot has no tag —, virtual or a list of ids),
-// reference_tags_file (optional:
-// the arena's fixed tags, not warned of as unknown), and latency_budget (0.2 s) and
-// future_tolerance (0.25 s), the frames' stamp check (README "Diagnostics"; the poses keep
-// the frame's stamp either way, and their consumers check it against their own clocks).
+// reference_tags_file (optional: the arena's fixed tags, not warned of as unknown), and
+// latency_budget (0.2 s) and future_tolerance (0.25 s), the frames' stamp check (README
+// "Diagnostics"; the poses keep the frame's stamp either way, and their consumers check it
+// against their own clocks).
 // The detector, tracking and fusion numbers and lost_after can be tuned live
 // (live_settings.h, cfg/Localiser.cfg); a change applies from the next frame.
 #include <diagnostic_updater/update_functions.h>

@@ -1,13 +1,13 @@
 // sim_node: the scenario's robots (or those of ~robots: all, real, virtual, a list of ids)
 // as simulated differential-drive robots, and the sim clock. It is the clock source, so it
 // runs in wall time (steady clock): sim time = start_time + rate * wall time since start.
-// With /use_sim_time false (a mixed run, launch/mixed.launch) it is no clock source: rate
-// 1, start_time the wall clock at its start, no /clock (run_clock.h refuses the rest). It publishes
-// /clock at clock_rate and every robot's true pose at pose_rate (both in sim Hz); a cmd_vel takes
-// effect at the sim instant it is handled, so the command rate and the loop's ticks do not shape
-// the motion. A robot whose last moving cmd_vel is older than cmd_timeout stops, at that instant
-// (run::CommandTimeouts). Settings: sim_node_settings.h; what it publishes and when:
-// sim_outputs.h; its statuses: sim_diagnostics.h.
+// With /use_sim_time false (a mixed run, launch/mixed.launch) it is no clock source: rate 1,
+// stamps from the wall clock at its start, no /clock (run_clock.h refuses the rest). It
+// publishes /clock at clock_rate and every robot's true pose at pose_rate (both in sim Hz);
+// a cmd_vel takes effect at the sim instant it is handled, so the command rate and the
+// loop's ticks do not shape the motion. A robot whose last moving cmd_vel is older than
+// cmd_timeout stops, at that instant (run::CommandTimeouts). Settings: sim_node_settings.h;
+// what it publishes and when: sim_outputs.h; its statuses: sim_diagnostics.h.
 #include <geometry_msgs/Twist.h>
 #include <ros/ros.h>
 #include <std_msgs/Bool.h>
