@@ -83,6 +83,7 @@ std::map<int, double> loadSpeedBiasParam(const ros::NodeHandle& nh,
 // Every private parameter loadSimSettings reads besides loadRenderSettings' (an unknown
 // one is refused); speed_bias is a map.
 const std::vector<std::string> kSimParams = {"scenario_file",
+                                             "robots",
                                              "rate",
                                              "integration_rate",
                                              "clock_rate",
@@ -106,7 +107,16 @@ const std::vector<std::string> kSimParams = {"scenario_file",
 SimNodeSettings loadSimSettings(const ros::NodeHandle& nh, const scenario::Scenario& scenario) {
   refuseUnknownParams(nh, namesOf({kSimParams, kRenderParams, kDiagnosticsParams}));
   SimNodeSettings s;
+  s.robots = loadRobotsParam(nh, scenario, "all");
   s.rate = loadPositiveParam(nh, "rate", s.rate, 20.0);
+  const run::TimeSetting time{nh.param("/use_sim_time", false), s.rate,
+                              s.robots.size() == scenario.robots.size()};
+  if (const auto problem = run::checkTimeSetting(time))
+    throw ParameterError(
+        "parameter " +
+        (problem->parameter == "rate" ? nh.resolveName("rate") : std::string("/use_sim_time")) +
+        " " + problem->what);
+  s.clock = run::runClock(time);
   s.integration_rate = loadBoundedParam(nh, "integration_rate", s.integration_rate,
                                         sim::FleetSimulator::kMinIntegrationRate, 20000.0);
   s.clock_rate = loadPositiveParam(nh, "clock_rate", s.clock_rate, s.integration_rate);
