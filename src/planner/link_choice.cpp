@@ -8,6 +8,10 @@
 
 namespace mvpc::planner {
 
+namespace {
+constexpr double kPathSample = 0.05;  // m along a path: well below any eta_d
+}  // namespace
+
 Links mustLinks(const PlanRequest& rq) {
   const int h = rq.settings->horizon;
   Links must(h);
@@ -19,29 +23,46 @@ Links mustLinks(const PlanRequest& rq) {
   return must;
 }
 
-bool leavesGoalCover(const scenario::Robot& robot, double from_u,
-                     const std::vector<Neighbour>& others, int n_conn, double eta_d) {
-  constexpr double kSampleStep = 0.05;  // m along the path: well below eta_d
-  if (robot.loop || n_conn <= 0) return false;
+std::optional<Eigen::Vector2d> uncoveredPoint(const scenario::Robot& robot, double from_u,
+                                              double to_u, const std::vector<Neighbour>& others,
+                                              int n_conn, double eta_d) {
+  if (robot.loop || n_conn <= 0) return std::nullopt;
   std::vector<Eigen::Vector2d> goals;
   for (const Neighbour& nb : others)
-    if (!nb.robot->loop) goals.push_back(nb.robot->path.position(nb.robot->path.length()));
-  const double length = robot.path.length();
-  for (double u = std::max(0.0, from_u);; u = std::min(length, u + kSampleStep)) {
+    if (!nb.robot->loop) goals.push_back(nb.robot->goal());
+  const double last = std::min(robot.path.length(), to_u);
+  for (double u = std::max(0.0, from_u);; u = std::min(last, u + kPathSample)) {
     const Eigen::Vector2d here = robot.path.position(u);
     const auto covering = std::count_if(goals.begin(), goals.end(),
                                         [&](const auto& g) { return (g - here).norm() <= eta_d; });
-    if (covering < n_conn) return true;
-    if (u >= length) return false;
+    if (covering < n_conn) return here;
+    if (u >= last) return std::nullopt;
   }
 }
 
-bool leavesGoalCover(const PlanRequest& rq) {
-  return leavesGoalCover(*rq.robot, rq.start.u, rq.others, rq.settings->n_conn, rq.settings->eta_d);
+Company::Company(const PlanRequest& rq)
+    : Company(uncoveredPoint(*rq.robot, rq.start.u, rq.robot->path.length(), rq.others,
+                             rq.settings->n_conn, rq.settings->eta_d),
+              rq.settings->eta_d) {}
+
+bool Company::givenBy(const Neighbour& other) const {
+  if (!uncovered_ || holdsStill(*other.plan)) return false;
+  const auto known = given_.find(other.robot->id);
+  if (known != given_.end()) return known->second;
+  const path::SplinePath& path = other.robot->path;
+  const double length = path.length();
+  bool passes = false;
+  for (double u = std::max(0.0, other.plan->start_u); !passes;
+       u = std::min(length, u + kPathSample)) {
+    passes = (path.position(u) - *uncovered_).norm() <= eta_d_;
+    if (u >= length) break;
+  }
+  given_.emplace(other.robot->id, passes);
+  return passes;
 }
 
 Links declaredLinks(const PlanRequest& rq, const Links& kept, const RobotPlan& plan,
-                    bool needs_company) {
+                    const Company& company) {
   const int h = rq.settings->horizon, need = rq.settings->n_conn;
   const double eta = rq.settings->eta_d;
   Links declared(h);
@@ -56,9 +77,7 @@ Links declaredLinks(const PlanRequest& rq, const Links& kept, const RobotPlan& p
       if (!kept_link && d > eta + kLinkSlack) continue;
       const bool counts_on_me = k < static_cast<int>(nb.counts_on_me.size()) && nb.counts_on_me[k];
       const bool still = holdsStill(*nb.plan);
-      const int preference = counts_on_me && !still ? 2
-                             : needs_company        ? (still ? 1 : 0)
-                                                    : (still ? 0 : 1);
+      const int preference = counts_on_me && !still ? 3 : company.givenBy(nb) ? 0 : still ? 1 : 2;
       ranked.emplace_back(preference, d, id);
     }
     std::sort(ranked.begin(), ranked.end());
@@ -75,7 +94,7 @@ bool holdsStill(const RobotPlan& plan) {
 }
 
 Links holdingLinks(const std::vector<Neighbour>& others, const RobotPlan& hold,
-                   const RobotPlan* previous, int n_conn, double eta_d, bool needs_company) {
+                   const RobotPlan* previous, int n_conn, double eta_d, const Company& company) {
   const int h = hold.horizon();
   Links links(h);
   for (int k = 0; k < h; ++k) {
@@ -90,13 +109,10 @@ Links holdingLinks(const std::vector<Neighbour>& others, const RobotPlan& hold,
       const int id = nb.robot->id;
       const bool relied_on =
           before != nullptr && std::find(before->begin(), before->end(), id) != before->end();
-      const bool still = holdsStill(*nb.plan);
-      const int preference = needs_company ? (still       ? 2
-                                              : relied_on ? 0
-                                                          : 1)
-                                           : (still       ? 0
-                                              : relied_on ? 1
-                                                          : 2);
+      const int preference = company.givenBy(nb)    ? (relied_on ? 0 : 1)
+                             : holdsStill(*nb.plan) ? 2
+                             : relied_on            ? 3
+                                                    : 4;
       ranked.emplace_back(preference, d, id);
     }
     std::sort(ranked.begin(), ranked.end());

@@ -109,7 +109,7 @@ RobotPlan SequentialPlanner::holdAtGoal(const scenario::Robot& robot, long step,
   RobotPlan hold = plan::restingPlan(robot.path, robot.id, step, settings_.dt, settings_.horizon,
                                      robot.path.length(), 0.0, robot.limits.a_min);
   hold.fallback = false;
-  hold.links = holdingLinks(others, hold, previous, settings_.n_conn, settings_.eta_d, false);
+  hold.links = holdingLinks(others, hold, previous, settings_.n_conn, settings_.eta_d, Company());
   return hold;
 }
 
@@ -217,8 +217,10 @@ std::map<int, RobotPlan> SequentialPlanner::shiftedPlans(
     hold.links = holdingLinks(
         others, hold, own != plans_.end() && own->second.step == step - 1 ? &own->second : nullptr,
         settings.n_conn, settings.eta_d,
-        leavesGoalCover(members_.at(id).robot, hold.start_u, others, settings.n_conn,
-                        settings.eta_d));
+        Company(
+            uncoveredPoint(members_.at(id).robot, hold.start_u, members_.at(id).robot.path.length(),
+                           others, settings.n_conn, settings.eta_d),
+            settings.eta_d));
   }
   return previous;
 }

@@ -90,7 +90,7 @@ struct RobotSolver::Impl {
                      SolvePath solve_path) const {
     RobotPlan plan = speedPlan(*rq.robot, rq.step, rq.settings->dt, rq.start, result.x.data(),
                                rq.settings->horizon, options.end_at_rest, solve_path);
-    plan.links = declaredLinks(rq, links, plan, leavesGoalCover(rq));
+    plan.links = declaredLinks(rq, links, plan, Company(rq));
     return plan;
   }
 
@@ -125,7 +125,7 @@ PlanOutcome RobotSolver::Impl::solve(const PlanRequest& rq) {
     wait.fallback = false;
     wait.solve_path = SolvePath::kWaiting;
     wait.links = holdingLinks(rq.others, wait, rq.previous, rq.settings->n_conn, rq.settings->eta_d,
-                              leavesGoalCover(rq));
+                              Company(rq));
     stats.wall_ms = millisecondsSince(t0);
     return {wait, stats};
   }
@@ -200,7 +200,7 @@ PlanOutcome RobotSolver::Impl::fallBack(const PlanRequest& rq, Deadline::Clock::
   // A fallback that stays where the robot is may count on whoever is in range now.
   if (stays) {
     fallback.links = holdingLinks(rq.others, fallback, rq.previous, rq.settings->n_conn,
-                                  rq.settings->eta_d, leavesGoalCover(rq));
+                                  rq.settings->eta_d, Company(rq));
   }
   stats.wall_ms = millisecondsSince(t0);
   return {fallback, stats};

@@ -229,68 +229,124 @@ TEST(LinkChoice, DeclaredLinksPreferStillRobotsThenThoseNotCountingOnItThenTheNe
   const RobotPlan& mine = l.plans.at(1);
   const Links none(4);
   // All hold still: the nearest, 5.
-  EXPECT_EQ(declaredLinks(l.rq, none, mine, false), (Links{{5}, {5}, {5}, {5}}));
+  EXPECT_EQ(declaredLinks(l.rq, none, mine, Company()), (Links{{5}, {5}, {5}, {5}}));
   // 5 moves: 4 holds still, so 4 although 5 is nearer.
   const RobotPlan moving5 = moving(l.plans.at(5)), moving4 = moving(l.plans.at(4)),
                   moving2 = moving(l.plans.at(2));
   l.rq.others[3].plan = &moving5;
-  EXPECT_EQ(declaredLinks(l.rq, none, mine, false), (Links{{4}, {4}, {4}, {4}}));
+  EXPECT_EQ(declaredLinks(l.rq, none, mine, Company()), (Links{{4}, {4}, {4}, {4}}));
   // All move: the nearest, 5, except where it counts on robot 1 (steps 2, 3): then 4,
   // except where 4 counts on robot 1 too (step 3): then 2.
   l.rq.others[0].plan = &moving2;
   l.rq.others[2].plan = &moving4;
   l.rq.others[3].counts_on_me = {0, 1, 1, 0};
   l.rq.others[2].counts_on_me = {0, 0, 1, 0};
-  EXPECT_EQ(declaredLinks(l.rq, none, mine, false), (Links{{5}, {4}, {2}, {5}}));
+  EXPECT_EQ(declaredLinks(l.rq, none, mine, Company()), (Links{{5}, {4}, {2}, {5}}));
   // n_conn 2: exactly two a step, the best two (sorted by id).
   l.settings.n_conn = 2;
-  EXPECT_EQ(declaredLinks(l.rq, none, mine, false), (Links{{4, 5}, {2, 4}, {2, 5}, {4, 5}}));
+  EXPECT_EQ(declaredLinks(l.rq, none, mine, Company()), (Links{{4, 5}, {2, 4}, {2, 5}, {4, 5}}));
 }
 
-// Robot 1 needs company (its path ahead leaves the goals' cover): moving robots that do not
-// count on it first, then those that hold still, then moving ones that count on it.
-TEST(LinkChoice, DeclaredLinksOfARobotThatNeedsCompanyPreferMovingRobots) {
+// Company where robot 1's path would leave the goals' cover (eta_d 1.5): at (5.5, -1.2) only
+// robot 4's lane (y .1, 1.3 m away at x 5.5) passes within range — 2's (y 2) and 5's (y 1)
+// stay 3.2 and 2.2 m off; at robot 1's start (.5, 1) the lanes of 2 (1 m), 4 (.9) and 5
+// (.5) do, 3's (2 m) not. Robots that give it and do not count on robot 1 first, then
+// those that hold still, then the other moving ones, then moving ones counting on it.
+TEST(LinkChoice, DeclaredLinksOfARobotThatNeedsCompanyPreferThoseThatGiveIt) {
   Lanes l({2, 3, 4, 5});
   const RobotPlan& mine = l.plans.at(1);
   const Links none(4);
+  const Company far_ahead(Eigen::Vector2d(5.5, -1.2), 1.5),
+      at_start(Eigen::Vector2d(0.5, 1.0), 1.5);
   // All hold still: the nearest, 5, as without company.
-  EXPECT_EQ(declaredLinks(l.rq, none, mine, true), (Links{{5}, {5}, {5}, {5}}));
+  EXPECT_EQ(declaredLinks(l.rq, none, mine, far_ahead), (Links{{5}, {5}, {5}, {5}}));
   // 4 moves: 4, although 5 is nearer.
   const RobotPlan moving4 = moving(l.plans.at(4)), moving2 = moving(l.plans.at(2));
   l.rq.others[2].plan = &moving4;
-  EXPECT_EQ(declaredLinks(l.rq, none, mine, true), (Links{{4}, {4}, {4}, {4}}));
-  // 2 moves too and 4 counts on robot 1 at steps 2 and 3: there 2; where 2 counts on it
-  // too (step 3), the still 5 before either.
+  EXPECT_EQ(declaredLinks(l.rq, none, mine, far_ahead), (Links{{4}, {4}, {4}, {4}}));
+  // 2 moves too and 4 counts on robot 1 at steps 2 and 3, 2 at step 3. 2 gives no company
+  // far ahead: the still 5 at steps 2 and 3. At the start it does: there 2 at step 2; at
+  // step 3, where both count on robot 1, the still 5.
   l.rq.others[0].plan = &moving2;
   l.rq.others[2].counts_on_me = {0, 1, 1, 0};
   l.rq.others[0].counts_on_me = {0, 0, 1, 0};
-  EXPECT_EQ(declaredLinks(l.rq, none, mine, true), (Links{{4}, {2}, {5}, {4}}));
+  EXPECT_EQ(declaredLinks(l.rq, none, mine, far_ahead), (Links{{4}, {5}, {5}, {4}}));
+  EXPECT_EQ(declaredLinks(l.rq, none, mine, at_start), (Links{{4}, {2}, {5}, {4}}));
+}
+
+// Company is given by a moving robot whose path ahead, from where its plan starts, passes
+// within eta_d of the uncovered point: never by one that holds still, nor once past it.
+TEST(LinkChoice, CompanyIsGivenByMovingRobotsWhosePathAheadPassesThePoint) {
+  Lanes l({4});
+  const Company far_ahead(Eigen::Vector2d(5.5, -1.2), 1.5),
+      at_start(Eigen::Vector2d(0.5, 1.0), 1.5);
+  EXPECT_FALSE(Company().needed());
+  EXPECT_TRUE(far_ahead.needed());
+  EXPECT_FALSE(far_ahead.givenBy(l.rq.others[0]));  // 4 at its start holds still
+  RobotPlan moving4 = moving(l.plans.at(4));
+  l.rq.others[0].plan = &moving4;
+  EXPECT_TRUE(far_ahead.givenBy(l.rq.others[0]));
+  EXPECT_TRUE(at_start.givenBy(l.rq.others[0]));
+  EXPECT_FALSE(Company().givenBy(l.rq.others[0]));
+  // 4 at x 2.5 (u 2): (.5, 1) lies 2.06 m behind it. (A Company remembers its answers:
+  // new ones for the moved plan.)
+  moving4.start_u = 2.0;
+  EXPECT_TRUE(Company(Eigen::Vector2d(5.5, -1.2), 1.5).givenBy(l.rq.others[0]));
+  EXPECT_FALSE(Company(Eigen::Vector2d(0.5, 1.0), 1.5).givenBy(l.rq.others[0]));
+  // 1.4 m below its goal (5.5, .1): just within range, then 1.6 m: out of it.
+  EXPECT_TRUE(Company(Eigen::Vector2d(5.5, -1.3), 1.5).givenBy(l.rq.others[0]));
+  EXPECT_FALSE(Company(Eigen::Vector2d(5.5, -1.5), 1.5).givenBy(l.rq.others[0]));
 }
 
 // Robot 1 on y = 1, x .5 -> 5.5; the others' goals at x = 5.5: 5's at (5.5, 1), 4's at
 // (5.5, .1), 2's at (5.5, 2), 3's at (5.5, 3). Within eta_d 1.5 of robot 1 at x: 5's from
 // x = 4 (u 3.5), 4's from 5.5 - sqrt(1.5^2 - .9^2) = 4.3 (u 3.8), 2's from
 // 5.5 - sqrt(1.5^2 - 1) = 4.382 (u 3.882), 3's never. So the path from u onwards stays
-// covered n_conn-fold from u 3.5 (n_conn 1), 3.8 (2), 3.882 (3), never for 4.
-TEST(LinkChoice, LeavesGoalCoverWhereFewerThanNConnGoalsAreInRange) {
+// covered n_conn-fold from u 3.5 (n_conn 1), 3.8 (2), 3.882 (3), never for 4; where it is
+// not, it is uncovered right where it starts.
+TEST(LinkChoice, UncoveredPointWhereFewerThanNConnGoalsAreInRange) {
   Lanes l({2, 3, 4, 5});
   const scenario::Robot& one = l.robots.at(1);
-  EXPECT_TRUE(leavesGoalCover(one, 3.45, l.rq.others, 1, 1.5));
-  EXPECT_FALSE(leavesGoalCover(one, 3.55, l.rq.others, 1, 1.5));
-  EXPECT_TRUE(leavesGoalCover(one, 3.75, l.rq.others, 2, 1.5));
-  EXPECT_FALSE(leavesGoalCover(one, 3.85, l.rq.others, 2, 1.5));
-  EXPECT_TRUE(leavesGoalCover(one, 3.85, l.rq.others, 3, 1.5));
-  EXPECT_FALSE(leavesGoalCover(one, 3.9, l.rq.others, 3, 1.5));
-  EXPECT_TRUE(leavesGoalCover(one, 4.9, l.rq.others, 4, 1.5));
+  const auto uncovered = [&](double from_u, int n_conn) {
+    return uncoveredPoint(one, from_u, kInf, l.rq.others, n_conn, 1.5);
+  };
+  ASSERT_TRUE(uncovered(3.45, 1).has_value());
+  EXPECT_NEAR(uncovered(3.45, 1)->x(), 3.95, 1e-9);
+  EXPECT_NEAR(uncovered(3.45, 1)->y(), 1.0, 1e-9);
+  EXPECT_FALSE(uncovered(3.55, 1).has_value());
+  EXPECT_TRUE(uncovered(3.75, 2).has_value());
+  EXPECT_FALSE(uncovered(3.85, 2).has_value());
+  EXPECT_TRUE(uncovered(3.85, 3).has_value());
+  EXPECT_FALSE(uncovered(3.9, 3).has_value());
+  EXPECT_TRUE(uncovered(4.9, 4).has_value());
   // No links needed, or no goal (a loop): never.
-  EXPECT_FALSE(leavesGoalCover(one, 0.0, l.rq.others, 0, 1.5));
+  EXPECT_FALSE(uncovered(0.0, 0).has_value());
   l.robots.at(1).loop = true;
-  EXPECT_FALSE(leavesGoalCover(one, 0.0, l.rq.others, 1, 1.5));
+  EXPECT_FALSE(uncovered(0.0, 1).has_value());
   // From the request: robot 1 at its start (u 0), n_conn 1.
   l.robots.at(1).loop = false;
-  EXPECT_TRUE(leavesGoalCover(l.rq));
+  EXPECT_TRUE(Company(l.rq).needed());
   l.rq.start.u = 3.6;
-  EXPECT_FALSE(leavesGoalCover(l.rq));
+  EXPECT_FALSE(Company(l.rq).needed());
+}
+
+// Robot 9 drives robot 1's line the other way, x 5.5 -> .5: 5's goal (5.5, 1) covers it up to
+// x 4 (u 1.5), 4's goal (5.5, .1) up to x 4.3 (u 1.2), so it leaves the cover later on,
+// within a sample (5 cm) past those points, and only a stretch reaching past them does.
+TEST(LinkChoice, UncoveredPointOnlyWithinTheStretchAsked) {
+  Lanes l({2, 3, 4, 5});
+  const scenario::Robot back = lane(9, 5.5, 1.0, 0.5);
+  EXPECT_FALSE(uncoveredPoint(back, 0.0, 1.45, l.rq.others, 1, 1.5).has_value());
+  const auto one = uncoveredPoint(back, 0.0, 1.55, l.rq.others, 1, 1.5);
+  ASSERT_TRUE(one.has_value());
+  EXPECT_NEAR(one->x(), 3.975, 0.026);
+  EXPECT_FALSE(uncoveredPoint(back, 0.0, 1.15, l.rq.others, 2, 1.5).has_value());
+  const auto two = uncoveredPoint(back, 0.0, 1.25, l.rq.others, 2, 1.5);
+  ASSERT_TRUE(two.has_value());
+  EXPECT_NEAR(two->x(), 4.275, 0.026);
+  // The request looks over the whole path ahead.
+  l.rq.robot = &back;
+  EXPECT_TRUE(Company(l.rq).needed());
 }
 
 // Candidates are the robots in range of the solved plan (within eta_d, 1e-6 m of solver
@@ -303,8 +359,8 @@ TEST(LinkChoice, DeclaredLinksAreAmongTheRobotsInRangeOfTheSolvedPlan) {
   mine.points[1] = {0.5, 1.5 - 5e-6};
   mine.points[2] = {0.5, 1.5 - 5e-7};
   mine.points[3] = {0.5, 1.6};
-  EXPECT_EQ(declaredLinks(l.rq, Links(4), mine, false), (Links{{}, {}, {3}, {3}}));
-  EXPECT_EQ(declaredLinks(l.rq, {{}, {3}, {}, {}}, mine, false), (Links{{}, {3}, {3}, {3}}));
+  EXPECT_EQ(declaredLinks(l.rq, Links(4), mine, Company()), (Links{{}, {}, {3}, {3}}));
+  EXPECT_EQ(declaredLinks(l.rq, {{}, {3}, {}, {}}, mine, Company()), (Links{{}, {3}, {3}, {3}}));
 }
 
 // A still plan at robot 1's start: robots within eta_d only (3, 2 m away, never), n_conn a
@@ -313,38 +369,52 @@ TEST(LinkChoice, DeclaredLinksAreAmongTheRobotsInRangeOfTheSolvedPlan) {
 TEST(LinkChoice, HoldingLinksPreferStillRobotsThenTheBoundOnesThenTheNearest) {
   Lanes l({2, 3, 4, 5});
   const RobotPlan& hold = l.plans.at(1);
-  EXPECT_EQ(holdingLinks(l.rq.others, hold, nullptr, 1, 1.5, false), (Links{{5}, {5}, {5}, {5}}));
-  EXPECT_EQ(holdingLinks(l.rq.others, hold, nullptr, 4, 1.5, false),
+  EXPECT_EQ(holdingLinks(l.rq.others, hold, nullptr, 1, 1.5, Company()),
+            (Links{{5}, {5}, {5}, {5}}));
+  EXPECT_EQ(holdingLinks(l.rq.others, hold, nullptr, 4, 1.5, Company()),
             (Links{{2, 4, 5}, {2, 4, 5}, {2, 4, 5}, {2, 4, 5}}));
   // 5 and 4 move, 2 holds still: 2.
   const RobotPlan moving5 = moving(l.plans.at(5)), moving4 = moving(l.plans.at(4)),
                   moving2 = moving(l.plans.at(2));
   l.rq.others[2].plan = &moving4;
   l.rq.others[3].plan = &moving5;
-  EXPECT_EQ(holdingLinks(l.rq.others, hold, nullptr, 1, 1.5, false), (Links{{2}, {2}, {2}, {2}}));
+  EXPECT_EQ(holdingLinks(l.rq.others, hold, nullptr, 1, 1.5, Company()),
+            (Links{{2}, {2}, {2}, {2}}));
   // All move: those the previous plan counted on (4 at steps 1 and 3; 3, out of range, at
   // step 2), else the nearest (5).
   l.rq.others[0].plan = &moving2;
   RobotPlan previous = hold;
   previous.links = {{4}, {3}, {4}, {}};
-  EXPECT_EQ(holdingLinks(l.rq.others, hold, &previous, 1, 1.5, false), (Links{{4}, {5}, {4}, {5}}));
+  EXPECT_EQ(holdingLinks(l.rq.others, hold, &previous, 1, 1.5, Company()),
+            (Links{{4}, {5}, {4}, {5}}));
 }
 
-// A robot that needs company holds on to moving robots: those its previous plan counted
-// on first, then the nearest moving one, robots that hold still last.
-TEST(LinkChoice, HoldingLinksOfARobotThatNeedsCompanyPreferMovingRobots) {
+// A robot that needs company holds on to those that give it (the points of
+// DeclaredLinksOfARobotThatNeedsCompanyPreferThoseThatGiveIt): those its previous plan
+// counted on first, then the nearest, then robots that hold still; moving ones that give
+// none last.
+TEST(LinkChoice, HoldingLinksOfARobotThatNeedsCompanyPreferThoseThatGiveIt) {
   Lanes l({2, 3, 4, 5});
   const RobotPlan& hold = l.plans.at(1);
+  const Company far_ahead(Eigen::Vector2d(5.5, -1.2), 1.5),
+      at_start(Eigen::Vector2d(0.5, 1.0), 1.5);
   // All hold still: the nearest, 5.
-  EXPECT_EQ(holdingLinks(l.rq.others, hold, nullptr, 1, 1.5, true), (Links{{5}, {5}, {5}, {5}}));
-  // 4 and 2 move: the nearer, 4, except where the previous plan counted on 2 (step 2); the
-  // still 5 is not taken although nearest.
+  EXPECT_EQ(holdingLinks(l.rq.others, hold, nullptr, 1, 1.5, far_ahead),
+            (Links{{5}, {5}, {5}, {5}}));
+  // 4 and 2 move, the previous plan counted on 2 at step 2. Far ahead only 4 gives company:
+  // 4 throughout; at the start both do: 2 at step 2. The still 5 is not taken although
+  // nearest; without company it is.
   const RobotPlan moving4 = moving(l.plans.at(4)), moving2 = moving(l.plans.at(2));
   l.rq.others[0].plan = &moving2;
   l.rq.others[2].plan = &moving4;
   RobotPlan previous = hold;
   previous.links = {{5}, {2}, {}, {}};
-  EXPECT_EQ(holdingLinks(l.rq.others, hold, &previous, 1, 1.5, true), (Links{{4}, {2}, {4}, {4}}));
+  EXPECT_EQ(holdingLinks(l.rq.others, hold, &previous, 1, 1.5, far_ahead),
+            (Links{{4}, {4}, {4}, {4}}));
+  EXPECT_EQ(holdingLinks(l.rq.others, hold, &previous, 1, 1.5, at_start),
+            (Links{{4}, {2}, {4}, {4}}));
+  EXPECT_EQ(holdingLinks(l.rq.others, hold, &previous, 1, 1.5, Company()),
+            (Links{{5}, {5}, {5}, {5}}));
 }
 
 // The range's edge: robot 3's plan 1.5 + 5e-7 m away at step 1 (within the 1e-6 allowed
@@ -355,7 +425,7 @@ TEST(LinkChoice, HoldingLinksOnlyWithinTheRange) {
   three.points[0] = {0.5, 2.5 + 5e-7};
   three.points[1] = {0.5, 2.5 + 5e-6};
   l.rq.others[0].plan = &three;
-  EXPECT_EQ(holdingLinks(l.rq.others, l.plans.at(1), nullptr, 1, 1.5, false),
+  EXPECT_EQ(holdingLinks(l.rq.others, l.plans.at(1), nullptr, 1, 1.5, Company()),
             (Links{{3}, {}, {}, {}}));
 }
 
