@@ -105,7 +105,7 @@ add_library(mvpc_planner src/planner/turn_rate_cap.cpp
   src/planner/ipopt_adapter.cpp src/planner/ipopt_runner.cpp
   src/planner/planner_options.cpp src/planner/request_geometry.cpp src/planner/link_choice.cpp
   src/planner/right_of_way.cpp src/planner/problem_builder.cpp src/planner/branch_and_bound.cpp
-  src/planner/solve_parts.cpp src/planner/robot_solver.cpp src/planner/planner.cpp
+  src/planner/solve_parts.cpp src/planner/robot_solver.cpp src/planner/planner.cpp src/planner/drop_out.cpp
   src/planner/round_planner.cpp src/planner/joint_planner.cpp src/planner/offline_run.cpp
   src/planner/ipopt_clock.cpp)
 target_include_directories(mvpc_planner PUBLIC include)
@@ -379,6 +379,7 @@ if(CATKIN_ENABLE_TESTING)
   mvpc_unit_test(test_planner_parts mvpc_planner)
   mvpc_unit_test(test_planner_deterministic mvpc_planner)
   mvpc_unit_test(test_planner_fleet mvpc_planner)
+  mvpc_unit_test(test_planner_drop mvpc_planner)
   mvpc_unit_test(test_planner_joint mvpc_offline_summary)
   mvpc_unit_test(test_planner_lower_bound mvpc_offline_summary)
   mvpc_unit_test(test_lower_bound mvpc_eval)

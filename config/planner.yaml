@@ -1,7 +1,11 @@
 # planner_node settings (private parameters; the problem itself is in the scenario file).
 round: sequential        # the round planner (round_planner.h): sequential, the seed's
                          # decision-ordered round (the only one with mode: distributed)
-pose_timeout: 0.5        # s: older poses do not arm the run and are warned of
+pose_timeout: 0.5        # s: older poses do not arm the run and are warned of (no
+                         # shorter than the followers': a dropped robot's obstacle grows
+                         # by s_max x pose_timeout + its braking distance)
+drop_timeout: 3.0        # s without a pose: the robot drops out (README, "A robot that
+                         # drops out"); more than pose_timeout
 start_tolerance: 0.10    # m: a robot this close to its path start is ready
 projection_window: 0.3   # m either side of the last progress searched for the next pose
 goal_tolerance: 0.02     # m and m/s: this near the goal at rest counts as arrived

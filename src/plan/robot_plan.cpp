@@ -23,6 +23,8 @@ const char* toString(SolvePath path) {
       return "frozen";
     case SolvePath::kWaiting:
       return "waiting";
+    case SolvePath::kStranded:
+      return "stranded";
   }
   return "?";
 }
@@ -30,7 +32,7 @@ const char* toString(SolvePath path) {
 bool solvePathFromString(const std::string& name, SolvePath* path) {
   for (SolvePath p : {SolvePath::kAtGoal, SolvePath::kFixedLinks, SolvePath::kNearestLinks,
                       SolvePath::kBranchAndBound, SolvePath::kFallback, SolvePath::kFrozen,
-                      SolvePath::kWaiting}) {
+                      SolvePath::kWaiting, SolvePath::kStranded}) {
     if (name == toString(p)) {
       *path = p;
       return true;

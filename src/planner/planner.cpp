@@ -88,7 +88,56 @@ void SequentialPlanner::removeRobot(int robot_id) {
   plans_.erase(robot_id);
   stats_.erase(robot_id);
   frozen_.erase(robot_id);
+  stranded_.erase(robot_id);
   progress_.erase(robot_id);
+}
+
+RoundPlanner::DropResult SequentialPlanner::dropOut(int robot_id, const Eigen::Vector2d& last_seen,
+                                                    double pose_timeout) {
+  const double growth = dropGrowth(member(robot_id).robot.limits, pose_timeout);
+  removeRobot(robot_id);
+  dropped_.push_back({robot_id, last_seen, growth});
+  // Released: no plan in force counts on it any more. Dropping a link only relaxes the
+  // problems of the robots at both ends, so every plan in force stays feasible for its
+  // robot as far as links go (docs/planner.md, "A robot that drops out").
+  for (auto& [id, plan] : plans_)
+    for (std::vector<int>& at : plan.links)
+      at.erase(std::remove(at.begin(), at.end(), robot_id), at.end());
+  for (auto it = promoted_.begin(); it != promoted_.end();)
+    it = it->first == robot_id || it->second == robot_id ? promoted_.erase(it) : std::next(it);
+  // Who the rest can still keep n_conn for: where each stands (its plan in force's start,
+  // its path's start before the first round).
+  DropResult result;
+  result.dropped = true;
+  std::map<int, Eigen::Vector2d> at;
+  for (int id : joined_) {
+    const scenario::Robot& r = member(id).robot;
+    const auto plan = plans_.find(id);
+    at[id] = r.path.position(plan != plans_.end() ? plan->second.start_u : 0.0);
+  }
+  for (int id : shortOfNeighbours(at, settings_.n_conn, settings_.eta_d)) {
+    const auto plan = plans_.find(id);
+    const bool arrived = plan != plans_.end() && plan->second.solve_path == SolvePath::kAtGoal;
+    if (!arrived && !frozen(id) && stranded_.insert(id).second) result.stranded.push_back(id);
+  }
+  return result;
+}
+
+std::vector<Obstacle> SequentialPlanner::obstaclesFor(const scenario::Robot& mine) const {
+  std::vector<Obstacle> obstacles;
+  for (const DroppedRobot& d : dropped_)
+    obstacles.push_back({d.robot, d.at, dropClearance(settings_, mine.limits, d.growth)});
+  return obstacles;
+}
+
+bool SequentialPlanner::entersDropDisc(const scenario::Robot& r, const RobotPlan& plan) const {
+  for (const DroppedRobot& d : dropped_) {
+    const double radius = settings_.d_safe + d.growth;
+    if ((r.path.position(plan.start_u) - d.at).norm() < radius) return true;
+    for (const Eigen::Vector2d& p : plan.points)
+      if ((p - d.at).norm() < radius) return true;
+  }
+  return false;
 }
 
 const SequentialPlanner::Member& SequentialPlanner::member(int robot_id) const {
@@ -180,26 +229,36 @@ std::vector<int> SequentialPlanner::decisionOrder(long step,
   return ids;
 }
 
-std::map<int, RobotPlan> SequentialPlanner::shiftedPlans(
-    long step, const std::map<int, RobotState>& start) const {
+std::map<int, RobotPlan> SequentialPlanner::shiftedPlans(long step,
+                                                         const std::map<int, RobotState>& start,
+                                                         std::vector<int>* braking) const {
   const scenario::PlannerSettings& settings = settings_;
   std::map<int, RobotPlan> previous;
-  std::vector<int> holding;  // robots without a plan of their own to shift, or frozen
+  std::vector<int> holding;  // robots without a plan of their own to shift, frozen or stranded
   for (int id : joined_) {
     const scenario::Robot& r = members_.at(id).robot;
     const auto it = plans_.find(r.id);
-    if (it != plans_.end() && it->second.step == step - 1 && !frozen(id)) {
-      previous.emplace(r.id, shifted(r.path, it->second));
-      continue;
+    bool enters_disc = false;
+    if (it != plans_.end() && it->second.step == step - 1 && !frozen(id) && !stranded(id)) {
+      RobotPlan in_force = shifted(r.path, it->second);
+      enters_disc = entersDropDisc(r, in_force);
+      if (!enters_disc) {
+        previous.emplace(r.id, std::move(in_force));
+        continue;
+      }
+      if (braking != nullptr) braking->push_back(id);
     }
     // A frozen robot is held at rest where it was last seen (its pose is stale: it is
-    // not solved for); one without a plan brakes to rest from its start state.
+    // not solved for); one without a plan, or whose plan enters a dropped robot's disc,
+    // brakes to rest from its start state; a stranded one too, and it is held there.
     const RobotState& s = start.at(r.id);
     RobotPlan rest = plan::restingPlan(r.path, r.id, step, settings.dt, settings.horizon, s.u,
                                        frozen(id) ? 0.0 : s.s, r.limits.a_min);
-    if (frozen(id)) {
+    if (frozen(id) || stranded(id)) {
       rest.fallback = false;
-      rest.solve_path = SolvePath::kFrozen;
+      rest.solve_path = frozen(id) ? SolvePath::kFrozen : SolvePath::kStranded;
+    } else if (enters_disc) {
+      rest.solve_path = SolvePath::kFallback;
     } else if (!atGoal(id, s)) {
       // At rest it stays where it is until it plans; braking, it is not holding still.
       rest.solve_path = s.s > 0.0 ? SolvePath::kFallback : SolvePath::kWaiting;
@@ -234,7 +293,7 @@ PlanOutcome SequentialPlanner::planRobot(int id, long step, const RobotState& st
   // plan with links chosen before the round. Every other robot has kept the links it
   // counts on, so it is a feasible plan to keep (the fallback, 4.18).
   const RobotPlan& in_force = previous.at(id);
-  if (frozen(id)) return {in_force, SolveStats()};
+  if (frozen(id) || stranded(id)) return {in_force, SolveStats()};
   std::vector<Neighbour> others = neighboursOf(id, fresh, previous);
   if (atGoal(id, start)) return {holdAtGoal(r, step, others, &in_force), SolveStats()};
   PlanRequest rq;
@@ -245,6 +304,7 @@ PlanOutcome SequentialPlanner::planRobot(int id, long step, const RobotState& st
   rq.start = start;
   rq.zones = &me.zones;
   rq.others = std::move(others);
+  rq.obstacles = obstaclesFor(r);
   rq.time_budget = time_budget;
   rq.previous = &in_force;
   PlanOutcome outcome = solver_.solve(rq);
@@ -282,8 +342,9 @@ void SequentialPlanner::recordPlan(const RobotPlan& plan, const SolveStats& stat
 std::map<int, PlanOutcome> SequentialPlanner::solveRound(long step,
                                                          const std::map<int, RobotState>& start,
                                                          const std::vector<int>& order,
-                                                         const Deadline& deadline, int* fallbacks) {
-  const std::map<int, RobotPlan> previous = shiftedPlans(step, start);
+                                                         const Deadline& deadline, int* fallbacks,
+                                                         std::vector<int>* braking) {
+  const std::map<int, RobotPlan> previous = shiftedPlans(step, start, braking);
   std::map<int, RobotPlan> fresh;
   std::map<int, PlanOutcome> outcomes;
   *fallbacks = 0;
@@ -311,7 +372,7 @@ void SequentialPlanner::trackProgress(long step, const std::map<int, RobotState>
   for (int id : joined_) {
     const RobotState& s = start.at(id);
     Progress& p = progress_.try_emplace(id, Progress{s.u, step, false}).first->second;
-    if (atGoal(id, s) || frozen(id) || s.u > p.u + kMovedOn) {
+    if (atGoal(id, s) || frozen(id) || stranded(id) || s.u > p.u + kMovedOn) {
       if (p.stuck) ++report->deadlocks_resolved;
       p = {s.u, step, false};
     } else if (!p.stuck && step - p.step >= options_.stuck_steps) {
@@ -373,7 +434,7 @@ bool SequentialPlanner::deadlocked(const std::map<int, RobotState>& state) const
   if (last_promotion_ >= 0 && last_step_ - last_promotion_ < options_.stuck_steps) return false;
   bool any = false;
   for (int id : joined_) {
-    if (atGoal(id, state.at(id))) continue;
+    if (atGoal(id, state.at(id)) || stranded(id)) continue;
     const auto it = progress_.find(id);
     if (it == progress_.end() || !it->second.stuck) return false;
     any = true;
@@ -465,7 +526,8 @@ RoundReport SequentialPlanner::plan(long step, const std::map<int, RobotState>& 
   const Deadline deadline = options_.deterministic
                                 ? Deadline::none()
                                 : Deadline::after(t0, options_.round_time_budget * settings_.dt);
-  std::map<int, PlanOutcome> round = solveRound(step, start, report.order, deadline, &fallbacks);
+  std::map<int, PlanOutcome> round =
+      solveRound(step, start, report.order, deadline, &fallbacks, &report.braking_for_dropped);
   // The decision order can make a later robot's problem infeasible (seed): retry once
   // with the robots that fell back moved to the front.
   if (fallbacks > 0 && options_.reorder_on_fallback && !deadline.passed()) {
@@ -482,7 +544,7 @@ RoundReport SequentialPlanner::plan(long step, const std::map<int, RobotState>& 
       report.retried = true;
       int retry_fallbacks = 0;
       std::map<int, PlanOutcome> retry =
-          solveRound(step, start, reordered, deadline, &retry_fallbacks);
+          solveRound(step, start, reordered, deadline, &retry_fallbacks, nullptr);
       if (retry_fallbacks < fallbacks) {
         report.retry_helped = true;
         report.order = reordered;

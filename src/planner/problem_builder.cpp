@@ -31,6 +31,13 @@ ProblemBuilder::ProblemBuilder(const PlanRequest& rq, const PlannerOptions& opti
       }
     }
   }
+  // ... and every robot that dropped out, a fixed point, wherever the robot can reach it.
+  for (const Obstacle& o : rq.obstacles) {
+    for (int k = 1; k <= h; ++k) {
+      if ((o.at - geometry_.here()).norm() > geometry_.reach(k) + o.clearance) continue;
+      for (int j = 1; j <= m; ++j) safety_.add(profile_.sampleOf(k, j), o.at, o.clearance);
+    }
+  }
   warm_.assign(h, 0.0);
   if (rq.previous != nullptr && rq.previous->horizon() == h) {
     for (int k = 0; k < h; ++k) warm_[k] = std::clamp(rq.previous->speeds[k], 0.0, r.limits.s_max);

@@ -11,7 +11,7 @@ namespace mvpc::ros_adapters {
 MeasuredFleet::MeasuredFleet(ros::NodeHandle& nh, const scenario::Scenario& scenario,
                              const PlannerNodeSettings& settings,
                              diagnostic_updater::Updater& updater)
-    : settings_(settings) {
+    : settings_(settings), d_safe_(scenario.planner.d_safe), drops_(settings.drop_timeout) {
   for (const scenario::Robot& r : scenario.robots) {
     robots_.emplace(r.id, Robot(r, settings.projection_window));
     stamps_.emplace(r.id, StampMonitor("robot " + std::to_string(r.id) + " pose",
@@ -67,9 +67,10 @@ std::vector<run::RobotFix> MeasuredFleet::fixes() const {
 
 std::map<int, plan::RobotState> MeasuredFleet::startStates(
     planner::RoundPlanner& planner, const ros::Time& at,
-    const std::function<ros::Time(long step)>& step_stamp) const {
+    const std::function<ros::Time(long step)>& step_stamp) {
   std::map<int, plan::RobotState> start;
   for (const auto& [id, m] : robots_) {
+    if (out(planner, id, m, ros::Time::now())) continue;
     const bool is_stale = stale(m, ros::Time::now());
     if (is_stale != planner.frozen(id)) {
       if (is_stale)
@@ -89,6 +90,39 @@ std::map<int, plan::RobotState> MeasuredFleet::startStates(
   return start;
 }
 
+bool MeasuredFleet::out(planner::RoundPlanner& planner, int id, const Robot& m,
+                        const ros::Time& now) {
+  using Verdict = planner::DropWatch::Verdict;
+  const Verdict verdict = drops_.update(id, now.toSec(), m.stamp.isZero() ? -1.0 : m.stamp.toSec());
+  if (verdict == Verdict::kSeenAgain && !planner.hasRobot(id))
+    ROS_WARN(
+        "planner_node: robot %d seen again; rejoining needs the join checks (issue 18 item "
+        "3): it stays out",
+        id);
+  if (verdict != Verdict::kDrops) return !planner.hasRobot(id);
+  const double lost = (now - m.stamp).toSec();
+  const planner::RoundPlanner::DropResult drop =
+      planner.dropOut(id, m.position, settings_.pose_timeout);
+  if (!drop.dropped) {
+    ROS_WARN(
+        "planner_node: robot %d: no pose for %.1f s, but this round planner cannot plan "
+        "around a robot that dropped out: it stays frozen where last seen",
+        id, lost);
+    return false;
+  }
+  const double radius = planner::dropGrowth(m.robot->limits, settings_.pose_timeout) + d_safe_;
+  ROS_WARN(
+      "planner_node: robot %d dropped out: no pose for %.1f s (drop_timeout %.1f s); an "
+      "obstacle for the others at (%.3f, %.3f), radius %.3f m; its links released",
+      id, lost, settings_.drop_timeout, m.position.x(), m.position.y(), radius);
+  for (int stranded : drop.stranded)
+    ROS_ERROR(
+        "planner_node: robot %d: after robot %d dropped out fewer than n_conn robots are "
+        "in range: it cannot keep n_conn, and brakes to rest and holds there (stranded)",
+        stranded, id);
+  return true;
+}
+
 void MeasuredFleet::addDiagnostics(diagnostic_updater::Updater& updater) {
   for (const auto& [robot_id, measured] : robots_) {
     updater.add("robot " + std::to_string(robot_id) + " pose",
@@ -101,7 +135,9 @@ void MeasuredFleet::addDiagnostics(diagnostic_updater::Updater& updater) {
                     const health::Level level = health::levelAbove(
                         age, settings_.pose_stamps.latency_budget, settings_.pose_timeout);
                     summarisef(status, level, "last pose %.3f s ago%s", age,
-                               level == health::Level::kError ? ": frozen where last seen" : "");
+                               drops_.out(id)                   ? ": dropped out"
+                               : level == health::Level::kError ? ": frozen where last seen"
+                                                                : "");
                     status.addf("last pose age (s)", "%.3f", age);
                   }
                   stamps_.at(id).report(status);

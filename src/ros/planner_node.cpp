@@ -111,6 +111,7 @@ class PlannerNode {
     else if (fromMsg(msg, &scheduled, &error) && plan.horizon() != scenario_.planner.horizon)
       error = "horizon " + std::to_string(plan.horizon()) + ", scenario's is " +
               std::to_string(scenario_.planner.horizon);
+    if (error.empty() && !sequential().hasRobot(id)) error = "it dropped out";
     if (!error.empty()) {
       ROS_WARN_THROTTLE(2.0, "planner_node: plan of robot %d rejected: %s", id, error.c_str());
       return;
@@ -144,6 +145,8 @@ class PlannerNode {
         [this](const ros::TimerEvent&) { planStep(run_.stepToPlan(now())); }, true);
     if (settings_.distributed) {
       pending_start_ = startStates(step);
+      // The own robot dropped out: no plan of it any more (its follower stops).
+      if (!sequential().hasRobot(settings_.robot_id)) return;
       // One still waiting is answered (fallback) by openWait.
       act(run_.openWait(step, sequential().decisionOrder(step, pending_start_), now()));
       deadline_timer_ = nh_.createTimer(
@@ -152,6 +155,11 @@ class PlannerNode {
       return;
     }
     const planner::RoundReport report = planner_->plan(step, startStates(step));
+    for (int id : report.braking_for_dropped)
+      ROS_WARN(
+          "planner_node: robot %d step %ld: its plan in force enters the disc of a robot "
+          "that dropped out: braking to rest along its path",
+          id, step);
     for (const auto& [id, plan] : planner_->plans())
       output_.publishSolved(plan, planner_->solveStats(id), stepStamp(plan.step));
     output_.reportRound(report.step, report.wall_ms, report.fallbacks, planner_->plans());

@@ -17,11 +17,13 @@ std::function<std::optional<scenario::SettingProblem>(const planner::PlannerOpti
 }
 
 // Every private parameter loadPlannerSettings reads (an unknown one is refused).
-const std::vector<std::string> kPlannerParams = {
-    "scenario_file",       "mode",         "robot_id",        "round",
-    "auto_start",          "pose_timeout", "start_tolerance", "projection_window",
-    "goal_tolerance",      "wait_budget",  "plan_lifetime",   "round_warn",
-    "fallback_warn_rounds"};
+const std::vector<std::string> kPlannerParams = {"scenario_file",     "mode",
+                                                 "robot_id",          "round",
+                                                 "auto_start",        "pose_timeout",
+                                                 "drop_timeout",      "start_tolerance",
+                                                 "projection_window", "goal_tolerance",
+                                                 "wait_budget",       "plan_lifetime",
+                                                 "round_warn",        "fallback_warn_rounds"};
 
 PlannerNodeSettings loadPlannerSettings(const ros::NodeHandle& pnh, const scenario::Scenario& sc) {
   scenario::requireCoordination(sc);  // a pair that can never pass each other: refuse to start
@@ -56,6 +58,12 @@ PlannerNodeSettings loadPlannerSettings(const ros::NodeHandle& pnh, const scenar
                          " = centralised (distributed nodes take given or random)");
   s.auto_start = pnh.param("auto_start", s.auto_start);
   s.pose_timeout = loadBoundedParam(pnh, "pose_timeout", s.pose_timeout, 1e-3, 10.0);
+  // Past the pose timeout: a robot is frozen first, and drops out only if it stays unseen.
+  s.drop_timeout = loadBoundedParam(pnh, "drop_timeout", s.drop_timeout, s.pose_timeout, 600.0);
+  if (s.drop_timeout <= s.pose_timeout)
+    throw ParameterError("parameter " + pnh.resolveName("drop_timeout") + " = " +
+                         std::to_string(s.drop_timeout) + " must exceed " +
+                         pnh.resolveName("pose_timeout") + " = " + std::to_string(s.pose_timeout));
   s.start_tolerance = loadBoundedParam(pnh, "start_tolerance", s.start_tolerance, 1e-3, 1.0);
   s.projection_window = loadBoundedParam(pnh, "projection_window", s.projection_window, 0.01, 5.0);
   s.goal_tolerance = loadBoundedParam(pnh, "goal_tolerance", s.goal_tolerance, 1e-4, 0.2);

@@ -22,6 +22,8 @@ enum class SolvePath {
   kFallback,        // previous plan shifted by one step, at rest at its end (4.18)
   kFrozen,          // its pose is stale: held where last seen, an obstacle to the others
   kWaiting,         // at rest where it stands, giving way: it may rest nowhere farther
+  kStranded,        // a robot dropped out and the rest cannot keep n_conn for it: braked to
+                    // rest and held there, not driving disconnected (planner/drop_out.h)
 };
 const char* toString(SolvePath path);
 // The SolvePath named `name` (toString's inverse); false for a name it does not know.

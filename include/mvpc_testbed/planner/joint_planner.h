@@ -33,6 +33,9 @@ class JointRoundPlanner : public RoundPlanner {
   const std::vector<int>& robotIds() const override { return book_.robotIds(); }
   void setFrozen(int robot_id, bool frozen) override { book_.setFrozen(robot_id, frozen); }
   bool frozen(int robot_id) const override { return book_.frozen(robot_id); }
+  // Not yet: the joint problem has no obstacle rows. The robot stays frozen (an obstacle
+  // at the safety distance that still counts for connectivity).
+  DropResult dropOut(int, const Eigen::Vector2d&, double) override { return {}; }
   void forgetPlansBefore(long step) override { book_.forgetPlansBefore(step); }
   void setTimeBudgets(const PlannerOptions& options) override;
   const PlannerOptions& options() const override { return options_; }

@@ -2,6 +2,7 @@
 // gives (PlanOutcome: a plan and how it was made).
 #pragma once
 
+#include <Eigen/Core>
 #include <limits>
 #include <string>
 #include <vector>
@@ -62,6 +63,14 @@ struct Neighbour {
   std::vector<char> counts_on_me;
 };
 
+// A robot that dropped out (drop_out.h), as the others see it: a fixed point they keep
+// `clearance` from at every checked instant. It is no link for anyone.
+struct Obstacle {
+  int robot = -1;
+  Eigen::Vector2d at = Eigen::Vector2d::Zero();
+  double clearance = 0.0;  // m, dropClearance
+};
+
 struct PlanRequest {
   const scenario::Robot* robot = nullptr;
   const TurnRateCap* cap = nullptr;
@@ -70,6 +79,7 @@ struct PlanRequest {
   RobotState start;
   const RobotPlan* previous = nullptr;  // own plan in force (shifted, or resting): the fallback
   std::vector<Neighbour> others;
+  std::vector<Obstacle> obstacles;                   // robots that dropped out
   const std::vector<ConflictZone>* zones = nullptr;  // of this robot's path; may be null
   double time_budget = -1.0;  // s for this solve (< 0: PlannerOptions::robot_time_budget);
                               // never more than robot_time_budget

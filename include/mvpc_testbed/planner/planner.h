@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "mvpc_testbed/planner/deadline.h"
+#include "mvpc_testbed/planner/drop_out.h"
 #include "mvpc_testbed/planner/plan_request.h"
 #include "mvpc_testbed/planner/planner_options.h"
 #include "mvpc_testbed/planner/right_of_way.h"
@@ -72,7 +73,10 @@ class SequentialPlanner : public RoundPlanner {
   // The parts of a round, for a planner that owns one robot (distributed mode): it
   // receives the new plans of robots before it and plans only its own.
   // Every robot's previous plan shifted to `step` (at rest at `start` where none is known).
-  std::map<int, RobotPlan> shiftedPlans(long step, const std::map<int, RobotState>& start) const;
+  // A plan in force that enters the disc of a robot that dropped out is replaced by braking
+  // to rest along the path (a fallback); those robots go into `braking` when given.
+  std::map<int, RobotPlan> shiftedPlans(long step, const std::map<int, RobotState>& start,
+                                        std::vector<int>* braking = nullptr) const;
   // Robot `id`'s plan for `step` against `fresh` (new plans of robots before it in the
   // order; the links they count on bind) and `previous` (from shiftedPlans) for the rest.
   // time_budget (s, < 0: the robot's own) bounds the solve.
@@ -95,6 +99,12 @@ class SequentialPlanner : public RoundPlanner {
   // start state's u (where it was last seen), so the others plan around it.
   void setFrozen(int robot_id, bool frozen) override;
   bool frozen(int robot_id) const override { return frozen_.count(robot_id) > 0; }
+  // The robot leaves (removeRobot) and becomes an obstacle (drop_out.h); the robots in
+  // range of it stay where they are in the plans in force, their links to it released.
+  DropResult dropOut(int robot_id, const Eigen::Vector2d& last_seen, double pose_timeout) override;
+  // Held at rest after a drop left it short of n_conn (RoundPlanner::dropOut).
+  bool stranded(int robot_id) const { return stranded_.count(robot_id) > 0; }
+  const std::vector<DroppedRobot>& droppedRobots() const { return dropped_; }
 
   const std::map<int, RobotPlan>& plans() const override { return plans_; }
   // How the latest plan of `robot_id` was made (empty for a plan recorded from elsewhere).
@@ -148,7 +158,12 @@ class SequentialPlanner : public RoundPlanner {
                        const std::vector<Neighbour>& others, const RobotPlan* previous) const;
   std::map<int, PlanOutcome> solveRound(long step, const std::map<int, RobotState>& start,
                                         const std::vector<int>& order, const Deadline& deadline,
-                                        int* fallbacks);
+                                        int* fallbacks, std::vector<int>* braking);
+  // The dropped robots as robot `mine` keeps out of them.
+  std::vector<Obstacle> obstaclesFor(const scenario::Robot& mine) const;
+  // Whether `plan` (of robot `r`) comes, at its start or a step instant, within d_safe plus
+  // the growth of a dropped robot's last pose.
+  bool entersDropDisc(const scenario::Robot& r, const RobotPlan& plan) const;
 
   std::vector<std::string> waitsOf(int robot_id) const;
   // A robot stuck that gives way by priority to a robot that has still to pass its zone
@@ -173,6 +188,8 @@ class SequentialPlanner : public RoundPlanner {
   std::map<int, RobotPlan> plans_;
   std::map<int, SolveStats> stats_;  // of plans_, by robot
   std::set<int> frozen_;
+  std::vector<DroppedRobot> dropped_;
+  std::set<int> stranded_;
   std::map<int, Progress> progress_;
   std::set<std::pair<int, int>> promoted_;     // (robot, robot it was moved above)
   long last_promotion_ = -1, last_step_ = -1;  // rounds

@@ -6,6 +6,7 @@
 // runs, this what it plans.)
 #pragma once
 
+#include <Eigen/Core>
 #include <map>
 #include <memory>
 #include <string>
@@ -33,6 +34,9 @@ struct RoundReport {
   bool retry_helped = false;   // ... and the retry had fewer fallbacks (and was kept)
   int deadlocks_detected = 0;  // waits found this round (robots stuck, or a cycle of waits)
   int deadlocks_resolved = 0;  // ... of which resolved
+  // Robots whose plan in force entered the disc of a robot that dropped out (drop_out.h):
+  // they brake to rest along their path as their fallback this round.
+  std::vector<int> braking_for_dropped;
   double wall_ms = 0.0;
 };
 
@@ -65,6 +69,20 @@ class RoundPlanner {
   // start state's u (where it was last seen), so the others plan around it.
   virtual void setFrozen(int robot_id, bool frozen) = 0;
   virtual bool frozen(int robot_id) const = 0;
+  // Robot `robot_id` drops out (drop_out.h; its pose lost for longer than drop_timeout, or
+  // the operator removes it), last seen at `last_seen`: it leaves the robot set, and from
+  // the next round it is, for the others, a fixed obstacle there grown by dropGrowth(its
+  // limits, pose_timeout) — no link for anyone. The links that counted on it are released.
+  // `dropped`: false where this round planner cannot plan around it (it is then left as
+  // it was); `stranded`: the robots the drop leaves with fewer than n_conn others in range,
+  // held at rest (SolvePath::kStranded) from the next round.
+  struct DropResult {
+    bool dropped = false;
+    std::vector<int> stranded;
+  };
+  virtual DropResult dropOut(int robot_id, const Eigen::Vector2d& last_seen,
+                             double pose_timeout) = 0;
+
   // Forgets the plans made for steps before `step`: for robots held by the emergency
   // stop they no longer say where the robots are (every robot is then taken at rest at
   // its start state).
