@@ -26,7 +26,8 @@ Eigen::Vector2d PositionTrack::at(double t) const {
 
 MeasuredAudit auditTracks(const scenario::Scenario& scenario,
                           const std::map<int, PositionTrack>& tracks, double epoch, double from,
-                          double to, double sample_period, double connectivity_tolerance) {
+                          double to, double sample_period, double connectivity_tolerance,
+                          const std::map<int, double>& left_at) {
   MVPC_CHECK(sample_period > 0.0);
   MeasuredAudit result;
   result.min_pair_distance = std::numeric_limits<double>::infinity();
@@ -55,13 +56,22 @@ MeasuredAudit auditTracks(const scenario::Scenario& scenario,
   const double dt = scenario.planner.dt;
   const double range = scenario.planner.eta_d + connectivity_tolerance;
   for (long k = static_cast<long>(std::ceil((from - epoch) / dt)); epoch + k * dt <= to; ++k) {
-    const auto p = positionsAt(epoch + k * dt);
+    const double t = epoch + k * dt;
+    const auto p = positionsAt(t);
+    std::vector<char> in(ids.size());
+    for (size_t a = 0; a < ids.size(); ++a) {
+      const auto left = left_at.find(ids[a]);
+      in[a] = left == left_at.end() || t < left->second;
+    }
+    const int in_fleet = static_cast<int>(std::count(in.begin(), in.end(), 1));
     ++result.step_instants;
     for (size_t a = 0; a < ids.size(); ++a) {
+      if (!in[a]) continue;
       int neighbours = 0;
-      for (size_t b = 0; b < ids.size(); ++b) neighbours += b != a && (p[a] - p[b]).norm() <= range;
-      // A scenario with fewer robots than n_conn + 1 can only ask for all of them.
-      const int needed = std::min<int>(scenario.planner.n_conn, static_cast<int>(ids.size()) - 1);
+      for (size_t b = 0; b < ids.size(); ++b)
+        neighbours += b != a && in[b] && (p[a] - p[b]).norm() <= range;
+      // A fleet of fewer robots than n_conn + 1 can only ask for all of them.
+      const int needed = std::min<int>(scenario.planner.n_conn, in_fleet - 1);
       result.connectivity_violations += neighbours < needed;
     }
   }

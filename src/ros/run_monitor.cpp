@@ -44,7 +44,7 @@ bool RunMonitor::allArrived() {
           (here - log.actual.at(t - 1.0)).norm() < settings_.rest_speed)
         log.arrived_at = t;
     }
-    all = all && log.arrived_at >= 0.0;
+    all = all && (log.arrived_at >= 0.0 || left_at_.count(r.id) > 0);
   }
   return all;
 }
@@ -66,8 +66,8 @@ RunSummary RunMonitor::summarise() const {
     summary.rms_error[id] = eval::rmsError(log.reference, log.actual);
   }
   summary.sim_seconds = end - t0;
-  summary.audit =
-      eval::auditTracks(scenario_, tracks, t0, t0, end, 0.01, settings_.connectivity_tolerance);
+  summary.audit = eval::auditTracks(scenario_, tracks, t0, t0, end, 0.01,
+                                    settings_.connectivity_tolerance, left_at_);
   char line[200];
   std::string& out = summary.table;
   std::snprintf(line, sizeof line, "robot  arrival_s  rms_tracking_m (reference vs %s)\n",
@@ -75,6 +75,10 @@ RunSummary RunMonitor::summarise() const {
   out += line;
   for (const auto& [id, t] : summary.arrival) {
     std::snprintf(line, sizeof line, "%5d  %9.1f  %14.4f\n", id, t, summary.rms_error.at(id));
+    out += line;
+  }
+  for (const auto& [id, t] : left_at_) {
+    std::snprintf(line, sizeof line, "robot %d left the fleet at t0 + %.2f s\n", id, t - t0);
     out += line;
   }
   const eval::MeasuredAudit& a = summary.audit;

@@ -35,7 +35,12 @@ class RunMonitor {
              const RunMonitorSettings& settings);
   bool started() const { return !epoch_.isZero(); }
   double sinceEpoch() const;  // sim s; 0 before the start
-  // Updates arrivals from the latest poses; true once every robot rests at its goal.
+  // Robot `id` left the fleet at `t` (sim s; it dropped out, or the drop stranded it):
+  // its arrival is not awaited, and from `t` the connectivity audit neither counts it as a
+  // neighbour nor asks it for any (eval::auditTracks' left_at).
+  void leaves(int id, double t) { left_at_[id] = t; }
+  // Updates arrivals from the latest poses; true once every robot in the fleet rests at
+  // its goal.
   bool allArrived();
   int arrivedCount() const;
   RunSummary summarise() const;  // after allArrived()
@@ -49,6 +54,7 @@ class RunMonitor {
   const scenario::Scenario& scenario_;
   RunMonitorSettings settings_;
   std::map<int, RobotLog> logs_;
+  std::map<int, double> left_at_;
   std::vector<ros::Subscriber> subs_;
   ros::Time epoch_;
 };

@@ -2,6 +2,8 @@
 // At ~fault_at s after the epoch the fault starts, for ~hold s:
 //   estop           /estop (latched std_msgs/Bool) engaged for every robot;
 //   tag_hidden      robot ~robot's tag hidden from the cameras (its pose goes stale);
+//   tag_lost        the same, for good (~hold is then only how long its stop is watched):
+//                   the robot drops out ~drop_timeout s after its last pose (drop_*.test);
 //   camera_dropped  camera ~camera's frames dropped (every robot it sees goes stale);
 //   planner_killed  the planner node ~planner_node killed with SIGKILL (roslaunch respawns
 //                   it): the plans expire; the fault lasts until its first new plans take
@@ -26,6 +28,15 @@
 //     deceleration limit plus 0.2 s after that;
 // then the fault clears and the run completes: every robot at its goal, and over the
 // whole run no pair closer than d_safe - ~safety_tolerance.
+// tag_lost: the fault does not clear; the robot left the fleet at its last pose +
+// the planner's drop_timeout (t_drop), and from t_drop + 2 dt (the plans made without it in
+// force) no other robot comes closer to its last measured pose than d_safe + its growth,
+// s_max x the planner's pose_timeout + s_max^2 / (2 |a_min|), less ~safety_tolerance. With
+// ~stranded (a robot id) the drop leaves that robot with no neighbour: its plans say "stranded", it
+// is still (true speed under 1 cm/s) from its braking time after the first such plan to the end,
+// and it leaves the fleet too; every other robot reaches its goal. Without it, every other robot
+// reaches its goal and the connectivity audit, counting only the robots still in the fleet, finds
+// no shortfall.
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/Twist.h>
 #include <gtest/gtest.h>
@@ -70,23 +81,93 @@ int nodePid(const std::string& node) {
   return static_cast<int>(pid_result[2]);
 }
 
+// True speed of `track` under 1 cm/s over 0.1 s windows from `from` to its end; the windows.
+int expectStill(const eval::PositionTrack& track, double from, double to, int id) {
+  int windows = 0;
+  for (double t = from; t + 0.1 <= std::min(to, track.back()); t += 0.05, ++windows) {
+    const double speed = (track.at(t + 0.1) - track.at(t)).norm() / 0.1;
+    EXPECT_LT(speed, 0.01) << "robot " << id << " at " << t << " s";
+  }
+  return windows;
+}
+
+// tag_lost: robot `faulty` dropped out (and, with `stranded`, left that robot alone);
+// the others keep d_safe from its grown disc and reach their goals (header).
+void expectDropOut(const scenario::Scenario& sc, int faulty, int stranded,
+                   ros_adapters::RunMonitor* monitor, std::map<int, eval::PositionTrack>* truth,
+                   const std::map<int, double>& last_pose,
+                   const std::map<int, Eigen::Vector2d>& last_seen,
+                   const std::map<int, double>& stranded_from, double drop_timeout,
+                   double planner_pose_timeout, double safety_tolerance) {
+  const double t_drop = last_pose.at(faulty) + drop_timeout;
+  const double t_effect = t_drop + 2.0 * sc.planner.dt;
+  monitor->leaves(faulty, t_drop);
+  if (stranded != 0) {
+    ASSERT_TRUE(spinUntil([&] { return stranded_from.count(stranded) > 0; }, 30.0))
+        << "robot " << stranded << ": no stranded plan after robot " << faulty << " dropped out";
+    monitor->leaves(stranded, t_drop);
+  }
+  ASSERT_TRUE(spinUntil([&] { return monitor->allArrived(); }, 120.0))
+      << monitor->arrivedCount() << " robots arrived after robot " << faulty << " dropped out";
+  const ros_adapters::RunSummary summary = monitor->summarise();
+  std::printf("after the drop of robot %d (t0 + %.2f s):\n%s", faulty,
+              t_drop - (ros::Time::now().toSec() - monitor->sinceEpoch()), summary.table.c_str());
+  EXPECT_GE(summary.audit.min_pair_distance, sc.planner.d_safe - safety_tolerance);
+  // The grown disc, worked out here from the scenario's limits (planner/drop_out.h).
+  const scenario::Limits& l = sc.robot(faulty).limits;
+  const double radius =
+      sc.planner.d_safe + l.s_max * planner_pose_timeout + l.s_max * l.s_max / (2.0 * -l.a_min);
+  const Eigen::Vector2d& at = last_seen.at(faulty);
+  for (const scenario::Robot& r : sc.robots) {
+    if (r.id == faulty) continue;
+    const eval::PositionTrack& track = truth->at(r.id);
+    double closest = std::numeric_limits<double>::infinity();
+    for (double t = t_effect; t <= track.back(); t += 0.01)
+      closest = std::min(closest, (track.at(t) - at).norm());
+    std::printf("robot %d: closest to robot %d's last pose %.4f m (disc radius %.4f m)\n", r.id,
+                faulty, closest, radius);
+    EXPECT_GE(closest, radius - safety_tolerance) << "robot " << r.id;
+  }
+  if (stranded != 0) {
+    const double from = stranded_from.at(stranded) +
+                        sc.robot(stranded).limits.s_max / -sc.robot(stranded).limits.a_min + 0.2;
+    const eval::PositionTrack& track = truth->at(stranded);
+    std::printf("robot %d stranded from t0 + %.2f s\n", stranded,
+                stranded_from.at(stranded) - (ros::Time::now().toSec() - monitor->sinceEpoch()));
+    EXPECT_GT(expectStill(track, from, track.back(), stranded), 0)
+        << "robot " << stranded << ": not watched after its braking time";
+  } else {
+    EXPECT_EQ(summary.audit.connectivity_violations, 0)
+        << "(robot, step instant) pairs of the robots in the fleet with fewer than n_conn "
+        << sc.planner.n_conn << " others within eta_d";
+  }
+}
+
 TEST(Fault, AffectedRobotsStopAndTheRunCompletesOnceItClears) {
   ros::NodeHandle nh, pnh("~");
   const scenario::Scenario sc = ros_adapters::loadScenarioParam(pnh);
   const std::string fault = pnh.param<std::string>("fault", "estop");
-  const std::set<std::string> kFaults = {"estop",     "tag_hidden",     "camera_dropped",
-                                         "blocked",   "planner_killed", "links_degraded",
-                                         "plans_late"};
+  const std::set<std::string> kFaults = {"estop",      "tag_hidden",     "camera_dropped",
+                                         "blocked",    "planner_killed", "links_degraded",
+                                         "plans_late", "tag_lost"};
   ASSERT_TRUE(kFaults.count(fault)) << fault;
   const int faulty = pnh.param("robot", sc.robots.front().id);
   const double fault_at = pnh.param("fault_at", 8.0);
   const double hold = pnh.param("hold", 4.0);
   const double control_period = 1.0 / pnh.param("follower_rate", 50.0);
   const double pose_timeout = pnh.param("pose_timeout", 0.25);
+  const bool lost = fault == "tag_lost";
+  const int stranded = pnh.param("stranded", 0);
   const double clock_resolution = 0.005;  // s, sim_node's /clock period
   const double safety_tolerance = pnh.param("safety_tolerance", 0.05);
   const std::string planner_node = pnh.param<std::string>("planner_node", "/planner");
   const int planner_robot = pnh.param("planner_robot", 0);
+  // tag_lost: the planner's settings in force (its private parameters).
+  double drop_timeout = 0.0, planner_pose_timeout = 0.0;
+  if (lost) {
+    ASSERT_TRUE(nh.getParam(planner_node + "/drop_timeout", drop_timeout)) << planner_node;
+    ASSERT_TRUE(nh.getParam(planner_node + "/pose_timeout", planner_pose_timeout)) << planner_node;
+  }
   // The robots a killed planner leaves without plans.
   const auto plannedByKilled = [planner_robot](int id) {
     return planner_robot == 0 || id == planner_robot;
@@ -98,7 +179,9 @@ TEST(Fault, AffectedRobotsStopAndTheRunCompletesOnceItClears) {
 
   std::map<int, std::vector<Command>> commands;
   std::map<int, eval::PositionTrack> truth;
-  std::map<int, double> last_pose;  // sim s of each robot's latest measured pose
+  std::map<int, double> last_pose;           // sim s of each robot's latest measured pose
+  std::map<int, Eigen::Vector2d> last_seen;  // ... and where it was
+  std::map<int, double> stranded_from;       // stamp of each robot's first stranded plan
   // Each robot's plans: the latest expiry heard, and the stamp of the first plan heard
   // after `plans_since` (a restarted planner's: respawned 5 s after the kill).
   std::map<int, double> last_expiry, first_new_plan;
@@ -116,8 +199,9 @@ TEST(Fault, AffectedRobotsStopAndTheRunCompletesOnceItClears) {
         },
         ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
     subs.push_back(nh.subscribe<geometry_msgs::PoseStamped>(
-        ns + "pose", 100, [&last_pose, id = r.id](const geometry_msgs::PoseStampedConstPtr& m) {
+        ns + "pose", 100, [&, id = r.id](const geometry_msgs::PoseStampedConstPtr& m) {
           last_pose[id] = m->header.stamp.toSec();
+          last_seen[id] = {m->pose.position.x, m->pose.position.y};
         }));
     subs.push_back(nh.subscribe<geometry_msgs::PoseStamped>(
         ns + "ground_truth", 100, [&truth, id = r.id](const geometry_msgs::PoseStampedConstPtr& m) {
@@ -132,6 +216,7 @@ TEST(Fault, AffectedRobotsStopAndTheRunCompletesOnceItClears) {
             last_expiry[id] = std::max(last_expiry[id], m->expires.toSec());
           }
           if (m->fallback && now >= held_from && now <= held_until) ++fallbacks_held[id];
+          if (m->solve_path == "stranded") stranded_from.emplace(id, m->header.stamp.toSec());
         }));
   }
   // The fault's switch: latched /estop, the simulator's tag cover, brake or camera shutter,
@@ -140,6 +225,7 @@ TEST(Fault, AffectedRobotsStopAndTheRunCompletesOnceItClears) {
   const std::map<std::string, std::string> switches = {
       {"estop", "/estop"},
       {"tag_hidden", "/robot_" + std::to_string(faulty) + "/sim/tag_hidden"},
+      {"tag_lost", "/robot_" + std::to_string(faulty) + "/sim/tag_hidden"},
       {"blocked", "/robot_" + std::to_string(faulty) + "/sim/blocked"},
       {"camera_dropped", "/" + camera + "/sim/frames_dropped"},
       {"links_degraded", "/sim/links_degraded"},
@@ -184,13 +270,13 @@ TEST(Fault, AffectedRobotsStopAndTheRunCompletesOnceItClears) {
 
   const bool stops_all = fault == "estop" || fault == "camera_dropped" || fault == "planner_killed";
   for (const scenario::Robot& r : sc.robots) {
-    if (!stops_all && !(fault == "tag_hidden" && r.id == faulty)) continue;
+    if (!stops_all && !((fault == "tag_hidden" || lost) && r.id == faulty)) continue;
     if (fault == "planner_killed" && !plannedByKilled(r.id)) continue;
     // From when the robot had to stop: the stop itself, its last pose, or its plan's end;
     // until the fault ended for it.
     double since = t_fault, allowed = control_period, until = t_fault + hold;
     std::string cause = "/estop";
-    if (fault == "tag_hidden" || fault == "camera_dropped") {
+    if (fault == "tag_hidden" || lost || fault == "camera_dropped") {
       since = last_pose.at(r.id);
       allowed = pose_timeout + control_period + clock_resolution;
       cause = "its last pose";
@@ -222,16 +308,15 @@ TEST(Fault, AffectedRobotsStopAndTheRunCompletesOnceItClears) {
     EXPECT_LE(stopped_after, allowed) << "robot " << r.id << ": commanded until " << stop->t;
     const double speed_deadline = std::max(stop->t, since) + r.limits.s_max / -r.limits.a_min + 0.2;
     // True speed over 0.1 s windows from the deadline to the end of the fault.
-    const eval::PositionTrack& track = truth.at(r.id);
-    int windows = 0;
-    for (double t = speed_deadline; t + 0.1 <= std::min(until, track.back());
-         t += 0.05, ++windows) {
-      const double speed = (track.at(t + 0.1) - track.at(t)).norm() / 0.1;
-      EXPECT_LT(speed, 0.01) << "robot " << r.id << " at fault + " << t - t_fault << " s";
-    }
-    EXPECT_GT(windows, 0) << "robot " << r.id << ": the fault ended before it had to be still";
+    EXPECT_GT(expectStill(truth.at(r.id), speed_deadline, until, r.id), 0)
+        << "robot " << r.id << ": the fault ended before it had to be still";
   }
 
+  if (lost) {
+    expectDropOut(sc, faulty, stranded, &monitor, &truth, last_pose, last_seen, stranded_from,
+                  drop_timeout, planner_pose_timeout, safety_tolerance);
+    return;
+  }
   if (fault_switch) {
     std_msgs::Bool off;
     off.data = false;

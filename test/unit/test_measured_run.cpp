@@ -72,6 +72,28 @@ TEST(AuditTracks, MinimumDistanceAndConnectivity) {
   EXPECT_EQ(audit.connectivity_violations, 3 + 4 + 5);
 }
 
+TEST(AuditTracks, ARobotThatLeftIsNoOnesNeighbourAndNeedsNone) {
+  const auto sc = threeRobots(0.8, 1);
+  // A chain at rest, 0.7 m apart (eta_d 0.8): 1 - 2 - 3; step instants t = 0..4.
+  std::map<int, PositionTrack> tracks;
+  tracks[1] = line({0, 0}, {0, 0}, 4);
+  tracks[2] = line({0.7, 0}, {0, 0}, 4);
+  tracks[3] = line({1.4, 0}, {0, 0}, 4);
+  EXPECT_EQ(auditTracks(sc, tracks, 0.0, 0.0, 4.0, 0.01, 1e-9).connectivity_violations, 0);
+  // The middle leaves at t = 2.5: at t = 3 and 4 robots 1 and 3 (1.4 m apart) have no
+  // neighbour: 2 x 2. Robot 2 itself needs none from then on.
+  const auto middle = auditTracks(sc, tracks, 0.0, 0.0, 4.0, 0.01, 1e-9, {{2, 2.5}});
+  EXPECT_EQ(middle.connectivity_violations, 4);
+  EXPECT_EQ(middle.step_instants, 5);
+  EXPECT_NEAR(middle.min_pair_distance, 0.7, 1e-9);  // it is still there
+  // Robot 3 drives away at 1 m/s from t = 0: 1.7 m from robot 2 at t = 1, so 4
+  // shortfalls (t = 1..4) while it is in the fleet, none once it left at t = 1.
+  tracks[3] = line({1.4, 0}, {1, 0}, 4);
+  EXPECT_EQ(auditTracks(sc, tracks, 0.0, 0.0, 4.0, 0.01, 1e-9).connectivity_violations, 4);
+  EXPECT_EQ(auditTracks(sc, tracks, 0.0, 0.0, 4.0, 0.01, 1e-9, {{3, 1.0}}).connectivity_violations,
+            0);
+}
+
 TEST(RmsError, ConstantOffsetGivesItsLength) {
   const PositionTrack actual = line({0, 0}, {0.1, 0}, 10);
   std::vector<TimedPoint> reference;

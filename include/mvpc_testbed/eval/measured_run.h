@@ -38,9 +38,13 @@ struct MeasuredAudit {
 
 // Pairwise distances every `sample_period` over [from, to]; connectivity at the step
 // instants epoch + k dt within [from, to]. Every robot of the scenario needs a track.
+// A robot in `left_at` (id -> s) left the fleet then (it dropped out): from that instant on
+// it is no one's neighbour and needs none; it still counts for the distances (it is still
+// there).
 MeasuredAudit auditTracks(const scenario::Scenario& scenario,
                           const std::map<int, PositionTrack>& tracks, double epoch, double from,
-                          double to, double sample_period, double connectivity_tolerance);
+                          double to, double sample_period, double connectivity_tolerance,
+                          const std::map<int, double>& left_at = {});
 
 // Root mean square of |reference(t) - actual.at(t)| over the reference samples in
 // [actual.front(), actual.back()]; -1 when none lies there.
