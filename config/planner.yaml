@@ -4,8 +4,9 @@ round: sequential        # the round planner (round_planner.h): sequential, the 
 pose_timeout: 0.5        # s: older poses do not arm the run and are warned of (no
                          # shorter than the followers': a dropped robot's obstacle grows
                          # by s_max x pose_timeout + its braking distance)
-drop_timeout: 3.0        # s without a pose: the robot drops out (README, "A robot that
-                         # drops out"); more than pose_timeout
+drop_timeout: 10.0       # s without a pose: the robot drops out (README, "A robot that
+                         # drops out"); more than pose_timeout. Long enough to ride out
+                         # an occlusion (fault_tag_hidden.test hides a tag for 4 s)
 start_tolerance: 0.10    # m: a robot this close to its path start is ready
 projection_window: 0.3   # m either side of the last progress searched for the next pose
 goal_tolerance: 0.02     # m and m/s: this near the goal at rest counts as arrived

@@ -24,6 +24,8 @@
   <arg name="follower_settings" default="$(find mvpc_testbed)/config/follower.yaml"/>
   <arg name="planner_settings" default="$(find mvpc_testbed)/config/planner.yaml"/>
   <arg name="round" default=""/>  <!-- the round planner; empty: planner_settings' -->
+  <!-- s without a pose before a robot drops out; empty: planner_settings' (centralised) -->
+  <arg name="drop_timeout" default=""/>
   <arg name="localiser" default="false"/>
   <arg name="nodelets" default="false"/>
   <arg name="cameras" default="$(find mvpc_testbed)/config/sim_cameras.yaml"/>
@@ -69,6 +71,7 @@
     <rosparam file="$(arg planner_settings)" command="load"/>
     <param name="mode" value="centralised"/>
     <param if="$(eval round != '')" name="round" value="$(arg round)"/>
+    <param if="$(eval drop_timeout != '')" name="drop_timeout" value="$(arg drop_timeout)"/>
     <param name="auto_start" value="true"/>
   </node>
   <node pkg="mvpc_testbed" type="safety_monitor_node" name="safety_monitor" output="screen"/>

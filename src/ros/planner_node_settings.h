@@ -23,7 +23,7 @@ struct PlannerNodeSettings {
   double pose_timeout = 0.5;        // s: older poses do not arm the run (and are warned of);
                                     // no shorter than the followers' (a dropped robot's
                                     // obstacle grows by s_max x pose_timeout + braking)
-  double drop_timeout = 3.0;        // s without a pose: the robot drops out of the run
+  double drop_timeout = 10.0;       // s without a pose: the robot drops out of the run
                                     // (planner/drop_out.h); > pose_timeout
   double start_tolerance = 0.10;    // m: a robot this close to its path start is ready
   double projection_window = 0.3;   // m either side of the last progress along the path

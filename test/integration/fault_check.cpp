@@ -28,15 +28,16 @@
 //     deceleration limit plus 0.2 s after that;
 // then the fault clears and the run completes: every robot at its goal, and over the
 // whole run no pair closer than d_safe - ~safety_tolerance.
-// tag_lost: the fault does not clear; the robot left the fleet at its last pose +
-// the planner's drop_timeout (t_drop), and from t_drop + 2 dt (the plans made without it in
+// tag_lost: the fault does not clear; the robot left the fleet at its last pose + the
+// planner's drop_timeout (t_drop), and from t_drop + 2 dt (the plans made without it in
 // force) no other robot comes closer to its last measured pose than d_safe + its growth,
-// s_max x the planner's pose_timeout + s_max^2 / (2 |a_min|), less ~safety_tolerance. With
-// ~stranded (a robot id) the drop leaves that robot with no neighbour: its plans say "stranded", it
-// is still (true speed under 1 cm/s) from its braking time after the first such plan to the end,
-// and it leaves the fleet too; every other robot reaches its goal. Without it, every other robot
-// reaches its goal and the connectivity audit, counting only the robots still in the fleet, finds
-// no shortfall.
+// s_max x the planner's pose_timeout + s_max^2 / (2 |a_min|), less ~safety_tolerance.
+// With ~stranded (a robot id) the drop leaves that robot with no neighbour: its plans say
+// "stranded", it is still (true speed under 1 cm/s over 1 s windows: it rests on a plan,
+// not at its goal) from its braking time after the first such plan to the end, and it
+// leaves the fleet too; every other robot reaches its goal. Without it, every other robot
+// reaches its goal and the connectivity audit, counting only the robots still in the
+// fleet, finds no shortfall.
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/Twist.h>
 #include <gtest/gtest.h>
@@ -81,11 +82,13 @@ int nodePid(const std::string& node) {
   return static_cast<int>(pid_result[2]);
 }
 
-// True speed of `track` under 1 cm/s over 0.1 s windows from `from` to its end; the windows.
-int expectStill(const eval::PositionTrack& track, double from, double to, int id) {
+// True speed of `track` under 1 cm/s over `window` s windows (every 0.05 s) from `from` to
+// `to`; the windows.
+int expectStill(const eval::PositionTrack& track, double from, double to, int id,
+                double window = 0.1) {
   int windows = 0;
-  for (double t = from; t + 0.1 <= std::min(to, track.back()); t += 0.05, ++windows) {
-    const double speed = (track.at(t + 0.1) - track.at(t)).norm() / 0.1;
+  for (double t = from; t + window <= std::min(to, track.back()); t += 0.05, ++windows) {
+    const double speed = (track.at(t + window) - track.at(t)).norm() / window;
     EXPECT_LT(speed, 0.01) << "robot " << id << " at " << t << " s";
   }
   return windows;
@@ -134,7 +137,9 @@ void expectDropOut(const scenario::Scenario& sc, int faulty, int stranded,
     const eval::PositionTrack& track = truth->at(stranded);
     std::printf("robot %d stranded from t0 + %.2f s\n", stranded,
                 stranded_from.at(stranded) - (ros::Time::now().toSec() - monitor->sinceEpoch()));
-    EXPECT_GT(expectStill(track, from, track.back(), stranded), 0)
+    // Over 1 s windows, as an arrival is judged: resting on a plan away from its goal, the
+    // follower still corrects the along-track error of noisy poses by millimetres.
+    EXPECT_GT(expectStill(track, from, track.back(), stranded, 1.0), 0)
         << "robot " << stranded << ": not watched after its braking time";
   } else {
     EXPECT_EQ(summary.audit.connectivity_violations, 0)
