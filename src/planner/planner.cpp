@@ -92,6 +92,16 @@ void SequentialPlanner::removeRobot(int robot_id) {
   progress_.erase(robot_id);
 }
 
+namespace {
+
+// `plan` no longer counts on robot `robot_id`.
+void releaseLinks(int robot_id, RobotPlan* plan) {
+  for (std::vector<int>& at : plan->links)
+    at.erase(std::remove(at.begin(), at.end(), robot_id), at.end());
+}
+
+}  // namespace
+
 RoundPlanner::DropResult SequentialPlanner::dropOut(int robot_id, const Eigen::Vector2d& last_seen,
                                                     double pose_timeout) {
   const double growth = dropGrowth(member(robot_id).robot.limits, pose_timeout);
@@ -100,9 +110,7 @@ RoundPlanner::DropResult SequentialPlanner::dropOut(int robot_id, const Eigen::V
   // Released: no plan in force counts on it any more. Dropping a link only relaxes the
   // problems of the robots at both ends, so every plan in force stays feasible for its
   // robot as far as links go (docs/planner.md, "A robot that drops out").
-  for (auto& [id, plan] : plans_)
-    for (std::vector<int>& at : plan.links)
-      at.erase(std::remove(at.begin(), at.end(), robot_id), at.end());
+  for (auto& [id, plan] : plans_) releaseLinks(robot_id, &plan);
   for (auto it = promoted_.begin(); it != promoted_.end();)
     it = it->first == robot_id || it->second == robot_id ? promoted_.erase(it) : std::next(it);
   // Who the rest can still keep n_conn for: where each stands (its plan in force's start,
@@ -335,8 +343,10 @@ void SequentialPlanner::setFrozen(int robot_id, bool frozen) {
 void SequentialPlanner::recordPlan(const RobotPlan& plan, const SolveStats& stats) {
   MVPC_CHECK_MSG(hasRobot(plan.robot_id),
                  "plan of robot " + std::to_string(plan.robot_id) + ", not planned for");
-  plans_[plan.robot_id] = plan;
+  RobotPlan& recorded = plans_[plan.robot_id] = plan;
   stats_[plan.robot_id] = stats;
+  // Made elsewhere before that node saw a drop (distributed mode): released here too.
+  for (const DroppedRobot& d : dropped_) releaseLinks(d.robot, &recorded);
 }
 
 std::map<int, PlanOutcome> SequentialPlanner::solveRound(long step,

@@ -137,6 +137,13 @@ TEST_F(PlannerDrop, TheEndOfTheChainDropsOutAndTheOthersDriveOnWithoutIt) {
   }
   EXPECT_GT(state.at(3).u, u3 + 0.5);  // robot 3 drives on, its link now to robot 2
   EXPECT_TRUE(countsOn(planner.plan(3), 2));
+  // A plan made elsewhere that still counts on it (distributed: a node that has not seen
+  // the drop yet): released when recorded.
+  plan::RobotPlan late = planner.plan(3);
+  late.links.assign(late.horizon(), {2, 4});
+  planner.recordPlan(late);
+  EXPECT_FALSE(countsOn(planner.plan(3), 4));
+  EXPECT_TRUE(countsOn(planner.plan(3), 2));
 }
 
 TEST_F(PlannerDrop, DroppingTheMiddleLeavesTheEndStrandedAtRest) {

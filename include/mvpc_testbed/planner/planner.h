@@ -84,7 +84,8 @@ class SequentialPlanner : public RoundPlanner {
                         const std::map<int, RobotPlan>& fresh,
                         const std::map<int, RobotPlan>& previous, double time_budget = -1.0);
   // Makes `plan` its robot's latest (another node's plan, or the own one once published);
-  // `stats`: how it was made, when this planner made it.
+  // `stats`: how it was made, when this planner made it. Links to robots that dropped out
+  // here are released from it.
   void recordPlan(const RobotPlan& plan, const SolveStats& stats = SolveStats());
 
   // Forgets the plans made for steps before `step` (and how they were made). For robots
