@@ -24,7 +24,7 @@
   <arg name="follower_settings" default="$(find mvpc_testbed)/config/follower.yaml"/>
   <arg name="planner_settings" default="$(find mvpc_testbed)/config/planner.yaml"/>
   <arg name="round" default=""/>  <!-- the round planner; empty: planner_settings' -->
-  <!-- s without a pose before a robot drops out; empty: planner_settings' (centralised) -->
+  <!-- s without a pose before a robot drops out; empty: planner_settings' -->
   <arg name="drop_timeout" default=""/>
   <arg name="localiser" default="false"/>
   <arg name="nodelets" default="false"/>
@@ -84,6 +84,7 @@
     <param name="planner_auto_start" value="true"/>
     <param name="link_relays" value="$(arg link_relays)"/>
     <param name="planner_respawn" value="$(arg planner_respawn)"/>
+    <param if="$(eval drop_timeout != '')" name="planner_drop_timeout" value="$(arg drop_timeout)"/>
   </node>
 
   <include if="$(eval visualiser or rviz)" file="$(find mvpc_testbed)/launch/visualiser.launch">

@@ -165,8 +165,9 @@ class PlannerNode {
     output_.reportRound(report.step, report.wall_ms, report.fallbacks, planner_->plans());
   }
 
-  // Distributed: the wait's decision for the own plan.
+  // Distributed: the wait's decision for the own plan (none once the own robot dropped out).
   void act(const run::WaitDecision& decision) {
+    if (!sequential().hasRobot(settings_.robot_id)) return;
     if (decision.kind == run::WaitDecision::Kind::kPlan) planOwn(decision.step);
     if (decision.kind == run::WaitDecision::Kind::kFallBack)
       publishOwnFallback(decision.step, decision.reason);

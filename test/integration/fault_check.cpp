@@ -167,12 +167,6 @@ TEST(Fault, AffectedRobotsStopAndTheRunCompletesOnceItClears) {
   const double safety_tolerance = pnh.param("safety_tolerance", 0.05);
   const std::string planner_node = pnh.param<std::string>("planner_node", "/planner");
   const int planner_robot = pnh.param("planner_robot", 0);
-  // tag_lost: the planner's settings in force (its private parameters).
-  double drop_timeout = 0.0, planner_pose_timeout = 0.0;
-  if (lost) {
-    ASSERT_TRUE(nh.getParam(planner_node + "/drop_timeout", drop_timeout)) << planner_node;
-    ASSERT_TRUE(nh.getParam(planner_node + "/pose_timeout", planner_pose_timeout)) << planner_node;
-  }
   // The robots a killed planner leaves without plans.
   const auto plannedByKilled = [planner_robot](int id) {
     return planner_robot == 0 || id == planner_robot;
@@ -242,6 +236,12 @@ TEST(Fault, AffectedRobotsStopAndTheRunCompletesOnceItClears) {
   ASSERT_TRUE(
       spinUntil([&] { return monitor.started() && monitor.sinceEpoch() >= fault_at; }, 60.0));
   const double t_fault = ros::Time::now().toSec();
+  // tag_lost: the planner's settings in force (its private parameters; it runs by now).
+  double drop_timeout = 0.0, planner_pose_timeout = 0.0;
+  if (lost) {
+    ASSERT_TRUE(nh.getParam(planner_node + "/drop_timeout", drop_timeout)) << planner_node;
+    ASSERT_TRUE(nh.getParam(planner_node + "/pose_timeout", planner_pose_timeout)) << planner_node;
+  }
   if (fault == "planner_killed") {
     const int pid = nodePid(planner_node);
     ASSERT_GT(pid, 0) << "no pid for " << planner_node;
