@@ -24,13 +24,13 @@ Links mustLinks(const PlanRequest& rq) {
 }
 
 std::optional<Eigen::Vector2d> uncoveredPoint(const scenario::Robot& robot, double from_u,
-                                              double to_u, const std::vector<Neighbour>& others,
-                                              int n_conn, double eta_d) {
+                                              const std::vector<Neighbour>& others, int n_conn,
+                                              double eta_d) {
   if (robot.loop || n_conn <= 0) return std::nullopt;
   std::vector<Eigen::Vector2d> goals;
   for (const Neighbour& nb : others)
     if (!nb.robot->loop) goals.push_back(nb.robot->goal());
-  const double last = std::min(robot.path.length(), to_u);
+  const double last = robot.path.length();
   for (double u = std::max(0.0, from_u);; u = std::min(last, u + kPathSample)) {
     const Eigen::Vector2d here = robot.path.position(u);
     const auto covering = std::count_if(goals.begin(), goals.end(),
@@ -41,9 +41,7 @@ std::optional<Eigen::Vector2d> uncoveredPoint(const scenario::Robot& robot, doub
 }
 
 Company::Company(const PlanRequest& rq)
-    : Company(uncoveredPoint(*rq.robot, rq.start.u, rq.robot->path.length(), rq.others,
-                             rq.settings->n_conn, rq.settings->eta_d),
-              rq.settings->eta_d) {}
+    : Company(*rq.robot, rq.start.u, rq.others, rq.settings->n_conn, rq.settings->eta_d) {}
 
 bool Company::givenBy(const Neighbour& other) const {
   if (!uncovered_ || holdsStill(*other.plan)) return false;

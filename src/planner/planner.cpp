@@ -284,10 +284,7 @@ std::map<int, RobotPlan> SequentialPlanner::shiftedPlans(long step,
     hold.links = holdingLinks(
         others, hold, own != plans_.end() && own->second.step == step - 1 ? &own->second : nullptr,
         settings.n_conn, settings.eta_d,
-        Company(
-            uncoveredPoint(members_.at(id).robot, hold.start_u, members_.at(id).robot.path.length(),
-                           others, settings.n_conn, settings.eta_d),
-            settings.eta_d));
+        Company(members_.at(id).robot, hold.start_u, others, settings.n_conn, settings.eta_d));
   }
   return previous;
 }

@@ -308,7 +308,7 @@ TEST(LinkChoice, UncoveredPointWhereFewerThanNConnGoalsAreInRange) {
   Lanes l({2, 3, 4, 5});
   const scenario::Robot& one = l.robots.at(1);
   const auto uncovered = [&](double from_u, int n_conn) {
-    return uncoveredPoint(one, from_u, kInf, l.rq.others, n_conn, 1.5);
+    return uncoveredPoint(one, from_u, l.rq.others, n_conn, 1.5);
   };
   ASSERT_TRUE(uncovered(3.45, 1).has_value());
   EXPECT_NEAR(uncovered(3.45, 1)->x(), 3.95, 1e-9);
@@ -331,22 +331,28 @@ TEST(LinkChoice, UncoveredPointWhereFewerThanNConnGoalsAreInRange) {
 }
 
 // Robot 9 drives robot 1's line the other way, x 5.5 -> .5: 5's goal (5.5, 1) covers it up to
-// x 4 (u 1.5), 4's goal (5.5, .1) up to x 4.3 (u 1.2), so it leaves the cover later on,
-// within a sample (5 cm) past those points, and only a stretch reaching past them does.
-TEST(LinkChoice, UncoveredPointOnlyWithinTheStretchAsked) {
+// x 4 (u 1.5), 4's goal (5.5, .1) up to x 4.3 (u 1.2), so it leaves the cover later on:
+// within a sample (5 cm) past those points when it starts before them, right where it
+// starts after them.
+TEST(LinkChoice, UncoveredPointOfARobotDrivingOutOfTheCover) {
   Lanes l({2, 3, 4, 5});
   const scenario::Robot back = lane(9, 5.5, 1.0, 0.5);
-  EXPECT_FALSE(uncoveredPoint(back, 0.0, 1.45, l.rq.others, 1, 1.5).has_value());
-  const auto one = uncoveredPoint(back, 0.0, 1.55, l.rq.others, 1, 1.5);
-  ASSERT_TRUE(one.has_value());
-  EXPECT_NEAR(one->x(), 3.975, 0.026);
-  EXPECT_FALSE(uncoveredPoint(back, 0.0, 1.15, l.rq.others, 2, 1.5).has_value());
-  const auto two = uncoveredPoint(back, 0.0, 1.25, l.rq.others, 2, 1.5);
+  for (double from_u : {0.0, 1.0}) {
+    const auto one = uncoveredPoint(back, from_u, l.rq.others, 1, 1.5);
+    ASSERT_TRUE(one.has_value());
+    EXPECT_NEAR(one->x(), 3.975, 0.026);
+  }
+  const auto two = uncoveredPoint(back, 0.0, l.rq.others, 2, 1.5);
   ASSERT_TRUE(two.has_value());
   EXPECT_NEAR(two->x(), 4.275, 0.026);
-  // The request looks over the whole path ahead.
+  const auto late = uncoveredPoint(back, 1.6, l.rq.others, 1, 1.5);
+  ASSERT_TRUE(late.has_value());
+  EXPECT_NEAR(late->x(), 3.9, 1e-9);
+  // The request, from its start, and the same from the robot and its start.
   l.rq.robot = &back;
   EXPECT_TRUE(Company(l.rq).needed());
+  EXPECT_TRUE(Company(back, 0.0, l.rq.others, 1, 1.5).needed());
+  EXPECT_FALSE(Company(back, 0.0, l.rq.others, 0, 1.5).needed());
 }
 
 // Candidates are the robots in range of the solved plan (within eta_d, 1e-6 m of solver

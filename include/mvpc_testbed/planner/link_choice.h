@@ -15,15 +15,15 @@
 
 namespace mvpc::planner {
 
-// Where the stretch of `robot`'s path from `from_u` to `to_u` first runs where fewer than
-// n_conn of the others' goals lie within eta_d; none if it never does. A robot at its goal
-// never moves again, so there the robot cannot stay connected once the others have
-// arrived: it must cross such a stretch in the company of robots still moving, and its
-// links prefer those that can keep it company there (Company). Loop robots have no goal:
-// they neither need nor give such cover.
+// Where `robot`'s path from `from_u` on first runs where fewer than n_conn of the others'
+// goals lie within eta_d; none if it never does. A robot at its goal never moves again, so
+// there the robot cannot stay connected once the others have arrived: it must cross such a
+// stretch in the company of robots still moving, and its links prefer those that can keep
+// it company there (Company). Loop robots have no goal: they neither need nor give such
+// cover.
 std::optional<Eigen::Vector2d> uncoveredPoint(const scenario::Robot& robot, double from_u,
-                                              double to_u, const std::vector<Neighbour>& others,
-                                              int n_conn, double eta_d);
+                                              const std::vector<Neighbour>& others, int n_conn,
+                                              double eta_d);
 
 // The robots that can keep a robot company where its path leaves the goals' cover: those
 // still moving whose path ahead passes within eta_d of the point where it does. A moving
@@ -34,8 +34,12 @@ class Company {
   Company() = default;  // the robot needs none
   Company(const std::optional<Eigen::Vector2d>& uncovered, double eta_d)
       : uncovered_(uncovered), eta_d_(eta_d) {}
-  // The request's robot over its whole path ahead: company must be sought before the
-  // robots that could give it have gone elsewhere.
+  // What `robot` from `from_u` needs, over its whole path ahead: company must be sought
+  // before the robots that could give it have gone elsewhere.
+  Company(const scenario::Robot& robot, double from_u, const std::vector<Neighbour>& others,
+          int n_conn, double eta_d)
+      : Company(uncoveredPoint(robot, from_u, others, n_conn, eta_d), eta_d) {}
+  // The request's robot from its start.
   explicit Company(const PlanRequest& request);
 
   bool needed() const { return uncovered_.has_value(); }
